@@ -1,0 +1,71 @@
+# panelcut - build, test, bench.  `make` builds build/libpanelcut.a and the
+# examples; `make test` runs the suite (plain and under ASan+UBSan);
+# `make test FIXED=1` does the same with PANELCUT_FIXED.
+CC      ?= cc
+STB_INCLUDE ?= /usr/include/stb
+OPT     ?= -O2
+WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wcast-qual -Werror
+ifeq ($(FIXED),1)
+DEFS    = -DPANELCUT_FIXED
+B       = build/fixed
+else
+DEFS    =
+B       = build
+endif
+CFLAGS  ?= $(OPT)
+LIBFLAGS = $(WARN) $(DEFS) $(CFLAGS)
+# examples and tests include stb (which is not -Wpedantic/-Wshadow clean)
+APPFLAGS = -std=c99 -Wall -Wextra $(DEFS) $(CFLAGS) -I. -isystem $(STB_INCLUDE)
+SANFLAGS = -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+LDLIBS  = -lm
+
+TEST_SRC = $(wildcard tests/test_*.c)
+TESTS    = $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
+TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
+TEST_DEPS = $(wildcard tests/*.h)
+EXAMPLES = $(B)/panelcut $(B)/demo_kernels
+
+.PHONY: all lib examples test test-plain test-san demo eval bench clean check-stb
+all: lib examples
+lib: $(B)/libpanelcut.a
+
+check-stb:
+	@test -f $(STB_INCLUDE)/stb_image.h -a -f $(STB_INCLUDE)/stb_image_write.h || \
+	 { echo "stb headers not found in $(STB_INCLUDE): apt-get install libstb-dev, or make STB_INCLUDE=DIR"; exit 1; }
+
+$(B)/panelcut.o: panelcut.c panelcut.h
+	@mkdir -p $(B)
+	$(CC) $(LIBFLAGS) -c panelcut.c -o $@
+
+$(B)/libpanelcut.a: $(B)/panelcut.o
+	rm -f $@ && ar rcs $@ $^
+
+examples: check-stb $(EXAMPLES)
+$(B)/%: examples/%.c $(B)/libpanelcut.a $(wildcard examples/*.h)
+	$(CC) $(APPFLAGS) $< $(B)/libpanelcut.a $(LDLIBS) -o $@
+
+$(B)/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(B)/tests
+	$(CC) $(APPFLAGS) $< panelcut.c $(LDLIBS) -o $@
+
+$(B)/tests-san/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(B)/tests-san
+	$(CC) -std=c99 -Wall -Wextra $(DEFS) $(SANFLAGS) -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
+
+# The whole suite runs twice: optimised, then under ASan+UBSan.
+test: check-stb $(TESTS) $(TESTS_SAN)
+	@sh tests/run.sh $(TESTS) $(TESTS_SAN)
+
+test-plain: check-stb $(TESTS)
+	@sh tests/run.sh $(TESTS)
+
+demo: check-stb $(B)/demo_kernels
+	$(B)/demo_kernels fixtures/demo-sheet.png build/demo-kernels.png
+
+bench: check-stb
+	@mkdir -p $(B)
+	$(CC) -std=c99 -O3 -march=x86-64-v3 $(DEFS) -I. -isystem $(STB_INCLUDE) bench/bench_kernels.c panelcut.c $(LDLIBS) -o $(B)/bench_kernels
+	$(B)/bench_kernels
+
+clean:
+	rm -rf build

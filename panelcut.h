@@ -1,0 +1,475 @@
+/* panelcut.h - v0.1.0 - sewing-pattern scans to cloth panels (closed cubic
+   Bezier outlines with darts), and resizing panels to another body.
+
+   What it is
+     panelcut implements, and goes beyond, Hussain & Ali, "Automatic Cloth
+     Panels Extraction and Resizing". A click near a panel's outline on a
+     scanned or photographed pattern gives that panel as a closed chain of
+     cubic Bezier segments with its darts. It is two files (this header and
+     panelcut.c), C99, no dependencies, no globals, no I/O of its own.
+
+   Usage
+       #include "panelcut.h"
+       pc_image img = { w, h, w, 1, pixels };      // 8-bit grey, any stride
+       pc_extract_params p = {0};                  // zero = measured defaults
+       pc_panel panel;
+       pc_status s = pc_extract_panel(&img, pc_point_make(x, y), &p, NULL, &panel);
+       if (s != PC_OK) { fputs(pc_status_str(s), stderr); return 1; }
+       for (int i = 0; i < panel.n_segments; i++) use(panel.segments[i]);
+       pc_panel_free(&panel);
+
+   Pipeline (panelcut.c has one section per stage, in this order)
+     image view -> grey (pc_grey) -> integer kernels (pc_gaussian_*,
+     pc_gradient, pc_canny_*, pc_harris, pc_hough_lines) -> rough contour
+     (pc_nearest_edge, pc_trace_boundary, pc_rough_contour) -> edge map and
+     GVF over the panel's region (pc_edge_map, pc_gvf) -> snake (pc_snake) ->
+     sub-pixel refinement (pc_refine_contour) -> darts (pc_find_darts) ->
+     Bezier fit (pc_bezier_fit) -> pc_panel. Writers (pc_write_json,
+     pc_write_svg) go through a write callback.
+
+   Coordinates
+     x = column, y = row, pixel centres at integer coordinates, origin at the
+     centre of the top-left pixel (that pixel covers -0.5..0.5 on both axes).
+     Outlines are closed (first point not repeated) and clockwise on screen
+     (positive shoelace sum with y pointing down).
+
+   Errors
+     Every call that can fail returns a pc_status; PC_OK is 0.
+     pc_status_str() names a status in words. There is no global error state.
+     The library never prints, exits, aborts or asserts on caller input, and
+     never opens files. On failure every output is left empty and every
+     allocation the call made is freed.
+
+   Memory
+     Every allocation goes through a pc_allocator {alloc, free, user}; a NULL
+     allocator pointer means PANELCUT_MALLOC / PANELCUT_FREE (default malloc
+     and free). For builds with no heap, pc_block_allocator_init() turns a
+     caller block into an allocator, and pc_extract_workspace_size() tells how
+     big that block must be for an extraction on an image of a given size.
+     Size maths is overflow-checked; PC_MAX_SIDE bounds either side of an image.
+
+   Numbers
+     Image kernels are integer arithmetic in every build (8-bit in, 16/32-bit
+     intermediates, 64-bit accumulators where sums can overflow). Geometry
+     uses one real type, pc_real: float by default, Q16.16 fixed point in an
+     int32_t when PANELCUT_FIXED is defined. Q16.16 overflow policy: pc_r_mul
+     and pc_r_div saturate to PC_REAL_MAX / PC_REAL_MIN instead of wrapping;
+     pc_r_div by zero saturates by the numerator's sign. Fixed-point range is
+     about +-32767, so geometry in pixels is limited to images of PC_MAX_SIDE.
+
+   Configuration (define before including panelcut.h and when compiling
+   panelcut.c)
+     PANELCUT_FIXED        pc_real is Q16.16 fixed point (no FPU needed)
+     PANELCUT_MALLOC(n)    default allocation (malloc)
+     PANELCUT_FREE(p)      default free (free)
+     PANELCUT_MAX_SIDE     largest accepted image side, default 32767
+     PCDEF                 declaration prefix of every public function
+                           (default extern; define as static, or as a DLL
+                           export, to suit your build)
+
+   Limits
+     Image sides 1..PANELCUT_MAX_SIDE; channels 1..4; Gaussian sigma 0.5..32.
+
+   Version history
+     0.1.0  first release: kernels, extraction, JSON/SVG writers.
+
+   License: MIT (see the end of this file).
+*/
+#ifndef PANELCUT_H
+#define PANELCUT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifndef PCDEF
+#define PCDEF extern
+#endif
+
+#ifndef PANELCUT_MAX_SIDE
+#define PANELCUT_MAX_SIDE 32767
+#endif
+#define PC_MAX_SIDE PANELCUT_MAX_SIDE
+
+#define PANELCUT_VERSION "0.1.0"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- status codes -------------------------------------------------------- */
+typedef enum pc_status {
+    PC_OK = 0,
+    PC_ERR_ARG,        /* a NULL pointer or a malformed argument */
+    PC_ERR_NOMEM,      /* the allocator failed, or the memory cap was hit */
+    PC_ERR_SIZE,       /* a size is zero, negative, too large or overflows */
+    PC_ERR_RANGE,      /* a parameter is outside its documented range */
+    PC_ERR_CANCELLED,  /* the progress callback asked to stop */
+    PC_ERR_OUTSIDE,    /* a point (e.g. the click) lies outside the image */
+    PC_ERR_NO_EDGE,    /* no edge pixel within the search radius */
+    PC_ERR_OPEN_TRACE, /* the boundary trace did not close around a panel */
+    PC_ERR_BORDER,     /* the panel runs along or off the image border */
+    PC_ERR_FLAT,       /* the image has no contrast (all one value) */
+    PC_ERR_DEGENERATE, /* geometry is degenerate (coincident points, ...) */
+    PC_ERR_SINGULAR,   /* a linear system is singular */
+    PC_ERR_WRITE,      /* the write callback reported a failure */
+    PC_ERR_PARSE,      /* malformed input text */
+    PC_ERR_LIMIT,      /* an iteration or work cap was reached */
+    PC_STATUS_COUNT
+} pc_status;
+
+PCDEF const char *pc_status_str(pc_status s);
+
+/* ---- real type ----------------------------------------------------------- */
+#ifdef PANELCUT_FIXED
+typedef int32_t pc_real;                 /* Q16.16 */
+#define PC_REAL_ONE   ((pc_real)65536)
+#define PC_REAL_MAX   ((pc_real)INT32_MAX)
+#define PC_REAL_MIN   ((pc_real)INT32_MIN)
+/* PC_R(c): a real constant; c must be a compile-time constant expression. */
+#define PC_R(c)       ((pc_real)((c) * 65536.0 + ((c) >= 0 ? 0.5 : -0.5)))
+#define PC_RI(i)      ((pc_real)((int32_t)(i) * 65536))
+/* PC_RQ(n, d): the ratio n/d of two integer constants, without floating point */
+#define PC_RQ(n, d)   ((pc_real)(((int64_t)(n) * 65536) / (d)))
+static inline pc_real pc_r_sat64(int64_t v)
+{ return v > INT32_MAX ? PC_REAL_MAX : v < INT32_MIN ? PC_REAL_MIN : (pc_real)v; }
+static inline pc_real pc_r_add(pc_real a, pc_real b) { return pc_r_sat64((int64_t)a + b); }
+static inline pc_real pc_r_sub(pc_real a, pc_real b) { return pc_r_sat64((int64_t)a - b); }
+static inline pc_real pc_r_mul(pc_real a, pc_real b)
+{ int64_t p = (int64_t)a * b; return pc_r_sat64((p + (p >= 0 ? 32768 : 32767)) / 65536); }
+static inline pc_real pc_r_div(pc_real a, pc_real b)
+{
+    int64_t n = (int64_t)a * 65536;
+    if (b == 0) return a > 0 ? PC_REAL_MAX : a < 0 ? PC_REAL_MIN : 0;
+    return pc_r_sat64(n / b);
+}
+static inline pc_real pc_r_abs(pc_real a) { return a < 0 ? (a == PC_REAL_MIN ? PC_REAL_MAX : -a) : a; }
+static inline int32_t pc_r_floor(pc_real a) { return (int32_t)(a >> 16); }
+static inline int32_t pc_r_round(pc_real a) { return (int32_t)(((int64_t)a + 32768) >> 16); }
+static inline pc_real pc_r_from_int(int32_t i) { return pc_r_sat64((int64_t)i * 65536); }
+/* sqrt of a Q16.16 value: integer square root of a << 16, exact to 1 ulp */
+static inline pc_real pc_r_sqrt(pc_real a)
+{
+    uint64_t n, r = 0, bit = (uint64_t)1 << 62;
+    if (a <= 0) return 0;
+    n = (uint64_t)a << 16;
+    while (bit > n) bit >>= 2;
+    while (bit) {
+        if (n >= r + bit) { n -= r + bit; r = (r >> 1) + bit; } else r >>= 1;
+        bit >>= 2;
+    }
+    return (pc_real)r;
+}
+#else
+typedef float pc_real;
+#define PC_REAL_ONE   1.0f
+#define PC_REAL_MAX   3.402823466e+38f
+#define PC_REAL_MIN   (-3.402823466e+38f)
+#define PC_R(c)       ((pc_real)(c))
+#define PC_RI(i)      ((pc_real)(i))
+#define PC_RQ(n, d)   ((pc_real)(n) / (pc_real)(d))
+static inline pc_real pc_r_add(pc_real a, pc_real b) { return a + b; }
+static inline pc_real pc_r_sub(pc_real a, pc_real b) { return a - b; }
+static inline pc_real pc_r_mul(pc_real a, pc_real b) { return a * b; }
+static inline pc_real pc_r_div(pc_real a, pc_real b)
+{ return b != 0.0f ? a / b : (a > 0 ? PC_REAL_MAX : a < 0 ? PC_REAL_MIN : 0.0f); }
+static inline pc_real pc_r_abs(pc_real a) { return a < 0 ? -a : a; }
+static inline int32_t pc_r_floor(pc_real a)
+{ int32_t i = (int32_t)a; return (pc_real)i > a ? i - 1 : i; }
+static inline int32_t pc_r_round(pc_real a) { return pc_r_floor(a + 0.5f); }
+static inline pc_real pc_r_from_int(int32_t i) { return (pc_real)i; }
+PCDEF pc_real pc_r_sqrt(pc_real a); /* sqrtf; defined in panelcut.c */
+#endif
+
+typedef struct pc_point { pc_real x, y; } pc_point;
+static inline pc_point pc_point_make(pc_real x, pc_real y) { pc_point p; p.x = x; p.y = y; return p; }
+
+/* ---- memory -------------------------------------------------------------- */
+typedef struct pc_allocator {
+    void *(*alloc)(void *user, size_t size); /* NULL result = failure */
+    void (*free)(void *user, void *ptr);     /* ptr may be NULL */
+    void *user;
+} pc_allocator;
+
+/* A bump allocator over a caller block, for builds with no heap. free() only
+   gives memory back when it frees the most recent allocation (stack order),
+   which is the order panelcut frees its temporaries in. */
+typedef struct pc_block_allocator {
+    unsigned char *base;
+    size_t size, used, peak;
+} pc_block_allocator;
+PCDEF pc_allocator pc_block_allocator_init(pc_block_allocator *b, void *block, size_t size);
+
+/* ---- progress and cancellation ------------------------------------------ */
+/* Called now and then by long calls; stage names a pc_stage, done/total its
+   progress. A non-zero return stops the call with PC_ERR_CANCELLED. */
+typedef int (*pc_progress_fn)(void *user, int stage, int done, int total);
+typedef enum pc_stage {
+    PC_STAGE_ROUGH = 1, PC_STAGE_GVF, PC_STAGE_SNAKE, PC_STAGE_REFINE,
+    PC_STAGE_DARTS, PC_STAGE_BEZIER, PC_STAGE_SHEET
+} pc_stage;
+
+/* ---- images -------------------------------------------------------------- */
+typedef struct pc_image {
+    int width, height;
+    int stride;                   /* bytes from one row to the next */
+    int channels;                 /* 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA */
+    const unsigned char *data;
+} pc_image;
+
+/* Checks a view: sides 1..PC_MAX_SIDE, channels 1..4, stride >= width *
+   channels, stride * height fits in size_t, data not NULL. */
+PCDEF pc_status pc_image_check(const pc_image *img);
+
+/* Write callback: returns non-zero on success (as stb_image_write's). */
+typedef int (*pc_write_fn)(void *user, const void *data, size_t n);
+
+/* ===========================================================================
+   Integer image kernels (every build). Planes are row-major with a stride
+   counted in ELEMENTS of the plane's type. Output buffers belong to the
+   caller and must hold height * stride elements.
+   ======================================================================== */
+
+/* 1. Grey from 1-4 channels, BT.601 weights (77, 150, 29)/256, rounded. Alpha
+   is ignored (a scan has none that matters). */
+PCDEF pc_status pc_grey(const pc_image *img, unsigned char *out, int out_stride);
+
+/* 2. Gaussian blur, sigma in [0.5, 32] px, separable, clamp-to-edge. For
+   sigma <= PC_GAUSS_EXACT_MAX the integer kernel is sampled exactly (taps sum
+   to 2^PC_GAUSS_SHIFT); above it three box passes of widths chosen for the
+   same variance (cost per pixel independent of sigma). In-place (dst == src)
+   is allowed. */
+#define PC_GAUSS_SHIFT 14
+#define PC_GAUSS_EXACT_MAX 3
+PCDEF pc_status pc_gaussian_u8(const unsigned char *src, int w, int h, int src_stride,
+                               unsigned char *dst, int dst_stride, pc_real sigma,
+                               const pc_allocator *a);
+PCDEF pc_status pc_gaussian_u16(const uint16_t *src, int w, int h, int src_stride,
+                                uint16_t *dst, int dst_stride, pc_real sigma,
+                                const pc_allocator *a);
+/* The integer kernel used for a given sigma (exact branch): writes 2r+1 taps
+   summing to 2^PC_GAUSS_SHIFT into taps (room for max_taps), sets *radius. */
+PCDEF pc_status pc_gaussian_taps(pc_real sigma, int32_t *taps, int max_taps, int *radius);
+
+/* 3. Gradient: Sobel 3x3 (unnormalised: an ideal step of height 1 gives 4),
+   clamp-to-edge. Any of gx, gy, mag may be NULL. mag = round(sqrt(gx^2+gy^2))
+   by integer square root, at most 1443. */
+PCDEF pc_status pc_gradient(const unsigned char *src, int w, int h, int stride,
+                            int16_t *gx, int16_t *gy, uint16_t *mag, int out_stride);
+/* I_gg = G_sigma * |grad I| (the paper's section 2, step 2), one call. */
+PCDEF pc_status pc_gradient_blurred(const unsigned char *src, int w, int h, int stride,
+                                    pc_real sigma, uint16_t *out, int out_stride,
+                                    const pc_allocator *a);
+
+/* 4. Canny. Thresholds are absolute magnitudes (Sobel units of the input)
+   when relative == 0; otherwise high is the given percentile (0..1, default
+   0.7) of the non-zero magnitudes and low = low_ratio * high (default 0.4),
+   as MATLAB's edge(). sigma 0 = no smoothing. Output: 255 edge, 0 not. */
+typedef struct pc_canny_params {
+    pc_real sigma;      /* pre-smoothing, 0 = none */
+    int relative;       /* 0: low/high absolute; 1: percentile */
+    pc_real low, high;  /* absolute thresholds (relative == 0) */
+    pc_real high_percentile; /* 0 = 0.7 (relative == 1) */
+    pc_real low_ratio;       /* 0 = 0.4 (relative == 1) */
+} pc_canny_params;
+PCDEF pc_status pc_canny_u8(const unsigned char *src, int w, int h, int stride,
+                            const pc_canny_params *p, unsigned char *edges, int edge_stride,
+                            const pc_allocator *a);
+PCDEF pc_status pc_canny_u16(const uint16_t *src, int w, int h, int stride,
+                             const pc_canny_params *p, unsigned char *edges, int edge_stride,
+                             const pc_allocator *a);
+
+/* 5. Harris corners: Sobel gradients, 3x3 box window (blockSize 3),
+   R = det(M) - k trace(M)^2 with k = k_num / 1024 (default 41, ~0.04), in
+   64-bit integers; local maxima over a (2 nms_radius + 1)^2 window, above
+   threshold_ratio (0..1, default 0.01) times the largest response; strongest
+   first, at most max_out. A mask (non-zero = allowed, may be NULL) limits
+   where corners may be reported. */
+typedef struct pc_corner { pc_real x, y; int64_t response; } pc_corner;
+typedef struct pc_harris_params {
+    int k_num;               /* 0 = 41 */
+    int nms_radius;          /* 0 = 2 */
+    pc_real threshold_ratio; /* 0 = 0.01 */
+    pc_real sigma;           /* pre-smoothing of the image, 0 = none */
+} pc_harris_params;
+PCDEF pc_status pc_harris_response(const unsigned char *src, int w, int h, int stride,
+                                   int64_t *resp, int resp_stride, int k_num);
+PCDEF pc_status pc_harris(const unsigned char *src, int w, int h, int stride,
+                          const unsigned char *mask, int mask_stride,
+                          const pc_harris_params *p, pc_corner *out, int max_out, int *n_out,
+                          const pc_allocator *a);
+
+/* 6. Hough lines x cos(theta) + y sin(theta) = rho over the edge pixels
+   (non-zero) that the mask allows (mask may be NULL). theta in [0, pi),
+   theta_steps bins (default 180: 1 degree), rho step rho_res px (default 1).
+   Peaks: local maxima with at least min_votes (default 20), suppressed within
+   nms_theta bins and nms_rho bins of a stronger one; strongest first. Integer
+   trigonometry (Q14 table built without floating point). */
+typedef struct pc_line { pc_real theta, rho; int votes; } pc_line;
+typedef struct pc_hough_params {
+    int theta_steps;  /* 0 = 180 */
+    pc_real rho_res;  /* 0 = 1 px */
+    int min_votes;    /* 0 = 20 */
+    int nms_theta;    /* 0 = 2 bins */
+    int nms_rho;      /* 0 = 2 bins */
+} pc_hough_params;
+PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int stride,
+                               const unsigned char *mask, int mask_stride,
+                               const pc_hough_params *p, pc_line *out, int max_out, int *n_out,
+                               const pc_allocator *a);
+
+/* 7. The edge pixel nearest (Euclidean, ties: smallest y then x) to (cx, cy)
+   within radius px (the paper's P_e). PC_ERR_NO_EDGE when there is none,
+   PC_ERR_OUTSIDE when the point is outside the image. */
+PCDEF pc_status pc_nearest_edge(const unsigned char *edges, int w, int h, int stride,
+                                pc_point at, int radius, int *ex, int *ey);
+
+/* ===========================================================================
+   Panel extraction (section 2 of the paper)
+   ======================================================================== */
+typedef enum pc_edge_kind { PC_EDGE_AUTO = 0, PC_EDGE_LINE, PC_EDGE_FILL } pc_edge_kind;
+
+typedef struct pc_bezier { pc_point p[4]; } pc_bezier;
+typedef struct pc_dart { pc_point apex; pc_point legs[2]; } pc_dart;
+
+typedef struct pc_extract_params {
+    pc_edge_kind edge;        /* 0 = decide from the image */
+    pc_real px_per_mm;        /* 0 = unknown; scales the defaults when known */
+    pc_real rough_sigma;      /* sigma of I_gg; 0 = measured default */
+    int search_radius;        /* px around the click for P_e; 0 = 25 */
+    pc_real gvf_mu;           /* 0 = 0.2 */
+    int gvf_iterations;       /* 0 = measured default */
+    pc_real snake_alpha, snake_beta, snake_gamma; /* 0 = defaults */
+    int snake_iterations;     /* cap; 0 = default */
+    pc_real snake_tolerance;  /* px of largest motion to stop; 0 = 0.05 */
+    int no_darts;             /* 1: skip the dart stage */
+    pc_real dart_t1_deg;      /* T1: largest angle between dart legs; 0 = default */
+    pc_real dart_t2;          /* T2: px from intersection to corner; 0 = default */
+    pc_real err_max;          /* Bezier fitting error, px; 0 = 0.5 */
+    pc_real corner_deg;       /* turning angle that makes a corner; 0 = default */
+    size_t max_memory;        /* cap on working memory, bytes; 0 = none */
+    pc_progress_fn progress;  /* may be NULL */
+    void *progress_user;
+} pc_extract_params;
+
+/* Diagnostics per stage. */
+typedef struct pc_extract_diag {
+    pc_edge_kind edge_used;
+    int rough_points;         /* length of the rough trace */
+    int region_x, region_y, region_w, region_h; /* GVF region */
+    int gvf_iterations;
+    int snake_iterations;
+    pc_real snake_motion;     /* largest motion at the last iteration */
+    int refine_points;        /* boundary points refined to sub-pixel */
+    int hough_lines, harris_corners, dart_candidates;
+    int bezier_segments;
+    pc_real bezier_max_error;
+    size_t peak_memory;       /* bytes */
+} pc_extract_diag;
+
+typedef struct pc_panel {
+    pc_point click;
+    pc_bezier *segments; int n_segments;  /* closed chain: seg[i].p[3] == seg[i+1].p[0] */
+    pc_dart *darts; int n_darts;
+    pc_point *boundary; int n_boundary;   /* dense boundary z, closed, clockwise */
+    pc_real area, perimeter;              /* px^2, px, of the fitted curves */
+    pc_extract_diag diag;
+    pc_allocator alloc;                   /* what pc_panel_free uses */
+} pc_panel;
+
+/* The whole job: one click to one panel. */
+PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
+                                 const pc_extract_params *p, const pc_allocator *a,
+                                 pc_panel *out);
+PCDEF void pc_panel_free(pc_panel *panel);
+
+/* Bytes of workspace an extraction on a w x h image needs at most, for a
+   pc_block_allocator (with the default parameters or those given). */
+PCDEF pc_status pc_extract_workspace_size(int w, int h, const pc_extract_params *p, size_t *bytes);
+
+/* The panel's curves sampled to a closed polyline with points at most
+   spacing px apart (first point not repeated). *pts is allocated with a. */
+PCDEF pc_status pc_panel_sample(const pc_panel *panel, pc_real spacing, const pc_allocator *a,
+                                pc_point **pts, int *n);
+
+/* ---- stages (public so an app can tune or replace one) ------------------ */
+
+/* Moore-neighbour boundary tracing (as MATLAB's bwtraceboundary) of the
+   8-connected object of non-zero pixels of mask that contains (sx, sy), from
+   that pixel, until it returns to the start with the same entry direction.
+   Writes at most max_pts pixel positions (xs, ys). PC_ERR_OPEN_TRACE when the
+   object is a single pixel or the cap is hit. */
+PCDEF pc_status pc_trace_boundary(const unsigned char *mask, int w, int h, int stride,
+                                  int sx, int sy, int *xs, int *ys, int max_pts, int *n_pts);
+
+/* A contour: n points, closed, with its own allocator. */
+typedef struct pc_contour { pc_point *pts; int n; pc_allocator alloc; } pc_contour;
+PCDEF void pc_contour_free(pc_contour *c);
+
+/* Stage 1: the rough boundary around the panel near the click (grey image). */
+PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int stride,
+                                 pc_point click, const pc_extract_params *p,
+                                 const pc_allocator *a, pc_contour *out, pc_extract_diag *diag);
+
+/* Stage 2: GVF (Xu & Prince 1998, eq. (6)) of edge map f (values in [0,1])
+   on a w x h grid: u, v (caller buffers of w*h) start at grad f. */
+PCDEF pc_status pc_gvf(const pc_real *f, int w, int h, pc_real mu, int iterations,
+                       pc_real *u, pc_real *v, const pc_allocator *a,
+                       pc_progress_fn progress, void *progress_user);
+
+/* Stage 3: snake, eq. (9), semi-implicit. The contour c (in field
+   coordinates: field pixel (0,0) at (ox, oy) of the image) moves in the
+   field (u, v) of size w x h; resampled to spacing px. */
+typedef struct pc_snake_params {
+    pc_real alpha, beta, gamma, kappa; /* 0 = defaults */
+    pc_real spacing;                   /* 0 = 1 px */
+    int iterations;                    /* cap; 0 = 300 */
+    pc_real tolerance;                 /* 0 = 0.05 px */
+} pc_snake_params;
+PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int w, int h,
+                         int ox, int oy, const pc_snake_params *p, int *iterations_used,
+                         pc_real *last_motion);
+
+/* Cubic Bezier fit of a closed polyline (eqs. 10-15, steps a-h) with
+   chord-length parameters and Newton re-parameterisation: breakpoints at the
+   given indices (corners, dart points) stay; more are inserted at the worst
+   point until every point is within err_max. */
+PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int n_breaks,
+                              pc_real err_max, const pc_allocator *a,
+                              pc_bezier **segs, int *n_segs, pc_real *max_error);
+
+/* ===========================================================================
+   Writers (through a write callback)
+   ======================================================================== */
+typedef struct pc_sheet_info { int width, height; pc_real px_per_mm; /* 0 = unknown */ } pc_sheet_info;
+/* JSON in the documented "panelcut" schema (see README). */
+PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
+                              pc_write_fn write, void *user);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* PANELCUT_H */
+
+/*
+MIT License
+
+Copyright (c) 2026 the panelcut authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy
+of this software and associated documentation files (the "Software"), to deal
+in the Software without restriction, including without limitation the rights
+to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
+copies of the Software, and to permit persons to whom the Software is
+furnished to do so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in all
+copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+SOFTWARE.
+*/
