@@ -219,3 +219,15 @@ static uint32_t pc__isqrt64(uint64_t n)
 /* ==== KERNELS-BEGIN (grey, gaussian, gradient, canny, harris, hough, nearest edge) */
 
 /* ==== KERNELS-END */
+
+/* ==== EXTRACTION-BEGIN (trace, gvf, snake, refine, darts) */
+/* ==== EXTRACTION-END */
+
+/* ==== BEZIER-BEGIN */
+/* ==== BEZIER-END */
+
+/* ==== PANEL-BEGIN */
+/* ==== PANEL-END */
+
+/* ==== WRITERS-BEGIN */
+/* ==== WRITERS-END */
