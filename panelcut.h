@@ -444,6 +444,22 @@ typedef struct pc_sheet_info { int width, height; pc_real px_per_mm; /* 0 = unkn
 /* JSON in the documented "panelcut" schema (see README). */
 PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
                               pc_write_fn write, void *user);
+/* SVG: one <path> per panel from its cubic segments (M ... C ... Z; with no
+   segments, its dense boundary as M ... L ... Z), id "panel-N"; each dart a
+   polyline leg -> apex -> leg as its own <path>, id "panel-N-dart-M". Units:
+   px with width/height = the image size and viewBox "-0.5 -0.5 W H" (so the
+   image's pixel squares are the user space); when px_per_mm > 0, mm (every
+   coordinate divided by px_per_mm) with width/height in mm.
+   Both writers: numbers rounded half away from zero (2 decimals, 3 in mm;
+   JSON px_per_mm 6), without printf or double; NaN, infinities and
+   magnitudes >= 2^40 are written as null in JSON (0 in SVG). The JSON
+   "outline" is the curves sampled at most 0.95 px apart (a panel with no
+   segments: its boundary, densified to the same spacing). Nothing is
+   allocated; output goes through write in chunks of at most 512 bytes.
+   PC_ERR_ARG for NULL sheet/write/panels or negative counts, PC_ERR_WRITE
+   when write returns 0 (nothing more is written after that). */
+PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
+                             pc_write_fn write, void *user);
 
 #ifdef __cplusplus
 }
