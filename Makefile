@@ -69,3 +69,19 @@ bench: check-stb
 
 clean:
 	rm -rf build
+
+# ---- fixtures and evaluation (tests/gen_fixtures.c, tests/eval.c) ----------
+# `make fixtures` regenerates fixtures/gen-*.{png,json} and fixtures/demo-sheet.*
+# (deterministic; the output is committed). `make eval [EVAL_ARGS=...]` scores
+# pc_extract_panel on fixtures/gen-*.json and fixtures/patterns-dev/*.json.
+.PHONY: fixtures
+fixtures: check-stb
+	@mkdir -p $(B)
+	$(CC) $(APPFLAGS) tests/gen_fixtures.c $(LDLIBS) -o $(B)/gen_fixtures
+	$(B)/gen_fixtures fixtures
+
+$(B)/eval: tests/eval.c tests/pct_eval.h tests/pct_json.h $(B)/libpanelcut.a
+	$(CC) $(APPFLAGS) tests/eval.c $(B)/libpanelcut.a $(LDLIBS) -o $@
+
+eval: check-stb $(B)/eval
+	$(B)/eval $(EVAL_ARGS)
