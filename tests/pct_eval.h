@@ -1,5 +1,5 @@
 /* pct_eval.h - ground-truth sheets and the scores of patterns-dev (header-only,
-   every function static; doubles throughout, independent of pc_real).
+   every function static inline; doubles throughout, independent of pc_real).
 
    Ground truth: pct_sheet_load() reads a sheet JSON of the patterns-dev format
    (image, width, height, px_per_mm, edge, panels[name, edge, click, outline,
@@ -67,7 +67,7 @@ typedef struct pct_sheet {
 } pct_sheet;
 
 /* ---- geometry ------------------------------------------------------------ */
-static double pct_seg_dist2(pct_pt q, pct_pt a, pct_pt b)
+static inline double pct_seg_dist2(pct_pt q, pct_pt a, pct_pt b)
 {
     double dx = b.x - a.x, dy = b.y - a.y, L = dx * dx + dy * dy, t, ex, ey;
     if (L > 0) {
@@ -79,7 +79,7 @@ static double pct_seg_dist2(pct_pt q, pct_pt a, pct_pt b)
 }
 
 /* Brute force: distance from q to the closed polyline (n >= 1 points). */
-static double pct_dist_brute(pct_pt q, const pct_pt *pts, int n)
+static inline double pct_dist_brute(pct_pt q, const pct_pt *pts, int n)
 {
     double best = 1e300; int i;
     if (n <= 0) return 1e300;
@@ -92,7 +92,7 @@ static double pct_dist_brute(pct_pt q, const pct_pt *pts, int n)
 }
 
 /* Shoelace sum (twice the signed area; positive = clockwise on screen). */
-static double pct_shoelace(const pct_pt *p, int n)
+static inline double pct_shoelace(const pct_pt *p, int n)
 {
     double s = 0; int i;
     for (i = 0; i < n; i++) { int j = (i + 1) % n; s += p[i].x * p[j].y - p[j].x * p[i].y; }
@@ -108,12 +108,12 @@ typedef struct pct_seggrid {
     int *idx;                     /* segment indices */
 } pct_seggrid;
 
-static void pct_seggrid_free(pct_seggrid *g)
+static inline void pct_seggrid_free(pct_seggrid *g)
 { if (g) { free(g->start); free(g->idx); memset(g, 0, sizeof *g); } }
 
 /* Visits the cells a segment may touch: row by row, the x range of the part
    of the segment inside that row (plus one cell of slack for rounding). */
-static void pct_seggrid_cells(const pct_seggrid *g, int s, int *count, int *fill, int *pos)
+static inline void pct_seggrid_cells(const pct_seggrid *g, int s, int *count, int *fill, int *pos)
 {
     pct_pt a = g->pts[s], b = g->pts[(s + 1) % g->n];
     double ay = (a.y - g->y0) / g->cell, by = (b.y - g->y0) / g->cell;
@@ -144,7 +144,7 @@ static void pct_seggrid_cells(const pct_seggrid *g, int s, int *count, int *fill
 }
 
 /* Builds the grid over a closed polyline of n >= 1 points. 0 on success. */
-static int pct_seggrid_build(pct_seggrid *g, const pct_pt *pts, int n)
+static inline int pct_seggrid_build(pct_seggrid *g, const pct_pt *pts, int n)
 {
     double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300, len = 0, cell, area;
     int i, c, ncell, *pos;
@@ -185,7 +185,7 @@ static int pct_seggrid_build(pct_seggrid *g, const pct_pt *pts, int n)
 }
 
 /* Exact distance from q to the polyline of the grid (segment index in *seg). */
-static double pct_seggrid_dist(const pct_seggrid *g, pct_pt q, int *seg)
+static inline double pct_seggrid_dist(const pct_seggrid *g, pct_pt q, int *seg)
 {
     double best = 1e300, fx = (q.x - g->x0) / g->cell, fy = (q.y - g->y0) / g->cell;
     int cx = (int)floor(fx), cy = (int)floor(fy), k, bs = -1;
@@ -224,7 +224,7 @@ static double pct_seggrid_dist(const pct_seggrid *g, pct_pt q, int *seg)
 }
 
 /* d[i] = distance from a[i] to the closed polyline b, for all i. 0 on success. */
-static int pct_dists(const pct_pt *a, int na, const pct_pt *b, int nb, double *d)
+static inline int pct_dists(const pct_pt *a, int na, const pct_pt *b, int nb, double *d)
 {
     pct_seggrid g; int i;
     if (na < 0 || nb < 1) return -1;
@@ -234,11 +234,11 @@ static int pct_dists(const pct_pt *a, int na, const pct_pt *b, int nb, double *d
     return 0;
 }
 
-static int pct_cmp_double(const void *a, const void *b)
+static inline int pct_cmp_double(const void *a, const void *b)
 { double x = *(const double *)a, y = *(const double *)b; return x < y ? -1 : x > y; }
 
 /* Nearest-rank percentile q (0..1) of n values (sorts v in place). */
-static double pct_percentile(double *v, int n, double q)
+static inline double pct_percentile(double *v, int n, double q)
 {
     int k;
     if (n <= 0) return 0;
@@ -262,7 +262,7 @@ typedef struct pct_score {
 } pct_score;
 
 /* Greedy one-to-one matching of apexes within tol: nearest pairs first. */
-static int pct_match_darts(const pct_pt *t, int nt, const pct_pt *p, int np, double tol)
+static inline int pct_match_darts(const pct_pt *t, int nt, const pct_pt *p, int np, double tol)
 {
     int i, j, m = 0, npair = 0, k;
     double *dd; int *pi, *pj, *order; char *ut, *up;
@@ -294,7 +294,7 @@ static int pct_match_darts(const pct_pt *t, int nt, const pct_pt *p, int np, dou
 
 /* Scores one predicted panel (closed polyline pred of np points, dart apexes
    papex) against one true panel. 0 on success (s->ok = 1). */
-static int pct_score_panel(const pct_tpanel *t, const pct_pt *pred, int np,
+static inline int pct_score_panel(const pct_tpanel *t, const pct_pt *pred, int np,
                            const pct_pt *papex, int n_papex, pct_score *s)
 {
     double *d, *pool, sum_t = 0, sum_p = 0;
@@ -338,7 +338,7 @@ typedef struct pct_ppanel { pct_pt *outline; int n_outline; pct_pt *apex; int n_
 /* Pairs true panels with predicted ones (greedy on mean_t2p, one-to-one):
    pair_of[i] = predicted index of true panel i, or -1 (missed). Returns the
    number of extra (unpaired) predicted panels, or -1 on failure. */
-static int pct_pair_panels(const pct_sheet *sh, const pct_ppanel *pp, int npp, int *pair_of)
+static inline int pct_pair_panels(const pct_sheet *sh, const pct_ppanel *pp, int npp, int *pair_of)
 {
     int nt = sh->n_panels, i, j, k, npair = 0, used = 0;
     double *cost; int *ord; char *up;
@@ -385,9 +385,9 @@ typedef struct pct_agg {
     double worst_mean_sym; int worst_index;   /* index given to pct_agg_add */
 } pct_agg;
 
-static void pct_agg_init(pct_agg *a) { memset(a, 0, sizeof *a); a->worst_index = -1; a->worst_mean_sym = -1; }
+static inline void pct_agg_init(pct_agg *a) { memset(a, 0, sizeof *a); a->worst_index = -1; a->worst_mean_sym = -1; }
 /* Adds one panel's score (s->ok == 0 counts as missed; its true darts still count). */
-static void pct_agg_add(pct_agg *a, const pct_score *s, int darts_true, int index)
+static inline void pct_agg_add(pct_agg *a, const pct_score *s, int darts_true, int index)
 {
     a->panels++;
     a->darts_true += darts_true;
@@ -400,10 +400,10 @@ static void pct_agg_add(pct_agg *a, const pct_score *s, int darts_true, int inde
     a->false_darts += s->false_darts; a->false_darts3 += s->false_darts3;
     if (s->mean_sym > a->worst_mean_sym) { a->worst_mean_sym = s->mean_sym; a->worst_index = index; }
 }
-static double pct_agg_mean(const pct_agg *a, double sum) { return a->scored ? sum / a->scored : 0; }
+static inline double pct_agg_mean(const pct_agg *a, double sum) { return a->scored ? sum / a->scored : 0; }
 
 /* ---- loading ------------------------------------------------------------- */
-static void pct_sheet_free(pct_sheet *s)
+static inline void pct_sheet_free(pct_sheet *s)
 {
     int i;
     if (!s) return;
@@ -414,14 +414,14 @@ static void pct_sheet_free(pct_sheet *s)
     memset(s, 0, sizeof *s);
 }
 
-static void pct_copy_str(char *dst, size_t n, const char *src)
+static inline void pct_copy_str(char *dst, size_t n, const char *src)
 {
     if (!src) src = "";
     strncpy(dst, src, n - 1); dst[n - 1] = 0;
 }
 
 /* Reads an array of [x, y] into a malloc'd array. 0 on success. */
-static int pct_read_points(const pct_json *arr, pct_pt **out, int *n)
+static inline int pct_read_points(const pct_json *arr, pct_pt **out, int *n)
 {
     int k, len = pct_json_len(arr);
     *out = NULL; *n = 0;
@@ -435,7 +435,7 @@ static int pct_read_points(const pct_json *arr, pct_pt **out, int *n)
 }
 
 /* Builds a sheet from a parsed ground-truth tree. 0 on success. */
-static int pct_sheet_from_json(const pct_json *root, pct_sheet *s, char *err, size_t errn)
+static inline int pct_sheet_from_json(const pct_json *root, pct_sheet *s, char *err, size_t errn)
 {
     const pct_json *panels; int i, np;
     memset(s, 0, sizeof *s);
@@ -493,7 +493,7 @@ static int pct_sheet_from_json(const pct_json *root, pct_sheet *s, char *err, si
     return 0;
 }
 
-static int pct_sheet_load(const char *path, pct_sheet *s, char *err, size_t errn)
+static inline int pct_sheet_load(const char *path, pct_sheet *s, char *err, size_t errn)
 {
     pct_json root; int r;
     memset(s, 0, sizeof *s);
@@ -504,7 +504,7 @@ static int pct_sheet_load(const char *path, pct_sheet *s, char *err, size_t errn
 }
 
 /* Index of the landmark named name, or -1. */
-static int pct_landmark_find(const pct_tpanel *t, const char *name)
+static inline int pct_landmark_find(const pct_tpanel *t, const char *name)
 {
     int k;
     for (k = 0; k < t->n_landmarks; k++) if (!strcmp(t->landmarks[k].name, name)) return k;

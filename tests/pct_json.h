@@ -1,5 +1,5 @@
 /* pct_json.h - a small, self-contained JSON reader for panelcut's tests and
-   tools (header-only, every function static). Parses RFC 8259 JSON (objects,
+   tools (header-only, every function static inline). Parses RFC 8259 JSON (objects,
    arrays, numbers, strings with escapes incl. \uXXXX, true/false/null) into a
    tree. Malformed input gives an error code and message, never a crash:
    every read is bounds-checked, nesting is capped at PCT_JSON_MAX_DEPTH and
@@ -40,7 +40,7 @@ typedef struct pct_jparser {
     int failed;
 } pct_jparser;
 
-static void pct_json_free(pct_json *j)
+static inline void pct_json_free(pct_json *j)
 {
     int k;
     if (!j) return;
@@ -55,7 +55,7 @@ static void pct_json_free(pct_json *j)
     memset(j, 0, sizeof *j);
 }
 
-static int pct_jfail(pct_jparser *p, const char *what)
+static inline int pct_jfail(pct_jparser *p, const char *what)
 {
     if (!p->failed) {
         p->failed = 1;
@@ -64,12 +64,12 @@ static int pct_jfail(pct_jparser *p, const char *what)
     return -1;
 }
 
-static void pct_jws(pct_jparser *p)
+static inline void pct_jws(pct_jparser *p)
 {
     while (p->i < p->n && (p->s[p->i] == ' ' || p->s[p->i] == '\t' || p->s[p->i] == '\n' || p->s[p->i] == '\r')) p->i++;
 }
 
-static int pct_jhex(pct_jparser *p, unsigned *out)
+static inline int pct_jhex(pct_jparser *p, unsigned *out)
 {
     unsigned v = 0; int k;
     if (p->n - p->i < 4) return pct_jfail(p, "short \\u escape");
@@ -86,7 +86,7 @@ static int pct_jhex(pct_jparser *p, unsigned *out)
 
 /* Parses a string at p->i (which is at the opening quote) into a malloc'd
    buffer. */
-static int pct_jstring(pct_jparser *p, char **out, int *out_len)
+static inline int pct_jstring(pct_jparser *p, char **out, int *out_len)
 {
     size_t cap = 16, len = 0;
     char *buf;
@@ -142,7 +142,7 @@ static int pct_jstring(pct_jparser *p, char **out, int *out_len)
     return 0;
 }
 
-static int pct_jnumber(pct_jparser *p, double *out)
+static inline int pct_jnumber(pct_jparser *p, double *out)
 {
     size_t st = p->i, k;
     char tmp[64], *heap = NULL, *b = tmp, *end = NULL;
@@ -170,7 +170,7 @@ static int pct_jnumber(pct_jparser *p, double *out)
     return 0;
 }
 
-static int pct_jvalue(pct_jparser *p, pct_json *v, int depth)
+static inline int pct_jvalue(pct_jparser *p, pct_json *v, int depth)
 {
     memset(v, 0, sizeof *v);
     if (depth > PCT_JSON_MAX_DEPTH) return pct_jfail(p, "nesting too deep");
@@ -238,7 +238,7 @@ static int pct_jvalue(pct_jparser *p, pct_json *v, int depth)
 
 /* Parses len bytes of text (need not be NUL-terminated). Returns 0 on success;
    on failure -1, *out is empty (PCT_JNULL) and err holds a message. */
-static int pct_json_parse(const char *text, size_t len, pct_json *out, char *err, size_t errn)
+static inline int pct_json_parse(const char *text, size_t len, pct_json *out, char *err, size_t errn)
 {
     pct_jparser p;
     if (err && errn) err[0] = 0;
@@ -256,7 +256,7 @@ static int pct_json_parse(const char *text, size_t len, pct_json *out, char *err
 }
 
 /* Reads and parses a whole file. */
-static int pct_json_load_file(const char *path, pct_json *out, char *err, size_t errn)
+static inline int pct_json_load_file(const char *path, pct_json *out, char *err, size_t errn)
 {
     FILE *f; long sz; char *buf; size_t got; int r;
     if (out) memset(out, 0, sizeof *out);
@@ -276,7 +276,7 @@ static int pct_json_load_file(const char *path, pct_json *out, char *err, size_t
 }
 
 /* Member of an object by key (first match); NULL if absent or not an object. */
-static const pct_json *pct_json_get(const pct_json *obj, const char *key)
+static inline const pct_json *pct_json_get(const pct_json *obj, const char *key)
 {
     int k;
     if (!obj || obj->type != PCT_JOBJ || !key) return NULL;
@@ -284,31 +284,31 @@ static const pct_json *pct_json_get(const pct_json *obj, const char *key)
     return NULL;
 }
 /* Items of an array or object; -1 for anything else (or NULL). */
-static int pct_json_len(const pct_json *a)
+static inline int pct_json_len(const pct_json *a)
 {
     if (!a || (a->type != PCT_JARR && a->type != PCT_JOBJ)) return -1;
     return a->len;
 }
-static const pct_json *pct_json_at(const pct_json *a, int i)
+static inline const pct_json *pct_json_at(const pct_json *a, int i)
 {
     if (!a || (a->type != PCT_JARR && a->type != PCT_JOBJ) || i < 0 || i >= a->len) return NULL;
     return &a->items[i];
 }
-static const char *pct_json_key(const pct_json *obj, int i)
+static inline const char *pct_json_key(const pct_json *obj, int i)
 {
     if (!obj || obj->type != PCT_JOBJ || i < 0 || i >= obj->len) return NULL;
     return obj->keys[i];
 }
-static int pct_json_is_num(const pct_json *j) { return j && j->type == PCT_JNUM; }
+static inline int pct_json_is_num(const pct_json *j) { return j && j->type == PCT_JNUM; }
 /* The number, or dflt when j is not a number. */
-static double pct_json_num(const pct_json *j, double dflt) { return pct_json_is_num(j) ? j->num : dflt; }
+static inline double pct_json_num(const pct_json *j, double dflt) { return pct_json_is_num(j) ? j->num : dflt; }
 /* The string, or NULL when j is not a string. */
-static const char *pct_json_str(const pct_json *j) { return j && j->type == PCT_JSTR ? j->str : NULL; }
+static inline const char *pct_json_str(const pct_json *j) { return j && j->type == PCT_JSTR ? j->str : NULL; }
 /* 1 for true, 0 for false, dflt otherwise. */
-static int pct_json_bool(const pct_json *j, int dflt)
+static inline int pct_json_bool(const pct_json *j, int dflt)
 { return !j ? dflt : j->type == PCT_JTRUE ? 1 : j->type == PCT_JFALSE ? 0 : dflt; }
 /* [x, y] -> 0 and the values; -1 when j is not an array of two numbers. */
-static int pct_json_point(const pct_json *j, double *x, double *y)
+static inline int pct_json_point(const pct_json *j, double *x, double *y)
 {
     if (pct_json_len(j) != 2 || j->type != PCT_JARR || !pct_json_is_num(&j->items[0]) || !pct_json_is_num(&j->items[1])) return -1;
     *x = j->items[0].num; *y = j->items[1].num;
