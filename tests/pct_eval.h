@@ -417,7 +417,9 @@ static inline void pct_sheet_free(pct_sheet *s)
 static inline void pct_copy_str(char *dst, size_t n, const char *src)
 {
     if (!src) src = "";
-    strncpy(dst, src, n - 1); dst[n - 1] = 0;
+    size_t k = strlen(src);
+    if (k > n - 1) k = n - 1;
+    memcpy(dst, src, k); dst[k] = 0;
 }
 
 /* Reads an array of [x, y] into a malloc'd array. 0 on success. */

@@ -261,9 +261,9 @@ static inline int pct_json_load_file(const char *path, pct_json *out, char *err,
     FILE *f; long sz; char *buf; size_t got; int r;
     if (out) memset(out, 0, sizeof *out);
     f = fopen(path, "rb");
-    if (!f) { if (err && errn) snprintf(err, errn, "cannot open %s", path); return -1; }
+    if (!f) { if (err && errn) snprintf(err, errn, "cannot open %.60s", path); return -1; }
     if (fseek(f, 0, SEEK_END) != 0 || (sz = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
-        fclose(f); if (err && errn) snprintf(err, errn, "cannot size %s", path); return -1;
+        fclose(f); if (err && errn) snprintf(err, errn, "cannot size %.60s", path); return -1;
     }
     buf = (char *)malloc((size_t)sz + 1);
     if (!buf) { fclose(f); if (err && errn) snprintf(err, errn, "out of memory"); return -1; }
