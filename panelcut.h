@@ -198,6 +198,9 @@ typedef struct pc_block_allocator {
     size_t size, used, peak;
 } pc_block_allocator;
 PCDEF pc_allocator pc_block_allocator_init(pc_block_allocator *b, void *block, size_t size);
+/* Frees an array that a panelcut call returned to you (pc_panel_sample,
+   pc_bezier_fit, pc_bezier_sample), with the allocator you passed to it. */
+PCDEF void pc_free(const pc_allocator *a, void *ptr);
 
 /* ---- progress and cancellation ------------------------------------------ */
 /* Called now and then by long calls; stage names a pc_stage, done/total its
@@ -432,10 +435,43 @@ PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int 
 /* Cubic Bezier fit of a closed polyline (eqs. 10-15, steps a-h) with
    chord-length parameters and Newton re-parameterisation: breakpoints at the
    given indices (corners, dart points) stay; more are inserted at the worst
-   point until every point is within err_max. */
+   point until every point is within err_max (px, 0 = 0.5), then inserted
+   ones that are not needed are dropped again. Joins at inserted breakpoints
+   are tangent-continuous (unless the data turns by more than ~45 degrees
+   there); given breakpoints are sharp corners with free tangents.
+   pts[0..n-1] is closed (first point not repeated); duplicate points are
+   ignored. *segs (n_segs curves, a closed chain: seg[i].p[3] ==
+   seg[i+1].p[0] exactly, the last ends at the first's start, which is a
+   breakpoint) is allocated with a->alloc (malloc when a is NULL): free it
+   with a->free(a->user, *segs) (free() when a is NULL). *max_error (may be
+   NULL) = largest distance from an input point to its segment, at its
+   parameter after Newton re-parameterisation (an upper bound of the
+   distance to the curve). PC_ERR_ARG: NULL pts/segs/n_segs, n_breaks < 0,
+   breaks NULL with n_breaks > 0, a break index outside 0..n-1;
+   PC_ERR_SIZE: n < 2 or n > 2^20; PC_ERR_RANGE: err_max < 0;
+   PC_ERR_DEGENERATE: fewer than 2 distinct points; PC_ERR_LIMIT: the
+   segment or iteration cap was reached. */
 PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int n_breaks,
                               pc_real err_max, const pc_allocator *a,
                               pc_bezier **segs, int *n_segs, pc_real *max_error);
+/* The point of cubic b at t in [0, 1] (exact end points at t = 0 and 1). */
+PCDEF pc_point pc_bezier_point(const pc_bezier *b, pc_real t);
+/* The closed chain segs[0..n_segs-1] sampled so that consecutive points
+   (and the last and first) are at most spacing px apart; the first point of
+   every segment is a sample, the chain's first point is not repeated. *pts
+   is allocated as pc_bezier_fit's *segs (free with a->free, or free()).
+   PC_ERR_ARG NULL pointers, PC_ERR_SIZE n_segs < 1, PC_ERR_RANGE spacing
+   <= 0, PC_ERR_LIMIT more than 2^24 points. */
+PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spacing,
+                                 const pc_allocator *a, pc_point **pts, int *n);
+/* Exact signed area (px^2) of the closed chain by Green's theorem on the
+   cubics: positive for clockwise on screen (y down). In the fixed build
+   the result saturates at PC_REAL_MAX (~32767 px^2). 0 for NULL / n < 1. */
+PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n);
+/* Arc length (px) of the chain by adaptive subdivision (Gravesen's
+   chord/polygon estimate, relative accuracy far below 1e-4). Saturates at
+   PC_REAL_MAX in the fixed build. 0 for NULL / n < 1. */
+PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n);
 
 /* ===========================================================================
    Writers (through a write callback)
