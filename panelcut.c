@@ -128,9 +128,10 @@ static void pc__free(pc__mem *m, void *q)
    pc_bezier_fit, pc_bezier_sample), given the allocator passed to it. */
 PCDEF void pc_free(const pc_allocator *a, void *ptr)
 {
-    pc__mem m = pc__mem_make(a, 0);
-    pc__free(&m, ptr);
+    pc_allocator d = pc__allocator(a);
+    if (ptr) d.free(d.user, ptr);
 }
+
 
 /* n * size with overflow check; 0 on overflow (callers treat 0 as failure). */
 static size_t pc__mul_size(size_t n, size_t size)
@@ -145,6 +146,14 @@ static void *pc__alloc_n(pc__mem *m, size_t count, size_t size)
 {
     size_t n = pc__mul_size(count, size);
     return n ? pc__alloc(m, n) : NULL;
+}
+
+/* What a call hands to the caller is a plain allocation of the caller's
+   allocator (pc_free frees it); the size header is for temporaries only. */
+static void *pc__alloc_out(pc__mem *m, size_t count, size_t size)
+{
+    size_t n = pc__mul_size(count, size);
+    return n ? m->a.alloc(m->a.user, n) : NULL;
 }
 
 /* Checked w*h element counts for planes. */
@@ -1351,6 +1360,1171 @@ PCDEF pc_status pc_nearest_edge(const unsigned char *edges, int w, int h, int st
 /* ==== KERNELS-END */
 
 /* ==== EXTRACTION-BEGIN (trace, gvf, snake, refine, darts) */
+/* ==== trace: Moore-neighbour boundary tracing (Sec. 2, step 3) =========== */
+
+/* 8 directions clockwise on screen (y down), starting east. */
+static const int pc__dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+static const int pc__dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+
+static int pc__dir_of(int dx, int dy)
+{
+    int d;
+    for (d = 0; d < 8; d++)
+        if (pc__dx8[d] == dx && pc__dy8[d] == dy) return d;
+    return -1;
+}
+
+static int pc__is_on(const unsigned char *mask, int w, int h, int stride, int x, int y)
+{
+    return x >= 0 && y >= 0 && x < w && y < h && mask[(size_t)y * stride + x] != 0;
+}
+
+PCDEF pc_status pc_trace_boundary(const unsigned char *mask, int w, int h, int stride,
+                                  int sx, int sy, int *xs, int *ys, int max_pts, int *n_pts)
+{
+    int cx = sx, cy = sy, back = -1, first_dir = -1, n = 0, k, d;
+    static const int order4[4] = {4, 6, 0, 2}; /* W, N, E, S */
+    if (n_pts) *n_pts = 0;
+    if (!mask || !xs || !ys || !n_pts || max_pts < 1) return PC_ERR_ARG;
+    if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
+    if (!pc__is_on(mask, w, h, stride, sx, sy)) return PC_ERR_ARG;
+    for (k = 0; k < 4; k++) {
+        d = order4[k];
+        if (!pc__is_on(mask, w, h, stride, sx + pc__dx8[d], sy + pc__dy8[d])) { back = d; break; }
+    }
+    if (back < 0) return PC_ERR_ARG; /* an interior pixel is not on the boundary */
+    xs[n] = sx; ys[n] = sy; n++;
+    for (;;) {
+        int found = -1, bx = cx + pc__dx8[back], by = cy + pc__dy8[back];
+        for (k = 1; k <= 8; k++) {
+            d = (back + k) & 7;
+            if (pc__is_on(mask, w, h, stride, cx + pc__dx8[d], cy + pc__dy8[d])) { found = d; break; }
+            bx = cx + pc__dx8[d]; by = cy + pc__dy8[d];
+        }
+        if (found < 0) { *n_pts = n; return PC_ERR_OPEN_TRACE; } /* isolated pixel */
+        if (cx == sx && cy == sy) {
+            if (first_dir < 0) first_dir = found;
+            else if (found == first_dir) break; /* Jacob's criterion: same entry again */
+        }
+        cx += pc__dx8[found]; cy += pc__dy8[found];
+        back = pc__dir_of(bx - cx, by - cy);
+        if (back < 0) back = (found + 4) & 7;
+        if (cx == sx && cy == sy) continue;
+        if (n >= max_pts) { *n_pts = n; return PC_ERR_OPEN_TRACE; }
+        xs[n] = cx; ys[n] = cy; n++;
+    }
+    *n_pts = n;
+    return n >= 2 ? PC_OK : PC_ERR_OPEN_TRACE;
+}
+
+PCDEF void pc_contour_free(pc_contour *c)
+{
+    pc__mem m;
+    if (!c) return;
+    if (c->pts) { m = pc__mem_make(&c->alloc, 0); pc__free(&m, c->pts); }
+    c->pts = NULL;
+    c->n = 0;
+}
+
+/* ---- small geometry helpers (pc_real) ---- */
+#define PC__MUL(a, b) pc_r_mul((a), (b))
+#define PC__DIV(a, b) pc_r_div((a), (b))
+
+static pc_real pc__hypot(pc_real dx, pc_real dy)
+{
+    return pc_r_sqrt(PC__MUL(dx, dx) + PC__MUL(dy, dy));
+}
+
+/* Bilinear sample of a u8 plane at (x, y), clamped to the plane. */
+static pc_real pc__sample_u8(const unsigned char *g, int w, int h, int stride, pc_real x, pc_real y)
+{
+    int ix = pc_r_floor(x), iy = pc_r_floor(y), ix1, iy1;
+    pc_real fx = x - PC_RI(ix), fy = y - PC_RI(iy), a, b;
+    if (ix < 0) { ix = 0; fx = 0; }
+    if (iy < 0) { iy = 0; fy = 0; }
+    if (ix >= w - 1) { ix = w - 1; fx = 0; }
+    if (iy >= h - 1) { iy = h - 1; fy = 0; }
+    ix1 = ix + 1 < w ? ix + 1 : ix;
+    iy1 = iy + 1 < h ? iy + 1 : iy;
+    a = PC_RI(g[(size_t)iy * stride + ix]) + PC__MUL(fx, PC_RI(g[(size_t)iy * stride + ix1]) - PC_RI(g[(size_t)iy * stride + ix]));
+    b = PC_RI(g[(size_t)iy1 * stride + ix]) + PC__MUL(fx, PC_RI(g[(size_t)iy1 * stride + ix1]) - PC_RI(g[(size_t)iy1 * stride + ix]));
+    return a + PC__MUL(fy, b - a);
+}
+
+/* Bilinear sample of a pc_real field. */
+static pc_real pc__sample_r(const pc_real *f, int w, int h, pc_real x, pc_real y)
+{
+    int ix = pc_r_floor(x), iy = pc_r_floor(y), ix1, iy1;
+    pc_real fx = x - PC_RI(ix), fy = y - PC_RI(iy), a, b;
+    if (ix < 0) { ix = 0; fx = 0; }
+    if (iy < 0) { iy = 0; fy = 0; }
+    if (ix >= w - 1) { ix = w - 1; fx = 0; }
+    if (iy >= h - 1) { iy = h - 1; fy = 0; }
+    ix1 = ix + 1 < w ? ix + 1 : ix;
+    iy1 = iy + 1 < h ? iy + 1 : iy;
+    a = f[(size_t)iy * w + ix] + PC__MUL(fx, f[(size_t)iy * w + ix1] - f[(size_t)iy * w + ix]);
+    b = f[(size_t)iy1 * w + ix] + PC__MUL(fx, f[(size_t)iy1 * w + ix1] - f[(size_t)iy1 * w + ix]);
+    return a + PC__MUL(fy, b - a);
+}
+
+/* Resample a closed polyline to n' points at uniform arc length ~ spacing.
+   Writes into a new block; frees the old one. */
+static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real spacing, int max_n)
+{
+    pc_point *p = *pts, *q;
+    pc_real total = 0, step, at, seg, acc;
+    int i, j, cnt, np = *n;
+    if (np < 3) return PC_ERR_DEGENERATE;
+    for (i = 0; i < np; i++) {
+        pc_point a = p[i], b = p[(i + 1) % np];
+        total += pc__hypot(b.x - a.x, b.y - a.y);
+    }
+    if (total <= PC_RI(3)) return PC_ERR_DEGENERATE;
+    cnt = pc_r_floor(PC__DIV(total, spacing));
+    if (cnt < 8) cnt = 8;
+    if (cnt > max_n) cnt = max_n;
+    step = PC__DIV(total, PC_RI(cnt));
+    q = (pc_point *)pc__alloc_n(m, (size_t)cnt, sizeof *q);
+    if (!q) return PC_ERR_NOMEM;
+    q[0] = p[0];
+    j = 0; acc = 0; at = step;
+    seg = pc__hypot(p[1 % np].x - p[0].x, p[1 % np].y - p[0].y);
+    for (i = 1; i < cnt; i++) {
+        while (acc + seg < at && j < np) {
+            acc += seg; j++;
+            seg = pc__hypot(p[(j + 1) % np].x - p[j % np].x, p[(j + 1) % np].y - p[j % np].y);
+        }
+        {
+            pc_point a = p[j % np], b = p[(j + 1) % np];
+            pc_real t = seg > 0 ? PC__DIV(at - acc, seg) : 0;
+            if (t < 0) t = 0;
+            if (t > PC_REAL_ONE) t = PC_REAL_ONE;
+            q[i].x = a.x + PC__MUL(t, b.x - a.x);
+            q[i].y = a.y + PC__MUL(t, b.y - a.y);
+        }
+        at += step;
+    }
+    pc__free(m, p);
+    *pts = q;
+    *n = cnt;
+    return PC_OK;
+}
+
+/* ---- rough boundary over a window of the grey image (Sec. 2, steps 2-3) ----
+   The paper traces Canny(G_sigma * |grad I|) from the edge pixel nearest the
+   click. Tracing an edge map follows every line attached to the outline
+   (inner brackets, labels, notch rings). We keep the paper's P_e and Moore
+   trace but trace a region instead: the stroke (line mode) or the piece
+   (fill mode) nearest the click, with its holes filled (its inside), opened
+   by about a line width so thin attachments (text, ticks) fall away. The
+   trace of that region is closed by construction; the snake and the
+   refinement then move it onto the line's centre or the step edge. */
+
+#define PC__L_OUT 0
+#define PC__L_MASK 1
+#define PC__L_COMP 2
+#define PC__L_DONE 3
+#define PC__L_BG 4
+
+typedef struct pc__rough {
+    int x0, y0, w, h;          /* window in the image */
+    unsigned char *gs;         /* window grey, lightly smoothed (w*h) */
+    pc_edge_kind kind;
+    int paper, ink;            /* background and line (or piece/table) levels */
+    pc_real line_w;            /* stroke width estimate, px */
+    pc_point *pts; int n;      /* rough contour in IMAGE coordinates */
+} pc__rough;
+
+static void pc__rough_free(pc__mem *m, pc__rough *r)
+{
+    pc__free(m, r->pts); r->pts = NULL;
+    pc__free(m, r->gs); r->gs = NULL;
+}
+
+static int pc__otsu(const uint32_t *hist, uint32_t total)
+{
+    uint64_t sum = 0, sum_b = 0, w_b = 0;
+    uint64_t best = 0;
+    int t, best_t = 128;
+    for (t = 0; t < 256; t++) sum += (uint64_t)t * hist[t];
+    for (t = 0; t < 256; t++) {
+        uint64_t w_f, mb, mf, between;
+        w_b += hist[t];
+        if (w_b == 0) continue;
+        w_f = total - w_b;
+        if (w_f == 0) break;
+        sum_b += (uint64_t)t * hist[t];
+        /* between-class variance scaled: w_b w_f (m_b - m_f)^2; use 256-scaled means */
+        mb = (sum_b << 8) / w_b;
+        mf = ((sum - sum_b) << 8) / w_f;
+        between = (mb > mf ? mb - mf : mf - mb);
+        between = (between * between) >> 8;
+        between = between * (uint64_t)(((w_b << 10) / total) * ((w_f << 10) / total)) >> 10;
+        if (between > best) { best = between; best_t = t; }
+    }
+    return best_t;
+}
+
+/* 8-connected flood of mask value `from` pixels from seed, writing `to`.
+   Returns the count; *touch set when the region reaches the window edge. */
+static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned char from,
+                         unsigned char to, int32_t *stack, int *touch)
+{
+    size_t cnt = 0;
+    int sp = 0;
+    if (lab[seed] != from) return 0;
+    lab[seed] = to;
+    stack[sp++] = seed;
+    while (sp > 0) {
+        int p = stack[--sp], x = p % w, y = p / w, d;
+        cnt++;
+        if (x < 5 || y < 5 || x >= w - 5 || y >= h - 5) *touch = 1; /* closing erodes the edge */
+        for (d = 0; d < 8; d++) {
+            int nx = x + pc__dx8[d], ny = y + pc__dy8[d], q;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            q = ny * w + nx;
+            if (lab[q] == from) { lab[q] = to; stack[sp++] = q; }
+        }
+    }
+    return cnt;
+}
+
+/* 4-connected flood over pixels != stop, writing `to`, from every window edge
+   pixel: marks the outside of a region. */
+static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop,
+                              unsigned char to, int32_t *stack)
+{
+    int sp = 0, x, y;
+    static const int dx4[4] = {1, 0, -1, 0}, dy4[4] = {0, 1, 0, -1};
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            int p = y * w + x, d;
+            if (!(x == 0 || y == 0 || x == w - 1 || y == h - 1)) continue;
+            if (lab[p] == stop || lab[p] == to) continue;
+            lab[p] = to; stack[sp++] = p;
+            while (sp > 0) {
+                int q = stack[--sp], qx = q % w, qy = q / w;
+                for (d = 0; d < 4; d++) {
+                    int nx = qx + dx4[d], ny = qy + dy4[d], r;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    r = ny * w + nx;
+                    if (lab[r] != stop && lab[r] != to) { lab[r] = to; stack[sp++] = r; }
+                }
+            }
+        }
+}
+
+/* Chamfer (3-4) distance to the nearest pixel where in[p] == 0, in thirds of
+   a pixel, capped. */
+static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h)
+{
+    int x, y;
+    const uint16_t big = 60000;
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            size_t p = (size_t)y * w + x;
+            uint16_t v = in[p] ? big : 0;
+            if (v) {
+                if (x > 0 && dist[p - 1] + 3 < v) v = (uint16_t)(dist[p - 1] + 3);
+                if (y > 0) {
+                    if (dist[p - w] + 3 < v) v = (uint16_t)(dist[p - w] + 3);
+                    if (x > 0 && dist[p - w - 1] + 4 < v) v = (uint16_t)(dist[p - w - 1] + 4);
+                    if (x < w - 1 && dist[p - w + 1] + 4 < v) v = (uint16_t)(dist[p - w + 1] + 4);
+                }
+                if (x == 0 || y == 0 || x == w - 1 || y == h - 1) { if (v > 3) v = 3; }
+            }
+            dist[p] = v;
+        }
+    for (y = h - 1; y >= 0; y--)
+        for (x = w - 1; x >= 0; x--) {
+            size_t p = (size_t)y * w + x;
+            uint16_t v = dist[p];
+            if (!v) continue;
+            if (x < w - 1 && dist[p + 1] + 3 < v) v = (uint16_t)(dist[p + 1] + 3);
+            if (y < h - 1) {
+                if (dist[p + w] + 3 < v) v = (uint16_t)(dist[p + w] + 3);
+                if (x < w - 1 && dist[p + w + 1] + 4 < v) v = (uint16_t)(dist[p + w + 1] + 4);
+                if (x > 0 && dist[p + w - 1] + 4 < v) v = (uint16_t)(dist[p + w - 1] + 4);
+            }
+            dist[p] = v;
+        }
+}
+
+/* Morphological opening of the binary region (lab == 1) by a disc of radius
+   r px (chamfer metric): erosion then dilation. */
+static void pc__open_region(unsigned char *lab, uint16_t *dist, int w, int h, int r)
+{
+    size_t i, n = (size_t)w * h;
+    int r3 = 3 * r;
+    pc__chamfer(lab, dist, w, h);
+    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : 1; /* 0 = eroded core */
+    pc__chamfer(lab, dist, w, h);                          /* distance to the core */
+    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;
+}
+
+/* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges
+   printed marks inside a cut piece that would otherwise cut into it. */
+static void pc__close_mask(unsigned char *lab, uint16_t *dist, int w, int h, int r)
+{
+    size_t i, n = (size_t)w * h;
+    int r3 = 3 * r;
+    for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
+    pc__chamfer(lab, dist, w, h);                                  /* distance to the mask */
+    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;        /* dilated mask = 1 */
+    pc__chamfer(lab, dist, w, h);                                  /* distance to outside */
+    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? PC__L_MASK : PC__L_OUT;
+}
+
+/* Estimate the stroke width at a seed pixel of the ink mask from run lengths
+   in a small neighbourhood (the shortest of the 4 directional runs). */
+static pc_real pc__stroke_width(const unsigned char *lab, int w, int h, int seed, unsigned char v)
+{
+    int sx = seed % w, sy = seed / w, x, y, best = 1000, cnt = 0, acc = 0;
+    static const int ddx[4] = {1, 0, 1, 1}, ddy[4] = {0, 1, 1, -1};
+    for (y = sy - 3; y <= sy + 3; y++)
+        for (x = sx - 3; x <= sx + 3; x++) {
+            int d, m = 1000;
+            if (x < 0 || y < 0 || x >= w || y >= h || lab[y * w + x] != v) continue;
+            for (d = 0; d < 4; d++) {
+                int run = 1, k;
+                for (k = 1; k < 40; k++) {
+                    int nx = x + k * ddx[d], ny = y + k * ddy[d];
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h || lab[ny * w + nx] != v) break;
+                    run++;
+                }
+                for (k = 1; k < 40; k++) {
+                    int nx = x - k * ddx[d], ny = y - k * ddy[d];
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h || lab[ny * w + nx] != v) break;
+                    run++;
+                }
+                if (d >= 2) run = run * 7 / 5; /* diagonal steps are sqrt2 long */
+                if (run < m) m = run;
+            }
+            if (m < best) best = m;
+            acc += m; cnt++;
+        }
+    if (!cnt) return PC_RI(2);
+    (void)best;
+    return PC_RQ(acc, cnt);
+}
+
+
+/* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
+   the panel reaches the window edge (grow and retry), or an error. */
+static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
+                                  int W, int H, pc_point click, const pc_extract_params *p,
+                                  pc__rough *r, int dilate)
+{
+    int w = r->w, h = r->h, x, y, i, cx, cy, radius, best_seed = -1, attempts;
+    size_t n = (size_t)w * h, k;
+    unsigned char *lab = NULL;
+    int32_t *stack = NULL;
+    uint16_t *dist = NULL;
+    uint32_t hist[256];
+    pc_status st = PC_OK;
+    int *xs = NULL, *ys = NULL, npts = 0, max_pts;
+    int thr, touch_img = 0;
+    pc_real lw = PC_RI(2);
+
+    r->gs = (unsigned char *)pc__alloc(m, n);
+    lab = (unsigned char *)pc__alloc(m, n);
+    stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
+    dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
+    if (!r->gs || !lab || !stack || !dist) { st = PC_ERR_NOMEM; goto done; }
+    st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &m->a);
+    if (st != PC_OK) goto done;
+
+    memset(hist, 0, sizeof hist);
+    for (k = 0; k < n; k++) hist[r->gs[k]]++;
+    cx = pc_r_round(click.x) - r->x0;
+    cy = pc_r_round(click.y) - r->y0;
+    radius = p->search_radius;
+
+    if (r->kind == PC_EDGE_LINE) {
+        uint32_t acc = 0;
+        int med = 255, mn = 255;
+        for (i = 0; i < 256; i++) { acc += hist[i]; if (acc * 2 >= n) { med = i; break; } }
+        for (y = cy - radius; y <= cy + radius; y++)
+            for (x = cx - radius; x <= cx + radius; x++) {
+                if (x < 0 || y < 0 || x >= w || y >= h) continue;
+                if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > radius * radius) continue;
+                if (r->gs[y * w + x] < mn) mn = r->gs[y * w + x];
+            }
+        r->paper = med; r->ink = mn;
+        if (med - mn < 24) { st = PC_ERR_NO_EDGE; goto done; }
+        thr = (med + mn + 1) / 2;
+        for (k = 0; k < n; k++) lab[k] = r->gs[k] < thr ? PC__L_MASK : PC__L_OUT;
+    } else {
+        int lo = 0, hi = 255;
+        thr = pc__otsu(hist, (uint32_t)n);
+        {   /* levels: medians of the two classes */
+            uint32_t a = 0, ta = 0, b = 0, tb = 0;
+            for (i = 0; i < 256; i++) { if (i <= thr) ta += hist[i]; else tb += hist[i]; }
+            for (i = 0; i <= thr; i++) { a += hist[i]; if (a * 2 >= ta) { lo = i; break; } }
+            for (i = thr + 1; i < 256; i++) { b += hist[i]; if (b * 2 >= tb) { hi = i; break; } }
+        }
+        r->paper = hi; r->ink = lo;
+        if (hi - lo < 16) { st = PC_ERR_NO_EDGE; goto done; }
+        thr = (hi + lo + 1) / 2;
+        for (k = 0; k < n; k++) lab[k] = r->gs[k] > thr ? PC__L_MASK : PC__L_OUT;
+        pc__open_region(lab, dist, w, h, 2);
+        pc__close_mask(lab, dist, w, h, 3);
+    }
+    /* bridge small gaps of a worn line: dilate the mask */
+    for (i = 0; i < dilate; i++) {
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++) {
+                size_t q = (size_t)y * w + x;
+                if (lab[q] != PC__L_OUT) continue;
+                if ((x > 0 && lab[q - 1] == PC__L_MASK) || (x < w - 1 && lab[q + 1] == PC__L_MASK) ||
+                    (y > 0 && lab[q - w] == PC__L_MASK) || (y < h - 1 && lab[q + w] == PC__L_MASK))
+                    lab[q] = 5;
+            }
+        for (k = 0; k < n; k++) if (lab[k] == 5) lab[k] = PC__L_MASK;
+    }
+
+    /* P_e: the mask pixels nearest the click, tried in order of distance until
+       one belongs to a closed region (one with a real inside). */
+    for (attempts = 0; attempts < 12; attempts++) {
+        int64_t bd = -1;
+        int touch = 0;
+        size_t area_c, area_f = 0;
+        best_seed = -1;
+        for (y = cy - radius; y <= cy + radius; y++)
+            for (x = cx - radius; x <= cx + radius; x++) {
+                int64_t d2;
+                if (x < 0 || y < 0 || x >= w || y >= h) continue;
+                if (lab[y * w + x] != PC__L_MASK) continue;
+                d2 = (int64_t)(x - cx) * (x - cx) + (int64_t)(y - cy) * (y - cy);
+                if (d2 > (int64_t)radius * radius) continue;
+                if (bd < 0 || d2 < bd) { bd = d2; best_seed = y * w + x; }
+            }
+        if (best_seed < 0) { st = attempts ? PC_ERR_OPEN_TRACE : PC_ERR_NO_EDGE; goto done; }
+        area_c = pc__flood8(lab, w, h, best_seed, PC__L_MASK, PC__L_COMP, stack, &touch);
+        if (touch) {
+            int sx = best_seed % w, sy = best_seed / w;
+            (void)sx; (void)sy;
+            /* does it reach the image border, or only the window's? */
+            for (y = 0; y < h && !touch_img; y++)
+                for (x = 0; x < w; x++) {
+                    if (lab[y * w + x] != PC__L_COMP) continue;
+                    if ((x < 5 && r->x0 == 0) || (y < 5 && r->y0 == 0) ||
+                        (x >= w - 5 && r->x0 + w == W) || (y >= h - 5 && r->y0 + h == H)) { touch_img = 1; break; }
+                }
+            if (!touch_img || r->w < W || r->h < H) { st = PC_ERR_LIMIT; goto done; }
+        }
+        /* fill holes: everything not reachable from the window edge */
+        pc__flood_outside(lab, w, h, PC__L_COMP, PC__L_BG, stack);
+        for (k = 0; k < n; k++) if (lab[k] != PC__L_BG) area_f++;
+        if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
+            lw = pc__stroke_width(lab, w, h, best_seed, PC__L_COMP);
+            for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG ? 0 : 1;
+            break;
+        }
+        if (touch_img) { st = PC_ERR_BORDER; goto done; }
+        /* not closed: retire this component and try the next nearest */
+        for (k = 0; k < n; k++) {
+            if (lab[k] == PC__L_COMP) lab[k] = PC__L_DONE;
+            else if (lab[k] == PC__L_BG) lab[k] = PC__L_OUT;
+        }
+        /* PC__L_BG pixels that were PC__L_MASK are lost: restore from gs */
+        for (k = 0; k < n; k++)
+            if (lab[k] == PC__L_OUT &&
+                (r->kind == PC_EDGE_LINE ? r->gs[k] < thr : r->gs[k] > thr)) lab[k] = PC__L_MASK;
+    }
+    if (attempts == 12) { st = PC_ERR_OPEN_TRACE; goto done; }
+    r->line_w = lw;
+
+    /* opening removes attachments thinner than about two line widths */
+    {
+        int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : 2;
+        size_t best_area = 0, area;
+        int best = -1, touch = 0;
+        pc__open_region(lab, dist, w, h, ro);
+        /* keep the largest piece */
+        for (k = 0; k < n; k++) {
+            if (lab[k] != 1) continue;
+            area = pc__flood8(lab, w, h, (int)k, 1, 2, stack, &touch);
+            if (area > best_area) { best_area = area; best = (int)k; }
+        }
+        if (best < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
+        pc__flood8(lab, w, h, best, 2, 1, stack, &touch);
+        for (k = 0; k < n; k++) if (lab[k] == 2) lab[k] = 0;
+        best_seed = -1;
+        for (k = 0; k < n; k++) if (lab[k] == 1) { best_seed = (int)k; break; }
+        if (best_seed < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
+    }
+
+    /* Moore trace of the region's outer boundary from its first raster pixel */
+    max_pts = (int)(4 * (size_t)(w + h) * 4 < (size_t)INT_MAX / 4 ? 4 * (w + h) * 4 : INT_MAX / 4);
+    if ((size_t)max_pts > n) max_pts = (int)n;
+    xs = (int *)pc__alloc_n(m, (size_t)max_pts, sizeof *xs);
+    ys = (int *)pc__alloc_n(m, (size_t)max_pts, sizeof *ys);
+    if (!xs || !ys) { st = PC_ERR_NOMEM; goto done; }
+    st = pc_trace_boundary(lab, w, h, w, best_seed % w, best_seed / w, xs, ys, max_pts, &npts);
+    if (st != PC_OK) goto done;
+    if (npts < 16) { st = PC_ERR_OPEN_TRACE; goto done; }
+    r->pts = (pc_point *)pc__alloc_n(m, (size_t)npts, sizeof *r->pts);
+    if (!r->pts) { st = PC_ERR_NOMEM; goto done; }
+    for (i = 0; i < npts; i++) {
+        r->pts[i].x = PC_RI(xs[i] + r->x0);
+        r->pts[i].y = PC_RI(ys[i] + r->y0);
+    }
+    r->n = npts;
+done:
+    pc__free(m, ys);
+    pc__free(m, xs);
+    pc__free(m, dist);
+    pc__free(m, stack);
+    pc__free(m, lab);
+    if (st != PC_OK) { pc__free(m, r->gs); r->gs = NULL; }
+    return st;
+}
+
+/* Line or fill: a line drawing is mostly paper; a photo of cut pieces on a
+   table has large areas on both sides of its Otsu threshold. */
+static pc_edge_kind pc__guess_edge_kind(const unsigned char *grey, int gstride, int x0, int y0, int w, int h)
+{
+    uint32_t hist[256], below = 0, total = (uint32_t)w * (uint32_t)h;
+    int x, y, t;
+    memset(hist, 0, sizeof hist);
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) hist[grey[(size_t)(y0 + y) * gstride + x0 + x]]++;
+    t = pc__otsu(hist, total);
+    for (x = 0; x <= t; x++) below += hist[x];
+    return below * 100u < total * 15u ? PC_EDGE_LINE : PC_EDGE_FILL;
+}
+
+static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
+                                pc_point click, const pc_extract_params *p, pc__rough *r)
+{
+    int half = 320, dil;
+    pc_status st = PC_ERR_LIMIT;
+    int cx = pc_r_round(click.x), cy = pc_r_round(click.y);
+    memset(r, 0, sizeof *r);
+    for (dil = 0; dil <= 2; dil++) {
+        half = 320;
+        for (;;) {
+            int x1, y1;
+            r->x0 = cx - half < 0 ? 0 : cx - half;
+            r->y0 = cy - half < 0 ? 0 : cy - half;
+            x1 = cx + half >= W ? W - 1 : cx + half;
+            y1 = cy + half >= H ? H - 1 : cy + half;
+            r->w = x1 - r->x0 + 1; r->h = y1 - r->y0 + 1;
+            if (p->edge == PC_EDGE_AUTO) {
+                if (r->kind == PC_EDGE_AUTO)
+                    r->kind = pc__guess_edge_kind(grey, gstride, r->x0, r->y0, r->w, r->h);
+            } else r->kind = p->edge;
+            st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
+            if (st != PC_ERR_LIMIT) break;
+            if (r->w >= W && r->h >= H) { st = PC_ERR_BORDER; break; }
+            half *= 2;
+        }
+        if (st != PC_ERR_OPEN_TRACE) break;
+    }
+    return st;
+}
+
+PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int stride,
+                                 pc_point click, const pc_extract_params *p,
+                                 const pc_allocator *a, pc_contour *out, pc_extract_diag *diag)
+{
+    pc_extract_params d;
+    pc__mem m;
+    pc__rough r;
+    pc_status st;
+    if (!out) return PC_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    if (!grey) return PC_ERR_ARG;
+    if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
+    memset(&d, 0, sizeof d);
+    if (p) d = *p;
+    if (d.search_radius <= 0) d.search_radius = 25;
+    if (!(click.x >= PC_RQ(-1, 2)) || !(click.y >= PC_RQ(-1, 2)) ||
+        !(click.x < PC_RI(w) - PC_RQ(1, 2)) || !(click.y < PC_RI(h) - PC_RQ(1, 2)))
+        return PC_ERR_OUTSIDE;
+    m = pc__mem_make(a, d.max_memory);
+    st = pc__rough_find(&m, grey, stride, w, h, click, &d, &r);
+    if (st != PC_OK) return st;
+    out->pts = r.pts; out->n = r.n; out->alloc = m.a;
+    r.pts = NULL;
+    if (diag) { diag->rough_points = r.n; diag->edge_used = r.kind; }
+    pc__rough_free(&m, &r);
+    return PC_OK;
+}
+
+/* ==== gvf: gradient vector flow (Xu & Prince 1998; paper eq. (6)) ======== */
+/* u <- (1 - b) u + mu * lap(u) + c1,  v likewise, with dt = dx = dy = 1,
+   b = fx^2 + fy^2, c = b * grad f. Stable for mu <= 1/4 (and b <= 1, which
+   holds for f in [0,1] with central differences). Neumann borders. */
+PCDEF pc_status pc_gvf(const pc_real *f, int w, int h, pc_real mu, int iterations,
+                       pc_real *u, pc_real *v, const pc_allocator *a,
+                       pc_progress_fn progress, void *progress_user)
+{
+    pc__mem m;
+    pc_real *b, *c1, *c2, *un, *vn, *u0 = u, *v0 = v;
+    size_t n;
+    int x, y, it;
+    pc_status st = PC_OK;
+    if (!f || !u || !v) return PC_ERR_ARG;
+    if (w < 2 || h < 2 || w > PC_MAX_SIDE || h > PC_MAX_SIDE) return PC_ERR_SIZE;
+    if (!(mu > 0) || mu > PC_RQ(1, 4)) return PC_ERR_RANGE;
+    if (iterations < 0 || iterations > 100000) return PC_ERR_RANGE;
+    n = (size_t)w * h;
+    m = pc__mem_make(a, 0);
+    b = (pc_real *)pc__alloc_n(&m, n, sizeof *b);
+    c1 = (pc_real *)pc__alloc_n(&m, n, sizeof *c1);
+    c2 = (pc_real *)pc__alloc_n(&m, n, sizeof *c2);
+    un = (pc_real *)pc__alloc_n(&m, n, sizeof *un);
+    vn = (pc_real *)pc__alloc_n(&m, n, sizeof *vn);
+    if (!b || !c1 || !c2 || !un || !vn) { st = PC_ERR_NOMEM; goto done; }
+    for (y = 0; y < h; y++) {
+        int ym = y > 0 ? y - 1 : 0, yp = y < h - 1 ? y + 1 : h - 1;
+        for (x = 0; x < w; x++) {
+            int xm = x > 0 ? x - 1 : 0, xp = x < w - 1 ? x + 1 : w - 1;
+            size_t i = (size_t)y * w + x;
+            pc_real fx = (f[(size_t)y * w + xp] - f[(size_t)y * w + xm]) / 2;
+            pc_real fy = (f[(size_t)yp * w + x] - f[(size_t)ym * w + x]) / 2;
+            pc_real bb = PC__MUL(fx, fx) + PC__MUL(fy, fy);
+            b[i] = bb; c1[i] = PC__MUL(bb, fx); c2[i] = PC__MUL(bb, fy);
+            u[i] = fx; v[i] = fy;
+        }
+    }
+    for (it = 0; it < iterations; it++) {
+        pc_real *t;
+        for (y = 0; y < h; y++) {
+            const pc_real *ur = u + (size_t)y * w, *vr = v + (size_t)y * w;
+            const pc_real *uu = u + (size_t)(y > 0 ? y - 1 : 0) * w, *vu = v + (size_t)(y > 0 ? y - 1 : 0) * w;
+            const pc_real *ud = u + (size_t)(y < h - 1 ? y + 1 : h - 1) * w, *vd = v + (size_t)(y < h - 1 ? y + 1 : h - 1) * w;
+            pc_real *uo = un + (size_t)y * w, *vo = vn + (size_t)y * w;
+            const pc_real *br = b + (size_t)y * w, *c1r = c1 + (size_t)y * w, *c2r = c2 + (size_t)y * w;
+            for (x = 0; x < w; x++) {
+                int xm = x > 0 ? x - 1 : 0, xp = x < w - 1 ? x + 1 : w - 1;
+                pc_real lu = ur[xm] + ur[xp] + uu[x] + ud[x] - 4 * ur[x];
+                pc_real lv = vr[xm] + vr[xp] + vu[x] + vd[x] - 4 * vr[x];
+                uo[x] = ur[x] - PC__MUL(br[x], ur[x]) + PC__MUL(mu, lu) + c1r[x];
+                vo[x] = vr[x] - PC__MUL(br[x], vr[x]) + PC__MUL(mu, lv) + c2r[x];
+            }
+        }
+        /* swap by copy so the caller's buffers hold the result */
+        t = un; un = u; u = t; t = vn; vn = v; v = t;
+        if (progress && (it & 7) == 7 && progress(progress_user, PC_STAGE_GVF, it + 1, iterations)) {
+            st = PC_ERR_CANCELLED; break;
+        }
+    }
+    if (u != u0) { /* the last result sits in our buffers: copy it back */
+        memcpy(u0, u, n * sizeof *u);
+        memcpy(v0, v, n * sizeof *v);
+        un = u; vn = v;
+    }
+done:
+    pc__free(&m, vn);
+    pc__free(&m, un);
+    pc__free(&m, c2);
+    pc__free(&m, c1);
+    pc__free(&m, b);
+    return st;
+}
+
+/* ==== snake: eq. (9), semi-implicit =====================================
+   (A + gamma I) x_{t+1} = gamma x_t + kappa v(x_t), A the cyclic
+   pentadiagonal matrix of alpha c'' - beta c'''' (Kass, Witkin, Terzopoulos).
+   A + gamma I is symmetric positive definite; its Cholesky factor is banded
+   except for the last two rows (the cyclic corners), so each solve is O(n). */
+
+typedef struct pc__penta {
+    int n;
+    pc_real *l0, *l1, *l2;   /* L[i][i], L[i][i-1], L[i][i-2] for i < n-2 */
+    pc_real *r1, *r2;        /* dense rows L[n-2][*], L[n-1][*] */
+} pc__penta;
+
+static pc_real pc__penta_coef(int n, int i, int j, pc_real c0, pc_real c1, pc_real c2)
+{
+    int d = i > j ? i - j : j - i;
+    if (n - d < d) d = n - d;
+    return d == 0 ? c0 : d == 1 ? c1 : d == 2 ? c2 : 0;
+}
+
+static pc_status pc__penta_factor(pc__mem *m, pc__penta *P, int n, pc_real alpha, pc_real beta, pc_real gamma)
+{
+    pc_real c0 = 2 * alpha + 6 * beta + gamma, c1 = -alpha - 4 * beta, c2 = beta;
+    int i, j, rr;
+    memset(P, 0, sizeof *P);
+    if (n < 8) return PC_ERR_DEGENERATE;
+    P->n = n;
+    P->l0 = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof(pc_real));
+    P->l1 = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof(pc_real));
+    P->l2 = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof(pc_real));
+    P->r1 = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof(pc_real));
+    P->r2 = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof(pc_real));
+    if (!P->l0 || !P->l1 || !P->l2 || !P->r1 || !P->r2) return PC_ERR_NOMEM;
+    for (i = 0; i < n - 2; i++) {
+        pc_real s;
+        P->l2[i] = i >= 2 ? PC__DIV(c2, P->l0[i - 2]) : 0;
+        P->l1[i] = i >= 1 ? PC__DIV(c1 - (i >= 2 ? PC__MUL(P->l2[i], P->l1[i - 1]) : 0), P->l0[i - 1]) : 0;
+        s = c0 - PC__MUL(P->l1[i], P->l1[i]) - PC__MUL(P->l2[i], P->l2[i]);
+        if (!(s > 0)) return PC_ERR_SINGULAR;
+        P->l0[i] = pc_r_sqrt(s);
+    }
+    for (rr = 0; rr < 2; rr++) {
+        int r = n - 2 + rr;
+        pc_real *row = rr ? P->r2 : P->r1, s;
+        for (j = 0; j < r; j++) {
+            pc_real acc = pc__penta_coef(n, r, j, c0, c1, c2), diag;
+            if (j < n - 2) {
+                if (j >= 1) acc -= PC__MUL(row[j - 1], P->l1[j]);
+                if (j >= 2) acc -= PC__MUL(row[j - 2], P->l2[j]);
+                diag = P->l0[j];
+            } else { /* j == n-2, r == n-1: the dense row above */
+                int k;
+                for (k = 0; k < j; k++) acc -= PC__MUL(row[k], P->r1[k]);
+                diag = P->r1[j];
+            }
+            row[j] = PC__DIV(acc, diag);
+        }
+        s = c0;
+        for (j = 0; j < r; j++) s -= PC__MUL(row[j], row[j]);
+        if (!(s > 0)) return PC_ERR_SINGULAR;
+        row[r] = pc_r_sqrt(s);
+    }
+    return PC_OK;
+}
+
+static void pc__penta_free(pc__mem *m, pc__penta *P)
+{
+    pc__free(m, P->r2); pc__free(m, P->r1); pc__free(m, P->l2); pc__free(m, P->l1); pc__free(m, P->l0);
+    memset(P, 0, sizeof *P);
+}
+
+/* Solves L L^T x = b in place (b becomes x). */
+static void pc__penta_solve(const pc__penta *P, pc_real *b)
+{
+    int n = P->n, i, k;
+    for (i = 0; i < n - 2; i++) {
+        pc_real acc = b[i];
+        if (i >= 1) acc -= PC__MUL(P->l1[i], b[i - 1]);
+        if (i >= 2) acc -= PC__MUL(P->l2[i], b[i - 2]);
+        b[i] = PC__DIV(acc, P->l0[i]);
+    }
+    for (i = n - 2; i < n; i++) {
+        const pc_real *row = i == n - 2 ? P->r1 : P->r2;
+        pc_real acc = b[i];
+        for (k = 0; k < i; k++) acc -= PC__MUL(row[k], b[k]);
+        b[i] = PC__DIV(acc, row[i]);
+    }
+    b[n - 1] = PC__DIV(b[n - 1], P->r2[n - 1]);
+    b[n - 2] = PC__DIV(b[n - 2] - PC__MUL(P->r2[n - 2], b[n - 1]), P->r1[n - 2]);
+    for (i = n - 3; i >= 0; i--) {
+        pc_real acc = b[i];
+        if (i + 1 < n - 2) acc -= PC__MUL(P->l1[i + 1], b[i + 1]);
+        if (i + 2 < n - 2) acc -= PC__MUL(P->l2[i + 2], b[i + 2]);
+        acc -= PC__MUL(P->r1[i], b[n - 2]);
+        acc -= PC__MUL(P->r2[i], b[n - 1]);
+        b[i] = PC__DIV(acc, P->l0[i]);
+    }
+}
+
+static void pc__snake_defaults(pc_snake_params *s)
+{
+    if (s->alpha <= 0) s->alpha = PC_RQ(5, 100);
+    if (s->beta <= 0) s->beta = PC_RQ(2, 100);
+    if (s->gamma <= 0) s->gamma = PC_RI(1);
+    if (s->kappa <= 0) s->kappa = PC_RQ(6, 10);
+    if (s->spacing <= 0) s->spacing = PC_RI(1);
+    if (s->iterations <= 0) s->iterations = 300;
+    if (s->tolerance <= 0) s->tolerance = PC_RQ(5, 100);
+}
+
+static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, const pc_real *v,
+                               int w, int h, int ox, int oy, const pc_snake_params *sp,
+                               int *iterations_used, pc_real *last_motion)
+{
+    pc_snake_params s;
+    pc__mem m = *mp;
+    pc__penta P;
+    pc_real *bx = NULL, *by = NULL, motion = 0;
+    int it = 0, i, n, max_n;
+    pc_status st = PC_OK;
+    if (iterations_used) *iterations_used = 0;
+    if (last_motion) *last_motion = 0;
+    if (!c || !c->pts || !u || !v) return PC_ERR_ARG;
+    if (c->n < 8) return PC_ERR_SIZE;
+    if (w < 2 || h < 2) return PC_ERR_SIZE;
+    memset(&s, 0, sizeof s);
+    if (sp) s = *sp;
+    pc__snake_defaults(&s);
+    max_n = 200000;
+    memset(&P, 0, sizeof P);
+    st = pc__resample_closed(&m, &c->pts, &c->n, s.spacing, max_n);
+    if (st != PC_OK) return st;
+    for (it = 0; it < s.iterations; it++) {
+        n = c->n;
+        if (P.n != n) {
+            pc__free(&m, by); pc__free(&m, bx); bx = by = NULL;
+            pc__penta_free(&m, &P);
+            st = pc__penta_factor(&m, &P, n, s.alpha, s.beta, s.gamma);
+            if (st != PC_OK) break;
+            bx = (pc_real *)pc__alloc_n(&m, (size_t)n, sizeof *bx);
+            by = (pc_real *)pc__alloc_n(&m, (size_t)n, sizeof *by);
+            if (!bx || !by) { st = PC_ERR_NOMEM; break; }
+        }
+        for (i = 0; i < n; i++) {
+            pc_real fx = c->pts[i].x - PC_RI(ox), fy = c->pts[i].y - PC_RI(oy);
+            bx[i] = PC__MUL(s.gamma, c->pts[i].x) + PC__MUL(s.kappa, pc__sample_r(u, w, h, fx, fy));
+            by[i] = PC__MUL(s.gamma, c->pts[i].y) + PC__MUL(s.kappa, pc__sample_r(v, w, h, fx, fy));
+        }
+        pc__penta_solve(&P, bx);
+        pc__penta_solve(&P, by);
+        motion = 0;
+        for (i = 0; i < n; i++) {
+            pc_real dx = pc_r_abs(bx[i] - c->pts[i].x), dy = pc_r_abs(by[i] - c->pts[i].y);
+            pc_real d = dx > dy ? dx : dy;
+            if (d > motion) motion = d;
+            c->pts[i].x = bx[i];
+            c->pts[i].y = by[i];
+        }
+        if (motion < s.tolerance) { it++; break; }
+        if ((it % 5) == 4) {
+            st = pc__resample_closed(&m, &c->pts, &c->n, s.spacing, max_n);
+            if (st != PC_OK) break;
+        }
+    }
+    if (st == PC_OK) st = pc__resample_closed(&m, &c->pts, &c->n, s.spacing, max_n);
+    pc__free(&m, by);
+    pc__free(&m, bx);
+    pc__penta_free(&m, &P);
+    if (iterations_used) *iterations_used = it;
+    if (last_motion) *last_motion = motion;
+    if (m.peak > mp->peak) mp->peak = m.peak;
+    mp->used = m.used;
+    return st;
+}
+
+PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int w, int h,
+                         int ox, int oy, const pc_snake_params *sp, int *iterations_used,
+                         pc_real *last_motion)
+{
+    pc__mem m;
+    if (!c) return PC_ERR_ARG;
+    m = pc__mem_make(&c->alloc, 0);
+    return pc__snake_run(&m, c, u, v, w, h, ox, oy, sp, iterations_used, last_motion);
+}
+
+/* ==== refine: sub-pixel boundary (beyond the paper) =====================
+   The snake settles near the ridge of the edge map. Each point then moves
+   along its normal to the darkness centroid of the stroke (line mode: the
+   line's centre, unbiased by blur since a symmetric blur keeps centroids) or
+   to the centroid of |dI/dn| (fill mode: the step edge). */
+
+typedef struct pc__img {
+    const unsigned char *g; int w, h, stride; /* smoothed window grey */
+    int x0, y0;                                /* window origin in the image */
+    int paper, ink;
+    pc_edge_kind kind;
+} pc__img;
+
+/* Profile value at image point (x, y) offset t along n. */
+static pc_real pc__profile(const pc__img *im, pc_point p, pc_point nrm, pc_real t)
+{
+    pc_real x = p.x + PC__MUL(t, nrm.x) - PC_RI(im->x0), y = p.y + PC__MUL(t, nrm.y) - PC_RI(im->y0);
+    pc_real g = pc__sample_u8(im->g, im->w, im->h, im->stride, x, y), d;
+    if (im->kind == PC_EDGE_LINE) {
+        d = PC__DIV(PC_RI(im->paper) - g, PC_RI(im->paper - im->ink));
+    } else {
+        pc_real h2 = PC_RQ(1, 2);
+        pc_real a = pc__sample_u8(im->g, im->w, im->h, im->stride, x + PC__MUL(h2, nrm.x), y + PC__MUL(h2, nrm.y));
+        pc_real b = pc__sample_u8(im->g, im->w, im->h, im->stride, x - PC__MUL(h2, nrm.x), y - PC__MUL(h2, nrm.y));
+        d = PC__DIV(pc_r_abs(a - b), PC_RI(im->paper - im->ink));
+    }
+    return d < 0 ? 0 : d;
+}
+
+static pc_point pc__normal_at(const pc_point *p, int n, int i, int k)
+{
+    pc_point a = p[(i - k + n) % n], b = p[(i + k) % n], r;
+    pc_real tx = b.x - a.x, ty = b.y - a.y, l = pc__hypot(tx, ty);
+    if (l <= 0) { r.x = 0; r.y = 0; return r; }
+    r.x = PC__DIV(-ty, l); r.y = PC__DIV(tx, l);
+    return r;
+}
+
+/* Moves each point to the centroid of the profile near it; returns how many
+   points moved. reach: how far (px) a point may move. */
+static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line_w, pc_real reach, pc_point *tmp)
+{
+    int i, moved = 0, pass;
+    pc_real step = PC_RQ(1, 4);
+    pc_real hw = im->kind == PC_EDGE_LINE ? PC__MUL(line_w, PC_RQ(3, 4)) : PC_RQ(3, 2);
+    if (hw < PC_RI(1)) hw = PC_RI(1);
+    for (pass = 0; pass < 2; pass++) {
+        for (i = 0; i < n; i++) {
+            pc_point nrm = pc__normal_at(p, n, i, 2);
+            pc_real c = 0, peak = 0, t;
+            int it;
+            tmp[i] = p[i];
+            if (nrm.x == 0 && nrm.y == 0) continue;
+            /* start from the strongest response within reach */
+            for (t = -reach; t <= reach; t += step) {
+                pc_real d = pc__profile(im, p[i], nrm, t);
+                if (d > peak) { peak = d; c = t; }
+            }
+            if (peak < PC_RQ(35, 100)) continue;
+            for (it = 0; it < 4; it++) {
+                pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
+                for (t = c - hw; t <= c + hw; t += step) {
+                    pc_real d = pc__profile(im, p[i], nrm, t) - floor_;
+                    if (d <= 0) continue;
+                    sw += d; st += PC__MUL(d, t);
+                }
+                if (sw <= 0) break;
+                c = PC__DIV(st, sw);
+            }
+            if (pc_r_abs(c) > reach) continue;
+            tmp[i].x = p[i].x + PC__MUL(c, nrm.x);
+            tmp[i].y = p[i].y + PC__MUL(c, nrm.y);
+            moved++;
+        }
+        memcpy(p, tmp, (size_t)n * sizeof *p);
+        reach = hw;
+    }
+    return moved;
+}
+
+/* ==== corners and darts (Sec. 2, dart steps 1-7, and beyond) ============
+   The paper finds dart legs as Hough lines inside z that meet at a small
+   angle near a Harris corner, and splices b_i -> q_p -> b_j into z. Here a
+   corner is where the contour turns sharply at the scale of the line width;
+   its exact position is the intersection of lines fitted to the two sides
+   beyond the zone that the stroke (or the region opening) rounds. A dart is
+   a concave corner of interior angle below T1 whose legs meet at that
+   intersection, which is the paper's q_p; its leg ends b_i, b_j are the
+   nearest corners along each leg. */
+
+typedef struct pc__corner { int i; pc_point at; int concave; pc_real cosang; int dart; } pc__corner;
+
+/* Total least-squares line through points p[a..b] (indices mod n). */
+static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_point *dir)
+{
+    int k, cnt = 0;
+    pc_real sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, mx, my, l;
+    pc_point o = p[((a % n) + n) % n];
+    for (k = a; k <= b; k++) {
+        pc_point q = p[((k % n) + n) % n];
+        pc_real dx = q.x - o.x, dy = q.y - o.y;
+        sx += dx; sy += dy; cnt++;
+    }
+    if (cnt < 3) return 0;
+    mx = PC__DIV(sx, PC_RI(cnt)); my = PC__DIV(sy, PC_RI(cnt));
+    for (k = a; k <= b; k++) {
+        pc_point q = p[((k % n) + n) % n];
+        pc_real dx = q.x - o.x - mx, dy = q.y - o.y - my;
+        sxx += PC__MUL(dx, dx); syy += PC__MUL(dy, dy); sxy += PC__MUL(dx, dy);
+    }
+    {   /* principal direction of the 2x2 scatter matrix */
+        pc_real tr = sxx - syy, disc = pc__hypot(tr, 2 * sxy);
+        pc_real ex = sxy * 2, ey = disc - tr; /* eigenvector for the largest eigenvalue */
+        if (pc_r_abs(ex) + pc_r_abs(ey) <= 0) { ex = PC_RI(1); ey = 0; if (syy > sxx) { ex = 0; ey = PC_RI(1); } }
+        l = pc__hypot(ex, ey);
+        if (tr > 0 && pc_r_abs(sxy) <= 0) { ex = PC_RI(1); ey = 0; l = PC_RI(1); }
+        dir->x = PC__DIV(ex, l); dir->y = PC__DIV(ey, l);
+    }
+    c->x = o.x + mx; c->y = o.y + my;
+    return 1;
+}
+
+static int pc__intersect(pc_point c1, pc_point d1, pc_point c2, pc_point d2, pc_point *x)
+{
+    pc_real den = PC__MUL(d1.x, d2.y) - PC__MUL(d1.y, d2.x), t;
+    if (pc_r_abs(den) < PC_RQ(1, 200)) return 0;
+    t = PC__DIV(PC__MUL(c2.x - c1.x, d2.y) - PC__MUL(c2.y - c1.y, d2.x), den);
+    x->x = c1.x + PC__MUL(t, d1.x);
+    x->y = c1.y + PC__MUL(t, d1.y);
+    return 1;
+}
+
+static pc_real pc__cos_at(const pc_point *p, int n, int i, int k, int *concave)
+{
+    pc_point a = p[(i - k % n + n) % n], b = p[(i + k) % n], o = p[i];
+    pc_real ax = a.x - o.x, ay = a.y - o.y, bx = b.x - o.x, by = b.y - o.y;
+    pc_real la = pc__hypot(ax, ay), lb = pc__hypot(bx, by), cr;
+    if (la <= 0 || lb <= 0) { *concave = 0; return PC_RI(-1); }
+    /* turn direction: cross of incoming (o - a) and outgoing (b - o) */
+    cr = PC__MUL(-ax, by) - PC__MUL(-ay, bx);
+    *concave = cr < 0;
+    return PC__DIV(PC__MUL(ax, bx) + PC__MUL(ay, by), PC__MUL(la, lb));
+}
+
+/* cos of an angle in degrees, by its Taylor series (no libm, both builds). */
+static pc_real pc__cos_deg(pc_real deg)
+{
+    pc_real x = PC__MUL(deg, PC_RQ(31416, 1800000)), x2 = PC__MUL(x, x), term = PC_RI(1), sum = PC_RI(1);
+    int k;
+    for (k = 1; k <= 6; k++) {
+        term = PC__DIV(PC__MUL(-term, x2), PC_RI((2 * k - 1) * (2 * k)));
+        sum += term;
+    }
+    return sum;
+}
+
+/* Fits both sides of corner i over [k1, k2] points away; *x the meeting point,
+   *cosang the cosine of the angle between the sides. */
+static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_point *x,
+                          pc_point *ca, pc_point *da, pc_point *cb, pc_point *db, pc_real *cosang)
+{
+    if (!pc__fit_line(p, n, i - k2, i - k1, ca, da)) return 0;
+    if (!pc__fit_line(p, n, i + k1, i + k2, cb, db)) return 0;
+    /* orient da from side A towards the corner, db from the corner into B */
+    {
+        pc_point pa = p[((i - k2) % n + n) % n], pb = p[(i + k2) % n];
+        if (PC__MUL(da->x, p[i].x - pa.x) + PC__MUL(da->y, p[i].y - pa.y) < 0) { da->x = -da->x; da->y = -da->y; }
+        if (PC__MUL(db->x, pb.x - p[i].x) + PC__MUL(db->y, pb.y - p[i].y) < 0) { db->x = -db->x; db->y = -db->y; }
+    }
+    *cosang = -(PC__MUL(da->x, db->x) + PC__MUL(da->y, db->y)); /* interior angle between the sides */
+    return pc__intersect(*ca, *da, *cb, *db, x);
+}
+
+typedef struct pc__cornerset {
+    pc__corner *c; int n, cap;
+} pc__cornerset;
+
+/* Finds corners, snaps each to its sides' intersection, splices them into
+   the contour (the paper's b_i -> q_p -> b_j for darts) and marks darts. */
+static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, const pc__img *im,
+                                       pc_real line_w, pc_real round_r, const pc_extract_params *p,
+                                       pc__cornerset *cs)
+{
+    pc_point *q = *pts, *out = NULL;
+    int n = *np, i, j, k, nout = 0, cap;
+    pc_real *cosv = NULL;
+    int *order = NULL, *k1s = NULL;
+    pc_real cthr = -pc__cos_deg(p->corner_deg);   /* cos of (180 - corner_deg) */
+    pc_real cdart = pc__cos_deg(p->dart_t1_deg);  /* interior angle below T1 */
+    int w = pc_r_round(line_w) < 1 ? 1 : pc_r_round(line_w);
+    int rr = pc_r_round(round_r);
+    pc_status st = PC_OK;
+
+    k = 2 * w + 2;
+    if (k < 5) k = 5;
+    cs->n = 0;
+    cosv = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof *cosv);
+    order = (int *)pc__alloc_n(m, (size_t)n, sizeof *order);
+    k1s = (int *)pc__alloc_n(m, (size_t)n, sizeof *k1s);
+    cs->cap = 256;
+    cs->c = (pc__corner *)pc__alloc_n(m, (size_t)cs->cap, sizeof *cs->c);
+    if (!cosv || !order || !k1s || !cs->c) { st = PC_ERR_NOMEM; goto done; }
+    for (i = 0; i < n; i++) { int cc; cosv[i] = pc__cos_at(q, n, i, k, &cc); (void)cc; }
+    /* candidates: local maxima of the cosine (sharpest turns) above threshold */
+    {
+        int nc = 0;
+        for (i = 0; i < n; i++) {
+            int best = 1;
+            if (cosv[i] <= cthr) continue;
+            for (j = 1; j <= k && best; j++) {
+                if (cosv[(i + j) % n] > cosv[i]) best = 0;
+                if (cosv[(i - j + n) % n] >= cosv[i]) best = 0;
+            }
+            if (best) order[nc++] = i;
+        }
+        /* sharpest first (insertion sort; few candidates) */
+        for (i = 1; i < nc; i++) {
+            int v = order[i];
+            for (j = i - 1; j >= 0 && cosv[order[j]] < cosv[v]; j--) order[j + 1] = order[j];
+            order[j + 1] = v;
+        }
+        for (j = 0; j < nc && cs->n < cs->cap; j++) {
+            int ci = order[j], concave, k1, k2, ok, t, clash = 0;
+            pc_point x, ca, da, cb, db;
+            pc_real cang, c0 = pc__cos_at(q, n, ci, k, &concave), reach;
+            int dartlike = concave && c0 > cdart;
+            k1 = 2 * w + 2 + rr;
+            if (dartlike) k1 = 2 * w + 4;
+            k2 = k1 + (k1 > 12 ? k1 : 12);
+            if (k2 * 4 > n) continue;
+            ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+            if (ok && dartlike && cang > cdart) {
+                /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
+                pc_real s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
+                pc_real c2 = PC_RI(1) - s2, tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
+                int lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
+                if (lm + 2 * w > k1) {
+                    k1 = lm + 2 * w; k2 = k1 + 30;
+                    if (k2 * 4 > n) continue;
+                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+                }
+                reach = PC_RI(k1 + 3 * w);
+            } else {
+                reach = PC_RI(k1 + 2 * w);
+            }
+            if (!ok) continue;
+            if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
+            for (t = 0; t < cs->n; t++) {
+                int d = cs->c[t].i - ci;
+                if (d < 0) d = -d;
+                if (n - d < d) d = n - d;
+                if (d <= k1 + k1s[t] + 2) clash = 1;
+            }
+            if (clash) continue;
+            cs->c[cs->n].i = ci;
+            cs->c[cs->n].at = x;
+            cs->c[cs->n].concave = concave;
+            cs->c[cs->n].cosang = cang;
+            cs->c[cs->n].dart = dartlike && cang > cdart && !p->no_darts;
+            k1s[cs->n] = k1;
+            cs->n++;
+        }
+    }
+    /* sort accepted corners by index */
+    for (i = 1; i < cs->n; i++) {
+        pc__corner v = cs->c[i]; int vk = k1s[i];
+        for (j = i - 1; j >= 0 && cs->c[j].i > v.i; j--) { cs->c[j + 1] = cs->c[j]; k1s[j + 1] = k1s[j]; }
+        cs->c[j + 1] = v; k1s[j + 1] = vk;
+    }
+    if (cs->n == 0) goto done;
+    /* splice: replace (i - k1, i + k1) around each corner by straight runs
+       to its intersection point; rotate so that no range wraps */
+    cap = n + 64 * cs->n + 16;
+    for (i = 0; i < cs->n; i++) cap += 4 * k1s[i] + 8 + (int)pc_r_round(pc__hypot(cs->c[i].at.x - q[cs->c[i].i].x, cs->c[i].at.y - q[cs->c[i].i].y)) * 2;
+    out = (pc_point *)pc__alloc_n(m, (size_t)cap, sizeof *out);
+    if (!out) { st = PC_ERR_NOMEM; goto done; }
+    {
+        int start = (cs->c[0].i - k1s[0] + n) % n; /* begin at the first range's start */
+        int pos = 0, ci = 0;
+        while (pos < n && nout < cap - 4) {
+            int idx = (start + pos) % n;
+            if (ci < cs->n && idx == (cs->c[ci].i - k1s[ci] + n) % n) {
+                pc_point a = q[idx], b = q[(cs->c[ci].i + k1s[ci]) % n], x = cs->c[ci].at;
+                int seg, s, len;
+                for (seg = 0; seg < 2; seg++) {
+                    pc_point from = seg ? x : a, to = seg ? b : x;
+                    len = pc_r_round(pc__hypot(to.x - from.x, to.y - from.y)) + 1;
+                    if (len < 1) len = 1;
+                    for (s = 0; s < len && nout < cap - 2; s++) {
+                        pc_real t = PC_RQ(s, 1) / len;
+                        if (seg == 1 && s == 0) { cs->c[ci].i = nout; }
+                        out[nout].x = from.x + PC__MUL(t, to.x - from.x);
+                        out[nout].y = from.y + PC__MUL(t, to.y - from.y);
+                        nout++;
+                    }
+                }
+                pos += 2 * k1s[ci];
+                ci++;
+                continue;
+            }
+            out[nout++] = q[idx];
+            pos++;
+        }
+    }
+    pc__free(m, q);
+    *pts = out; *np = nout; out = NULL;
+done:
+    pc__free(m, out);
+    pc__free(m, k1s);
+    pc__free(m, order);
+    pc__free(m, cosv);
+    (void)im;
+    return st;
+}
+
 /* ==== EXTRACTION-END */
 
 /* ==== BEZIER-BEGIN */
@@ -1786,7 +2960,6 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
                               pc_bezier **segs, int *n_segs, pc_real *max_error)
 {
     pc__mem mem;
-    pc_allocator al;
     pc__bzfit f;
     pc_point *q = NULL;
     int *map = NULL, i, j, nq, nb = 0, iter;
@@ -1913,9 +3086,7 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
         if (b[j].err > keep.err) b[j] = keep;
     }
 
-    al = pc__allocator(a);
-    *segs = (pc_bezier *)(pc__mul_size((size_t)nb, sizeof **segs)
-                          ? al.alloc(al.user, (size_t)nb * sizeof **segs) : NULL);
+    *segs = (pc_bezier *)pc__alloc_out(&mem, (size_t)nb, sizeof **segs);
     if (!*segs) { st = PC_ERR_NOMEM; goto done; }
     for (j = 0; j < nb; j++) {
         (*segs)[j] = b[j].seg;
@@ -2023,7 +3194,7 @@ static int pc__bz_steps(const pc_bezier *b, pc__w sp)
 PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spacing,
                                  const pc_allocator *a, pc_point **pts, int *n)
 {
-    pc_allocator al;
+    pc__mem mem;
     pc__w sp;
     int i, j, total = 0, at = 0;
     if (pts) *pts = NULL;
@@ -2037,8 +3208,8 @@ PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spac
         if (k < 0 || k > PC__BZ_MAX_SAMPLES - total) return PC_ERR_LIMIT;
         total += k;
     }
-    al = pc__allocator(a);
-    *pts = (pc_point *)al.alloc(al.user, (size_t)total * sizeof **pts);
+    mem = pc__mem_make(a, 0);
+    *pts = (pc_point *)pc__alloc_out(&mem, (size_t)total, sizeof **pts);
     if (!*pts) return PC_ERR_NOMEM;
     for (i = 0; i < n_segs; i++) {
         int k = pc__bz_steps(&segs[i], sp);
@@ -2116,6 +3287,311 @@ PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
 /* ==== BEZIER-END */
 
 /* ==== PANEL-BEGIN */
+/* ==== panel: the whole job ============================================== */
+
+static pc_status pc__progress(const pc_extract_params *p, int stage, int done, int total)
+{
+    if (p->progress && p->progress(p->progress_user, stage, done, total)) return PC_ERR_CANCELLED;
+    return PC_OK;
+}
+
+static pc_status pc__params_resolve(const pc_extract_params *in, pc_extract_params *p)
+{
+    memset(p, 0, sizeof *p);
+    if (in) *p = *in;
+    if (p->edge < PC_EDGE_AUTO || p->edge > PC_EDGE_FILL) return PC_ERR_RANGE;
+    if (p->px_per_mm < 0 || p->px_per_mm > PC_RI(1000)) return PC_ERR_RANGE;
+    if (p->search_radius < 0 || p->search_radius > 1000) return PC_ERR_RANGE;
+    if (p->gvf_mu < 0 || p->gvf_mu > PC_RQ(1, 4)) return PC_ERR_RANGE;
+    if (p->gvf_iterations < 0 || p->gvf_iterations > 10000) return PC_ERR_RANGE;
+    if (p->snake_iterations < 0 || p->snake_iterations > 100000) return PC_ERR_RANGE;
+    if (p->err_max < 0 || p->err_max > PC_RI(100)) return PC_ERR_RANGE;
+    if (p->dart_t1_deg < 0 || p->dart_t1_deg > PC_RI(90)) return PC_ERR_RANGE;
+    if (p->corner_deg < 0 || p->corner_deg > PC_RI(170)) return PC_ERR_RANGE;
+    if (p->snake_alpha < 0 || p->snake_beta < 0 || p->snake_gamma < 0 || p->snake_tolerance < 0) return PC_ERR_RANGE;
+#ifndef PANELCUT_FIXED
+    if (p->px_per_mm != p->px_per_mm || p->err_max != p->err_max || p->gvf_mu != p->gvf_mu ||
+        p->dart_t1_deg != p->dart_t1_deg || p->corner_deg != p->corner_deg ||
+        p->snake_alpha != p->snake_alpha || p->snake_beta != p->snake_beta ||
+        p->snake_gamma != p->snake_gamma || p->snake_tolerance != p->snake_tolerance ||
+        p->rough_sigma != p->rough_sigma) return PC_ERR_RANGE;
+#endif
+    if (p->search_radius == 0) p->search_radius = 25;
+    if (p->gvf_mu == 0) p->gvf_mu = PC_RQ(2, 10);
+    if (p->err_max == 0) p->err_max = PC_RQ(1, 2);
+    if (p->dart_t1_deg == 0) p->dart_t1_deg = PC_RI(40);
+    if (p->corner_deg == 0) p->corner_deg = PC_RI(35);
+    return PC_OK;
+}
+
+PCDEF void pc_panel_free(pc_panel *panel)
+{
+    pc__mem m;
+    if (!panel) return;
+    m = pc__mem_make(&panel->alloc, 0);
+    if (panel->segments) m.a.free(m.a.user, panel->segments);
+    if (panel->darts) m.a.free(m.a.user, panel->darts);
+    if (panel->boundary) m.a.free(m.a.user, panel->boundary);
+    panel->segments = NULL; panel->darts = NULL; panel->boundary = NULL;
+    panel->n_segments = panel->n_darts = panel->n_boundary = 0;
+}
+
+/* Edge map f over the region (Sec. 2: f normalised to [0, 1]). Line mode:
+   the stroke's darkness, whose ridge is the line's centre (the paper's
+   |grad I|^2 would put the snake on a flank). Fill mode: |grad I|. */
+static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
+                              pc_real *f)
+{
+    size_t n = (size_t)rw * rh, k;
+    unsigned char *b = (unsigned char *)pc__alloc(m, n);
+    uint16_t *mag = NULL;
+    const unsigned char *src = r->gs + (size_t)(ry - r->y0) * r->w + (rx - r->x0);
+    pc_status st;
+    int x, y;
+    if (!b) return PC_ERR_NOMEM;
+    {
+        pc_real sig = PC__DIV(r->line_w, PC_RI(2));
+        if (sig < PC_RI(1)) sig = PC_RI(1);
+        if (r->kind != PC_EDGE_LINE) sig = PC_RI(1);
+        st = pc_gaussian_u8(src, rw, rh, r->w, b, rw, sig, &m->a);
+    }
+    if (st != PC_OK) { pc__free(m, b); return st; }
+    if (r->kind == PC_EDGE_LINE) {
+        pc_real span = PC_RI(r->paper - r->ink);
+        for (y = 0; y < rh; y++)
+            for (x = 0; x < rw; x++) {
+                pc_real d = PC__DIV(PC_RI(r->paper - b[(size_t)y * rw + x]), span);
+                f[(size_t)y * rw + x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
+            }
+    } else {
+        uint16_t mx = 1;
+        mag = (uint16_t *)pc__alloc_n(m, n, sizeof *mag);
+        if (!mag) { pc__free(m, b); return PC_ERR_NOMEM; }
+        st = pc_gradient(b, rw, rh, rw, NULL, NULL, mag, rw);
+        if (st == PC_OK) {
+            uint16_t lim = (uint16_t)((r->paper - r->ink) * 4);
+            for (k = 0; k < n; k++) if (mag[k] > mx) mx = mag[k];
+            if (lim > 0 && lim < mx) mx = lim;
+            for (k = 0; k < n; k++) {
+                pc_real d = PC_RQ(mag[k], 1) / mx;
+                f[k] = d > PC_RI(1) ? PC_RI(1) : d;
+            }
+        }
+        pc__free(m, mag);
+    }
+    pc__free(m, b);
+    return st;
+}
+
+/* Bezier fit of the final boundary with the corners as breakpoints. */
+static pc_status pc__fit_panel(pc__mem *m, pc_panel *out, const pc_point *pts, int n,
+                               const pc__cornerset *cs, pc_real err_max)
+{
+    int *brk = NULL, i, nb = 0, nseg = 0;
+    pc_bezier *segs = NULL;
+    pc_real maxe = 0;
+    pc_status st;
+    if (cs->n) {
+        brk = (int *)pc__alloc_n(m, (size_t)cs->n, sizeof *brk);
+        if (!brk) return PC_ERR_NOMEM;
+        for (i = 0; i < cs->n; i++) brk[nb++] = cs->c[i].i;
+    }
+    st = pc_bezier_fit(pts, n, brk, nb, err_max, &m->a, &segs, &nseg, &maxe);
+    pc__free(m, brk);
+    if (st != PC_OK) return st;
+    out->segments = segs;
+    out->n_segments = nseg;
+    out->diag.bezier_segments = nseg;
+    out->diag.bezier_max_error = maxe;
+    return PC_OK;
+}
+
+PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
+                                 const pc_extract_params *params, const pc_allocator *a,
+                                 pc_panel *out)
+{
+    pc_extract_params p;
+    pc__mem m;
+    pc__rough r;
+    pc_status st;
+    unsigned char *greybuf = NULL;
+    const unsigned char *grey;
+    int gstride, W, H, rx, ry, rw, rh, i, margin;
+    pc_real *f = NULL, *u = NULL, *v = NULL;
+    pc_contour c;
+    pc_point *tmp = NULL;
+    pc__cornerset cs;
+    pc__img im;
+
+    if (!out) return PC_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    memset(&r, 0, sizeof r);
+    memset(&cs, 0, sizeof cs);
+    memset(&c, 0, sizeof c);
+    st = pc_image_check(img);
+    if (st != PC_OK) return st;
+    st = pc__params_resolve(params, &p);
+    if (st != PC_OK) return st;
+#ifndef PANELCUT_FIXED
+    if (click.x != click.x || click.y != click.y) return PC_ERR_ARG;
+#endif
+    W = img->width; H = img->height;
+    if (!(click.x >= PC_RQ(-1, 2)) || !(click.y >= PC_RQ(-1, 2)) ||
+        !(click.x < PC_RI(W) - PC_RQ(1, 2)) || !(click.y < PC_RI(H) - PC_RQ(1, 2)))
+        return PC_ERR_OUTSIDE;
+    m = pc__mem_make(a, p.max_memory);
+    out->alloc = m.a;
+    out->click = click;
+    if (img->channels == 1) { grey = img->data; gstride = img->stride; }
+    else {
+        greybuf = (unsigned char *)pc__alloc_n(&m, (size_t)W, (size_t)H);
+        if (!greybuf) { st = PC_ERR_NOMEM; goto fail; }
+        st = pc_grey(img, greybuf, W);
+        if (st != PC_OK) goto fail;
+        grey = greybuf; gstride = W;
+    }
+
+    /* Stage 1: rough boundary */
+    if ((st = pc__progress(&p, PC_STAGE_ROUGH, 0, 1)) != PC_OK) goto fail;
+    st = pc__rough_find(&m, grey, gstride, W, H, click, &p, &r);
+    if (st != PC_OK) goto fail;
+    out->diag.edge_used = r.kind;
+    out->diag.rough_points = r.n;
+
+    /* Stage 2: GVF over the panel's region only */
+    {
+        pc_real minx = r.pts[0].x, maxx = minx, miny = r.pts[0].y, maxy = miny;
+        for (i = 1; i < r.n; i++) {
+            if (r.pts[i].x < minx) minx = r.pts[i].x;
+            if (r.pts[i].x > maxx) maxx = r.pts[i].x;
+            if (r.pts[i].y < miny) miny = r.pts[i].y;
+            if (r.pts[i].y > maxy) maxy = r.pts[i].y;
+        }
+        margin = 3 * pc_r_round(r.line_w) + 8;
+        rx = pc_r_floor(minx) - margin; ry = pc_r_floor(miny) - margin;
+        rw = pc_r_floor(maxx) + margin - rx + 1; rh = pc_r_floor(maxy) + margin - ry + 1;
+        if (rx < r.x0) { rw -= r.x0 - rx; rx = r.x0; }
+        if (ry < r.y0) { rh -= r.y0 - ry; ry = r.y0; }
+        if (rx + rw > r.x0 + r.w) rw = r.x0 + r.w - rx;
+        if (ry + rh > r.y0 + r.h) rh = r.y0 + r.h - ry;
+    }
+    out->diag.region_x = rx; out->diag.region_y = ry; out->diag.region_w = rw; out->diag.region_h = rh;
+    f = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *f);
+    u = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *u);
+    v = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *v);
+    if (!f || !u || !v) { st = PC_ERR_NOMEM; goto fail; }
+    st = pc__edge_map(&m, &r, rx, ry, rw, rh, f);
+    if (st != PC_OK) goto fail;
+    if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
+    st = pc_gvf(f, rw, rh, p.gvf_mu, p.gvf_iterations, u, v, &m.a, p.progress, p.progress_user);
+    if (st != PC_OK) goto fail;
+    out->diag.gvf_iterations = p.gvf_iterations;
+    pc__free(&m, f); f = NULL;
+
+    /* Stage 3: snake */
+    if ((st = pc__progress(&p, PC_STAGE_SNAKE, 0, 1)) != PC_OK) goto fail;
+    c.pts = r.pts; c.n = r.n; c.alloc = m.a; r.pts = NULL;
+    {
+        pc_snake_params sp;
+        memset(&sp, 0, sizeof sp);
+        sp.alpha = p.snake_alpha; sp.beta = p.snake_beta; sp.gamma = p.snake_gamma;
+        sp.iterations = p.snake_iterations; sp.tolerance = p.snake_tolerance;
+        st = pc__snake_run(&m, &c, u, v, rw, rh, rx, ry, &sp, &out->diag.snake_iterations,
+                           &out->diag.snake_motion);
+        if (st != PC_OK) goto fail;
+    }
+    pc__free(&m, v); v = NULL;
+    pc__free(&m, u); u = NULL;
+
+    /* Stage 4: sub-pixel refinement */
+    if ((st = pc__progress(&p, PC_STAGE_REFINE, 0, 1)) != PC_OK) goto fail;
+    im.g = r.gs; im.w = r.w; im.h = r.h; im.stride = r.w; im.x0 = r.x0; im.y0 = r.y0;
+    im.paper = r.paper; im.ink = r.ink; im.kind = r.kind;
+    tmp = (pc_point *)pc__alloc_n(&m, (size_t)c.n, sizeof *tmp);
+    if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
+    out->diag.refine_points = pc__refine_points(&im, c.pts, c.n, r.line_w,
+                                                PC_RI(pc_r_round(r.line_w) + 2), tmp);
+    pc__free(&m, tmp); tmp = NULL;
+
+    /* Stage 5: corners and darts */
+    if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
+    {
+        pc_real round_r = r.kind == PC_EDGE_LINE ? PC_RI(pc_r_round(r.line_w) + 1) : PC_RI(2);
+        st = pc__corners_and_darts(&m, &c.pts, &c.n, &im, r.line_w, round_r, &p, &cs);
+        if (st != PC_OK) goto fail;
+    }
+
+    /* Stage 6: Bezier fit */
+    if ((st = pc__progress(&p, PC_STAGE_BEZIER, 0, 1)) != PC_OK) goto fail;
+    st = pc__fit_panel(&m, out, c.pts, c.n, &cs, p.err_max);
+    if (st != PC_OK) goto fail;
+    {   /* darts: apex and the nearest corners either side as leg ends */
+        int nd = 0;
+        for (i = 0; i < cs.n; i++) nd += cs.c[i].dart;
+        if (nd) {
+            out->darts = (pc_dart *)pc__alloc_out(&m, (size_t)nd, sizeof *out->darts);
+            if (!out->darts) { st = PC_ERR_NOMEM; goto fail; }
+            for (i = 0; i < cs.n; i++) {
+                pc__corner *pv = &cs.c[(i - 1 + cs.n) % cs.n], *nx = &cs.c[(i + 1) % cs.n];
+                if (!cs.c[i].dart) continue;
+                out->darts[out->n_darts].apex = cs.c[i].at;
+                out->darts[out->n_darts].legs[0] = cs.n > 1 ? pv->at : cs.c[i].at;
+                out->darts[out->n_darts].legs[1] = cs.n > 1 ? nx->at : cs.c[i].at;
+                out->n_darts++;
+            }
+        }
+    }
+    out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)c.n, sizeof *out->boundary);
+    if (!out->boundary) { st = PC_ERR_NOMEM; goto fail; }
+    memcpy(out->boundary, c.pts, (size_t)c.n * sizeof *c.pts);
+    out->n_boundary = c.n;
+    pc__free(&m, c.pts); c.pts = NULL;
+    out->area = pc_bezier_chain_area(out->segments, out->n_segments);
+    out->perimeter = pc_bezier_chain_length(out->segments, out->n_segments);
+    out->diag.dart_candidates = cs.n;
+    pc__free(&m, cs.c);
+    pc__rough_free(&m, &r);
+    pc__free(&m, greybuf);
+    out->diag.peak_memory = m.peak;
+    return PC_OK;
+fail:
+    pc__free(&m, cs.c);
+    pc__free(&m, tmp);
+    pc__free(&m, c.pts);
+    pc__free(&m, v);
+    pc__free(&m, u);
+    pc__free(&m, f);
+    pc__rough_free(&m, &r);
+    pc__free(&m, greybuf);
+    pc_panel_free(out);
+    memset(out, 0, sizeof *out);
+    return st;
+}
+
+PCDEF pc_status pc_panel_sample(const pc_panel *panel, pc_real spacing, const pc_allocator *a,
+                                pc_point **pts, int *n)
+{
+    if (pts) *pts = NULL;
+    if (n) *n = 0;
+    if (!panel || !pts || !n || !panel->segments || panel->n_segments < 1) return PC_ERR_ARG;
+    return pc_bezier_sample(panel->segments, panel->n_segments, spacing, a, pts, n);
+}
+
+PCDEF pc_status pc_extract_workspace_size(int w, int h, const pc_extract_params *p, size_t *bytes)
+{
+    size_t px, per;
+    (void)p;
+    if (!bytes) return PC_ERR_ARG;
+    *bytes = 0;
+    if (w < 1 || h < 1 || w > PC_MAX_SIDE || h > PC_MAX_SIDE) return PC_ERR_SIZE;
+    px = (size_t)w * h;
+    /* grey copy 1 + window (gs 1, labels 1, stack 4, dist 2, trace 8) + region
+       (f, u, v 12; GVF temporaries 20; blur 1+2) per pixel, plus contour work */
+    per = 1 + 16 + 35;
+    if (px > ((size_t)-1 - 65536) / per / 2) return PC_ERR_SIZE;
+    *bytes = px * per + (size_t)(w + h) * 4096 + 65536;
+    return PC_OK;
+}
 /* ==== PANEL-END */
 
 /* ==== WRITERS-BEGIN */
