@@ -409,23 +409,37 @@ static int pc__gauss_radius(int32_t s8)
     return r < 1 ? 1 : r;
 }
 
-/* Sampled Gaussian taps (2r+1 of them), summing exactly to 2^PC_GAUSS_SHIFT. */
+/* Sampled Gaussian taps (2r+1 of them), summing exactly to 2^PC_GAUSS_SHIFT:
+   floors of the exact values, the deficit given to the largest remainders
+   (the centre for an odd unit, symmetric pairs for the rest), so no tap is
+   a whole unit off its exact value. */
 static void pc__gauss_make_taps(int32_t s8, int r, int32_t *taps)
 {
-    int64_t g[PC__GAUSS_RMAX + 1], total = 0;
-    int32_t side = 0;
+    int64_t g[PC__GAUSS_RMAX + 1], rem[PC__GAUSS_RMAX + 1], total = 0;
+    int32_t sum = 0, deficit;
     int x;
     for (x = 0; x <= r; x++) {
         int64_t t = ((int64_t)x * x << 45) / ((int64_t)s8 * s8); /* x^2 / (2 sigma^2), Q30 */
         g[x] = pc__exp_neg_q30(t);
         total += x ? 2 * g[x] : g[x];
     }
-    for (x = 1; x <= r; x++) {
-        int32_t v = (int32_t)((g[x] * (1 << PC_GAUSS_SHIFT) + total / 2) / total);
-        taps[r + x] = taps[r - x] = v;
-        side += 2 * v;
+    for (x = 0; x <= r; x++) {
+        int64_t q = g[x] * (1 << PC_GAUSS_SHIFT);
+        taps[r + x] = taps[r - x] = (int32_t)(q / total);
+        rem[x] = q % total;
+        sum += x ? 2 * taps[r + x] : taps[r];
     }
-    taps[r] = (1 << PC_GAUSS_SHIFT) - side;
+    deficit = (1 << PC_GAUSS_SHIFT) - sum; /* 0 <= deficit <= 2r + 1 */
+    if (deficit & 1) { taps[r]++; deficit--; rem[0] = -1; }
+    while (deficit >= 2) {
+        int best = -1;
+        for (x = 1; x <= r; x++) if (rem[x] >= 0 && (best < 0 || rem[x] > rem[best])) best = x;
+        if (best < 0) { taps[r] += deficit; break; }
+        taps[r + best]++;
+        taps[r - best]++;
+        rem[best] = -1;
+        deficit -= 2;
+    }
 }
 
 PCDEF pc_status pc_gaussian_taps(pc_real sigma, int32_t *taps, int max_taps, int *radius)

@@ -442,8 +442,8 @@ PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int 
    pts[0..n-1] is closed (first point not repeated); duplicate points are
    ignored. *segs (n_segs curves, a closed chain: seg[i].p[3] ==
    seg[i+1].p[0] exactly, the last ends at the first's start, which is a
-   breakpoint) is allocated with a->alloc (malloc when a is NULL): free it
-   with a->free(a->user, *segs) (free() when a is NULL). *max_error (may be
+   breakpoint) is a plain allocation of a (malloc when a is NULL): free it
+   with pc_free(a, *segs). *max_error (may be
    NULL) = largest distance from an input point to its segment, at its
    parameter after Newton re-parameterisation (an upper bound of the
    distance to the curve). PC_ERR_ARG: NULL pts/segs/n_segs, n_breaks < 0,
@@ -459,7 +459,7 @@ PCDEF pc_point pc_bezier_point(const pc_bezier *b, pc_real t);
 /* The closed chain segs[0..n_segs-1] sampled so that consecutive points
    (and the last and first) are at most spacing px apart; the first point of
    every segment is a sample, the chain's first point is not repeated. *pts
-   is allocated as pc_bezier_fit's *segs (free with a->free, or free()).
+   is a plain allocation of a: free it with pc_free(a, *pts).
    PC_ERR_ARG NULL pointers, PC_ERR_SIZE n_segs < 1, PC_ERR_RANGE spacing
    <= 0, PC_ERR_LIMIT more than 2^24 points. */
 PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spacing,
