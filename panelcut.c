@@ -2356,6 +2356,19 @@ static int pc__intersect(pc_point c1, pc_point d1, pc_point c2, pc_point d2, pc_
     return 1;
 }
 
+/* Even-odd test: is x inside the closed polygon p? */
+static int pc__inside(const pc_point *p, int n, pc_point x)
+{
+    int i, j, in = 0;
+    for (i = 0, j = n - 1; i < n; j = i++) {
+        if ((p[i].y > x.y) != (p[j].y > x.y)) {
+            pc_real t = PC__DIV(x.y - p[i].y, p[j].y - p[i].y);
+            if (x.x < p[i].x + PC__MUL(t, p[j].x - p[i].x)) in = !in;
+        }
+    }
+    return in;
+}
+
 static pc_real pc__cos_at(const pc_point *p, int n, int i, int k, int *concave)
 {
     pc_point a = p[(i - k % n + n) % n], b = p[(i + k) % n], o = p[i];
@@ -2446,16 +2459,19 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             order[j + 1] = v;
         }
         for (j = 0; j < nc && cs->n < cs->cap; j++) {
-            int ci = order[j], concave, k1, k2, ok, t, clash = 0;
+            int ci = order[j], concave, k1, k2, ok, t, clash = 0, dartlike;
             pc_point x, ca, da, cb, db;
             pc_real cang, c0 = pc__cos_at(q, n, ci, k, &concave), reach;
-            int dartlike = concave && c0 > cdart;
             k1 = 2 * w + 2 + rr;
-            if (dartlike) k1 = 2 * w + 4;
             k2 = k1 + (k1 > 12 ? k1 : 12);
             if (k2 * 4 > n) continue;
             ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
-            if (ok && dartlike && cang > cdart) {
+            if (!ok) continue;
+            /* the true corner lies inside the traced polygon exactly when the
+               panel's corner is concave (the trace rounds it outwards) */
+            concave = pc__inside(q, n, x);
+            dartlike = concave && c0 > cdart && cang > cdart;
+            if (dartlike) {
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
                 pc_real s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
                 pc_real c2 = PC_RI(1) - s2, tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
