@@ -1534,6 +1534,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
    trace of that region is closed by construction; the snake and the
    refinement then move it onto the line's centre or the step edge. */
 
+#define PC__FILL_OPEN 2 /* px: opening of a cut piece's mask */
 #define PC__L_OUT 0
 #define PC__L_MASK 1
 #define PC__L_COMP 2
@@ -1781,7 +1782,9 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         if (hi - lo < 16) { st = PC_ERR_NO_EDGE; goto done; }
         thr = (hi + lo + 1) / 2;
         for (k = 0; k < n; k++) lab[k] = r->gs[k] > thr ? PC__L_MASK : PC__L_OUT;
-        pc__open_region(lab, dist, w, h, 2);
+        /* drop bright streaks of the table (wood grain, mat lines), then
+           bridge print inside the piece */
+        pc__open_region(lab, dist, w, h, PC__FILL_OPEN);
         pc__close_mask(lab, dist, w, h, 3);
     }
     /* bridge small gaps of a worn line: dilate the mask */
@@ -1851,7 +1854,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
 
     /* opening removes attachments thinner than about two line widths */
     {
-        int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : 2;
+        int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : PC__FILL_OPEN;
         size_t best_area = 0, area;
         int best = -1, touch = 0;
         pc__open_region(lab, dist, w, h, ro);
@@ -3546,7 +3549,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     /* Stage 5: corners and darts */
     if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
     {
-        pc_real round_r = r.kind == PC_EDGE_LINE ? PC_RI(pc_r_round(r.line_w) + 1) : PC_RI(2);
+        pc_real round_r = r.kind == PC_EDGE_LINE ? PC_RI(pc_r_round(r.line_w) + 1) : PC_RI(PC__FILL_OPEN);
         st = pc__corners_and_darts(&m, &c.pts, &c.n, &im, r.line_w, round_r, &p, &cs);
         if (st != PC_OK) goto fail;
     }
