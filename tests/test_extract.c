@@ -1,0 +1,260 @@
+/* test_extract.c - panel extraction against ground truth: the generated
+   fixtures (analytic panels, exact truth) and copies of patterns-dev sheets
+   (FreeSewing patterns rendered as scans). Each TEST is one behaviour; the
+   measured values are printed. Fill-mode photos (cut pieces on a table) are
+   not asserted yet: see the README's accuracy section. */
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+#include "panelcut.h"
+#include "pc_test.h"
+#include "pct_eval.h"
+
+typedef struct ex_result { pct_score s; int status; int n_darts; } ex_result;
+
+static unsigned char *load_grey(const char *json, int *w, int *h)
+{
+    char png[512];
+    int c;
+    snprintf(png, sizeof png, "%.*s.png", (int)(strlen(json) - 5), json);
+    return stbi_load(png, w, h, &c, 1);
+}
+
+/* Extracts panel i of sheet at click (cx, cy) and scores it. */
+static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px, int w, int h,
+                            double cx, double cy)
+{
+    ex_result r;
+    pc_image img;
+    pc_extract_params p;
+    pc_panel pn;
+    memset(&r, 0, sizeof r);
+    memset(&p, 0, sizeof p);
+    img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
+    p.px_per_mm = PC_R(sh->px_per_mm);
+    r.status = pc_extract_panel(&img, pc_point_make(PC_R(cx), PC_R(cy)), &p, NULL, &pn);
+    if (r.status == PC_OK) {
+        pc_point *sp; int ns, k; pct_pt *pp, ap[32];
+        if (pc_panel_sample(&pn, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
+            pp = (pct_pt *)malloc(sizeof *pp * (size_t)ns);
+            for (k = 0; k < ns; k++) {
+#ifdef PANELCUT_FIXED
+                pp[k].x = sp[k].x / 65536.0; pp[k].y = sp[k].y / 65536.0;
+#else
+                pp[k].x = sp[k].x; pp[k].y = sp[k].y;
+#endif
+            }
+            for (k = 0; k < pn.n_darts && k < 32; k++) {
+#ifdef PANELCUT_FIXED
+                ap[k].x = pn.darts[k].apex.x / 65536.0; ap[k].y = pn.darts[k].apex.y / 65536.0;
+#else
+                ap[k].x = pn.darts[k].apex.x; ap[k].y = pn.darts[k].apex.y;
+#endif
+            }
+            r.n_darts = pn.n_darts;
+            pct_score_panel(&sh->panels[i], pp, ns, ap, pn.n_darts < 32 ? pn.n_darts : 32, &r.s);
+            free(pp);
+            pc_free(NULL, sp);
+        } else r.status = -1;
+        pc_panel_free(&pn);
+    }
+    return r;
+}
+
+/* Line-drawn sheets: every panel within the accuracy targets. */
+static void check_line_sheets(const char **sheets, int n, int want_darts)
+{
+    int a, i, total = 0;
+    double sum = 0, worst_mean = 0, worst_haus = 0;
+    for (a = 0; a < n; a++) {
+        pct_sheet sh; char err[256], path[512]; int w, h;
+        unsigned char *px;
+        snprintf(path, sizeof path, PCT_FIXTURES "%s", sheets[a]);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "%s: image", path);
+        if (!px) { pct_sheet_free(&sh); continue; }
+        for (i = 0; i < sh.n_panels; i++) {
+            ex_result r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
+            CHECK(r.status == PC_OK, "%s %s: %s", sheets[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK) continue;
+            NOTE("%-28s %-22s mean %.3f p95 %.3f haus %.2f darts %d/%d false %d", sheets[a], sh.panels[i].name,
+                 r.s.mean_sym, r.s.p95_sym, r.s.hausdorff, r.s.darts_found, r.s.darts_true, r.s.false_darts);
+            CHECK(r.s.mean_sym <= 0.25, "%s %s mean %.3f", sheets[a], sh.panels[i].name, r.s.mean_sym);
+            CHECK(r.s.p95_sym <= 0.75, "%s %s p95 %.3f", sheets[a], sh.panels[i].name, r.s.p95_sym);
+            CHECK(r.s.hausdorff <= 3.0, "%s %s hausdorff %.2f", sheets[a], sh.panels[i].name, r.s.hausdorff);
+            CHECK(r.s.false_darts == 0, "%s %s false darts %d", sheets[a], sh.panels[i].name, r.s.false_darts);
+            if (want_darts)
+                CHECK(r.s.darts_found == r.s.darts_true, "%s %s darts %d/%d", sheets[a], sh.panels[i].name,
+                      r.s.darts_found, r.s.darts_true);
+            sum += r.s.mean_sym; total++;
+            if (r.s.mean_sym > worst_mean) worst_mean = r.s.mean_sym;
+            if (r.s.hausdorff > worst_haus) worst_haus = r.s.hausdorff;
+        }
+        stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+    NOTE("%d panels: mean of means %.3f, worst mean %.3f, worst hausdorff %.2f", total, total ? sum / total : 0,
+         worst_mean, worst_haus);
+    CHECK(total > 0 && sum / total <= 0.12, "set mean %.3f", total ? sum / total : 0);
+}
+
+/* Generated line panels with darts, notches, seams, JPEG and a neighbour. */
+TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
+{
+    static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
+                              "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
+                              "gen-line-thin.json"};
+    check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
+}
+
+/* FreeSewing sheets whose panels meet every target today (brian front and
+   sleeve, the small charlie pieces). The others are listed in the README's
+   accuracy table with what still misses (corner overshoot, closed darts). */
+TEST(patterns_dev_panels_meet_the_accuracy_targets)
+{
+    static const char *ok[] = {"patterns-dev/brian-m36-2.json", "patterns-dev/brian-m44-1.json",
+                               "patterns-dev/charlie-m36-4.json"};
+    check_line_sheets(ok, (int)(sizeof ok / sizeof *ok), 0);
+}
+
+/* A click anywhere within 10 px of the outline gives the same outline. */
+TEST(clicks_within_10px_of_the_outline_give_the_same_outline)
+{
+    pct_sheet sh; char err[256]; int w, h, k, worst_i = -1;
+    unsigned char *px;
+    double worst = 0;
+    const char *path = PCT_FIXTURES "gen-line-block.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    if (!px) { pct_sheet_free(&sh); return; }
+    for (k = 0; k < 8; k++) {
+        static const int dx[8] = {10, -10, 0, 0, 7, -7, 7, -7}, dy[8] = {0, 0, 10, -10, 7, 7, -7, -7};
+        ex_result r = extract_at(&sh, 0, px, w, h, sh.panels[0].click.x + dx[k], sh.panels[0].click.y + dy[k]);
+        CHECK(r.status == PC_OK, "offset %d: %s", k, pc_status_str((pc_status)r.status));
+        if (r.status != PC_OK) continue;
+        if (r.s.mean_sym > worst) { worst = r.s.mean_sym; worst_i = k; }
+        CHECK(r.s.mean_sym <= 0.25, "offset (%d,%d) mean %.3f", dx[k], dy[k], r.s.mean_sym);
+    }
+    NOTE("8 offset clicks: worst mean %.3f (offset %d)", worst, worst_i);
+    stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
+static unsigned char *blank(int w, int h, unsigned char v)
+{
+    unsigned char *p = (unsigned char *)malloc((size_t)w * h);
+    memset(p, v, (size_t)w * h);
+    return p;
+}
+
+TEST(bad_input_gives_named_statuses)
+{
+    unsigned char *white = blank(200, 200, 240), *black = blank(200, 200, 5);
+    pc_image img = {200, 200, 200, 1, white};
+    pc_extract_params p;
+    pc_panel pn;
+    int x, y;
+    memset(&p, 0, sizeof p);
+    CHECK(pc_extract_panel(NULL, pc_point_make(PC_RI(5), PC_RI(5)), NULL, NULL, &pn) == PC_ERR_ARG, "NULL image");
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(5), PC_RI(5)), NULL, NULL, NULL) == PC_ERR_ARG, "NULL out");
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(-5), PC_RI(5)), NULL, NULL, &pn) == PC_ERR_OUTSIDE, "click outside");
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(5), PC_RI(500)), NULL, NULL, &pn) == PC_ERR_OUTSIDE, "click below");
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(100), PC_RI(100)), NULL, NULL, &pn) == PC_ERR_NO_EDGE, "all white");
+    img.data = black;
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(100), PC_RI(100)), NULL, NULL, &pn) == PC_ERR_NO_EDGE, "all black");
+    /* a click on blank paper farther than the search radius from a line */
+    img.data = white;
+    for (y = 20; y < 180; y++) for (x = 20; x < 180; x++)
+        if (x < 23 || x > 176 || y < 23 || y > 176) white[y * 200 + x] = 30;
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(100), PC_RI(100)), NULL, NULL, &pn) == PC_ERR_NO_EDGE, "far from the line");
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(22), PC_RI(100)), NULL, NULL, &pn) == PC_OK, "square panel");
+    if (pn.n_segments) {
+        NOTE("drawn square 154x154 (centre line 21.5..177.5): area %.1f, perimeter %.1f, %d segments",
+             (double)pn.area, (double)pn.perimeter, pn.n_segments);
+        pc_panel_free(&pn);
+    }
+    /* a panel cut off by the image border */
+    memset(white, 240, 200 * 200);
+    for (y = 0; y < 150; y++) for (x = 50; x < 150; x++)
+        if (x < 53 || x > 146 || y > 146) white[y * 200 + x] = 30;
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(51), PC_RI(80)), NULL, NULL, &pn) == PC_ERR_BORDER, "cut off by the border");
+    p.err_max = PC_RI(-1);
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(51), PC_RI(80)), &p, NULL, &pn) == PC_ERR_RANGE, "err_max < 0");
+    p.err_max = 0; p.gvf_mu = PC_RI(1);
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(51), PC_RI(80)), &p, NULL, &pn) == PC_ERR_RANGE, "mu > 1/4");
+    p.gvf_mu = 0; p.edge = (pc_edge_kind)7;
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(51), PC_RI(80)), &p, NULL, &pn) == PC_ERR_RANGE, "edge kind");
+    img.channels = 0;
+    CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(51), PC_RI(80)), NULL, NULL, &pn) == PC_ERR_ARG, "channels 0");
+    free(white); free(black);
+}
+
+/* The trace of a filled square is its boundary, clockwise, closed. */
+TEST(moore_trace_of_a_square_is_its_clockwise_boundary)
+{
+    unsigned char m[20 * 20];
+    int xs[200], ys[200], n = 0, i;
+    long area2 = 0;
+    memset(m, 0, sizeof m);
+    for (i = 0; i < 400; i++) if (i % 20 >= 5 && i % 20 < 15 && i / 20 >= 5 && i / 20 < 15) m[i] = 1;
+    CHECK(pc_trace_boundary(m, 20, 20, 20, 5, 5, xs, ys, 200, &n) == PC_OK, "trace");
+    CHECK(n == 36, "boundary pixels %d (expected 36)", n);
+    for (i = 0; i < n; i++) {
+        int j = (i + 1) % n;
+        area2 += (long)xs[i] * ys[j] - (long)xs[j] * ys[i];
+        CHECK(abs(xs[j] - xs[i]) <= 1 && abs(ys[j] - ys[i]) <= 1, "step %d not 8-connected", i);
+    }
+    CHECK(area2 > 0, "clockwise on screen: twice the area %ld", area2);
+    NOTE("36 boundary pixels, twice the shoelace area %ld (9x9 = 81 -> 162)", area2);
+    CHECK(area2 == 162, "shoelace %ld", area2);
+    CHECK(pc_trace_boundary(m, 20, 20, 20, 0, 0, xs, ys, 200, &n) == PC_ERR_ARG, "start off the object");
+}
+
+/* The semi-implicit snake, started on the rough trace of a disc of radius 70,
+   settles in a radial field on the circle of radius 60 it points to. */
+TEST(snake_in_a_radial_field_settles_on_the_target_circle)
+{
+    int w = 200, h = 200, x, y, i, it = 0;
+    pc_real *u = (pc_real *)malloc(sizeof *u * (size_t)(w * h)), *v = (pc_real *)malloc(sizeof *v * (size_t)(w * h)), motion;
+    pc_contour c;
+    unsigned char *m = blank(w, h, 0);
+    double worst = 0;
+    for (y = 0; y < h; y++) for (x = 0; x < w; x++) {
+        double dx = x - 100, dy = y - 100, r = sqrt(dx * dx + dy * dy), g = (60 - r) * 0.5;
+        if (g > 0.5) g = 0.5;
+        if (g < -0.5) g = -0.5;
+        u[y * w + x] = r > 0 ? PC_R(g * dx / r) : 0;
+        v[y * w + x] = r > 0 ? PC_R(g * dy / r) : 0;
+        if (r < 70) m[y * w + x] = 1;
+    }
+    {
+        pc_extract_params p; pc_contour t;
+        memset(&p, 0, sizeof p); p.edge = PC_EDGE_FILL;
+        for (i = 0; i < w * h; i++) m[i] = m[i] ? 230 : 20;
+        CHECK(pc_rough_contour(m, w, h, w, pc_point_make(PC_RI(100), PC_RI(31)), &p, NULL, &t, NULL) == PC_OK, "rough of a disc");
+        c = t;
+    }
+    if (c.pts) {
+        CHECK(pc_snake(&c, u, v, w, h, 0, 0, NULL, &it, &motion) == PC_OK, "snake");
+        for (i = 0; i < c.n; i++) {
+            double dx = c.pts[i].x - 100.0, dy = c.pts[i].y - 100.0, e = fabs(sqrt(dx * dx + dy * dy) - 60);
+            if (e > worst) worst = e;
+        }
+        NOTE("%d points after %d iterations: worst radius error %.3f px", c.n, it, worst);
+        CHECK(worst < 0.25, "worst radius error %.3f", worst);
+        pc_contour_free(&c);
+    }
+    free(u); free(v); free(m);
+}
+
+int main(void)
+{
+    RUN(moore_trace_of_a_square_is_its_clockwise_boundary);
+    RUN(snake_in_a_radial_field_settles_on_the_target_circle);
+    RUN(bad_input_gives_named_statuses);
+    RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
+    RUN(patterns_dev_panels_meet_the_accuracy_targets);
+    RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
+    return TEST_SUMMARY();
+}
