@@ -25,7 +25,7 @@ TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
 TEST_DEPS = $(wildcard tests/*.h)
 EXAMPLES = $(B)/panelcut $(B)/demo_kernels
 
-.PHONY: all lib examples test test-plain test-san demo eval bench clean check-stb
+.PHONY: all lib examples test test-plain test-san test-cli demo eval bench clean check-stb
 all: lib examples
 lib: $(B)/libpanelcut.a
 
@@ -53,11 +53,21 @@ $(B)/tests-san/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	$(CC) -std=c99 -Wall -Wextra $(DEFS) $(SANFLAGS) -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
 
 # The whole suite runs twice: optimised, then under ASan+UBSan.
-test: check-stb $(TESTS) $(TESTS_SAN)
-	@sh tests/run.sh $(TESTS) $(TESTS_SAN)
+# The tool's end-to-end tests (tests/test_cli.sh on $(B)/panelcut) join the
+# suite once the extraction is in panelcut.c (the tool links only then).
+ifneq ($(shell grep -c 'pc_extract_panel.const pc_image' panelcut.c),0)
+CLI_BIN  = $(B)/panelcut
+CLI_TEST = tests/test_cli.sh
+endif
 
-test-plain: check-stb $(TESTS)
-	@sh tests/run.sh $(TESTS)
+test: check-stb $(TESTS) $(TESTS_SAN) $(CLI_BIN)
+	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(TESTS_SAN) $(CLI_TEST)
+
+test-plain: check-stb $(TESTS) $(CLI_BIN)
+	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(CLI_TEST)
+
+test-cli: check-stb $(B)/panelcut
+	@PANELCUT_BIN=$(B)/panelcut sh tests/run.sh tests/test_cli.sh
 
 demo: check-stb $(B)/demo_kernels
 	$(B)/demo_kernels fixtures/demo-sheet.png build/demo-kernels.png
