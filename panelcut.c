@@ -2413,6 +2413,33 @@ static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_po
     return pc__intersect(*ca, *da, *cb, *db, x);
 }
 
+/* Line mode: is there ink all along a -> b? The weakest sample's darkness
+   (best of three across the segment) must reach half the line's. Keeps a
+   corner snap that two curved sides would throw off the line. */
+static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
+{
+    pc_real len = pc__hypot(b.x - a.x, b.y - a.y), t, nx, ny;
+    int steps, s;
+    if (im->kind != PC_EDGE_LINE) return 1;
+    steps = pc_r_round(len) + 1;
+    nx = len > 0 ? PC__DIV(-(b.y - a.y), len) : 0;
+    ny = len > 0 ? PC__DIV(b.x - a.x, len) : 0;
+    for (s = 0; s <= steps; s++) {
+        pc_point p, n;
+        pc_real best = 0, d, o;
+        t = PC_RQ(s, 1) / steps;
+        p.x = a.x + PC__MUL(t, b.x - a.x);
+        p.y = a.y + PC__MUL(t, b.y - a.y);
+        n.x = nx; n.y = ny;
+        for (o = -PC_RI(1); o <= PC_RI(1); o += PC_RQ(1, 2)) {
+            d = pc__profile(im, p, n, o);
+            if (d > best) best = d;
+        }
+        if (best < PC_RQ(1, 2)) return 0;
+    }
+    return 1;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
@@ -2490,6 +2517,10 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             }
             if (!ok) continue;
             if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
+            {   /* the splice S -> X -> E must run on the stroke */
+                pc_point sa = q[((ci - k1) % n + n) % n], sb = q[(ci + k1) % n];
+                if (!pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) continue;
+            }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;
                 if (d < 0) d = -d;
@@ -2554,7 +2585,6 @@ done:
     pc__free(m, k1s);
     pc__free(m, order);
     pc__free(m, cosv);
-    (void)im;
     return st;
 }
 
