@@ -2491,7 +2491,7 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
         for (j = 0; j < nc && cs->n < cs->cap; j++) {
             int ci = order[j], concave, k1, k2, ok, t, clash = 0, dartlike;
             pc_point x, ca, da, cb, db;
-            pc_real cang, c0 = pc__cos_at(q, n, ci, k, &concave), reach;
+            pc_real cang, reach;
             k1 = 2 * w + 2 + rr;
             k2 = k1 + (k1 > 12 ? k1 : 12);
             if (k2 * 4 > n) continue;
@@ -2500,7 +2500,7 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
             concave = pc__inside(q, n, x);
-            dartlike = concave && c0 > cdart && cang > cdart;
+            dartlike = concave && cang > cdart; /* legs meet at less than T1 */
             if (dartlike) {
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
                 pc_real s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
@@ -2511,7 +2511,7 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                     if (k2 * 4 > n) continue;
                     ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
                 }
-                reach = PC_RI(k1 + 3 * w);
+                reach = PC_RI(2 * k1 + 3 * w); /* the trace may stop short of the apex */
             } else {
                 reach = PC_RI(k1 + 2 * w);
             }
