@@ -507,77 +507,116 @@ static void pc__box_row(const uint16_t *pad, int w, int r, uint16_t *out)
     }
 }
 
-/* Vertical running-sum box over a u16 plane (stride w) into out rows; each
-   output row goes to orow (which may be a row of out) then to store. */
-static void pc__box_col(const uint16_t *in, int w, int h, int r, int sh, uint32_t *acc,
-                        uint16_t *out, void *dst, int is16, size_t ds, uint16_t *orow)
+/* The box path as a row pipeline: horizontal passes (three running sums
+   per row), then three vertical running-sum stages, each keeping a ring of
+   the 2r+2 input rows it still needs. Memory is O(w r), never a plane, and
+   the cost per pixel does not depend on sigma. */
+typedef struct pc__vstage {
+    int r, L, got, out, sh;
+    uint16_t *ring; /* input row i at slot i % L */
+    uint32_t *acc;
+    uint64_t recip;
+} pc__vstage;
+
+typedef struct pc__boxpipe {
+    const void *src;
+    size_t ss;
+    int is16, w, h;
+    int rad[3];
+    uint16_t *pad, *rowb;
+    pc__vstage st[3];
+} pc__boxpipe;
+
+static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst);
+
+/* Makes input rows up to upto (< h) of stage s available. */
+static void pc__box_feed(pc__boxpipe *p, int s, int upto)
 {
-    int width = 2 * r + 1, x, y, k;
-    uint64_t recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
-    uint64_t half = (uint64_t)1 << (sh - 1);
-    for (x = 0; x < w; x++) acc[x] = 0;
-    for (k = -r; k <= r; k++) {
-        int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
-        const uint16_t *s = in + (size_t)yy * (size_t)w;
-        for (x = 0; x < w; x++) acc[x] += s[x];
-    }
-    for (y = 0; y < h; y++) {
-        int lo = y - r < 0 ? 0 : y - r, hi = y + r + 1 >= h ? h - 1 : y + r + 1;
-        const uint16_t *sl = in + (size_t)lo * (size_t)w, *sh_ = in + (size_t)hi * (size_t)w;
-        uint16_t *o = out ? out + (size_t)y * (size_t)w : orow;
-        for (x = 0; x < w; x++) o[x] = (uint16_t)(((uint64_t)acc[x] * recip + half) >> sh);
-        if (!out) {
-            if (is16) {
-                memcpy((uint16_t *)dst + (size_t)y * ds, o, (size_t)w * sizeof(uint16_t));
-            } else {
-                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (unsigned char)o[x];
-            }
+    pc__vstage *v = &p->st[s];
+    while (v->got <= upto) {
+        uint16_t *d = v->ring + (size_t)(v->got % v->L) * (size_t)p->w;
+        if (s == 0) {
+            pc__load_pad(p->src, p->is16, (size_t)v->got * p->ss, p->w, p->rad[0], p->is16 ? 0 : 8, p->pad);
+            pc__box_row(p->pad, p->w, p->rad[0], p->rowb);
+            pc__load_pad(p->rowb, 1, 0, p->w, p->rad[1], 0, p->pad);
+            pc__box_row(p->pad, p->w, p->rad[1], p->rowb);
+            pc__load_pad(p->rowb, 1, 0, p->w, p->rad[2], 0, p->pad);
+            pc__box_row(p->pad, p->w, p->rad[2], d);
+        } else {
+            pc__box_emit(p, s - 1, d);
         }
-        for (x = 0; x < w; x++) acc[x] += (uint32_t)sh_[x] - (uint32_t)sl[x];
+        v->got++;
     }
 }
 
+/* Produces the next output row of vertical stage s into dst. */
+static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
+{
+    pc__vstage *v = &p->st[s];
+    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi;
+    uint64_t half = (uint64_t)1 << (v->sh - 1);
+    const uint16_t *a, *b;
+    if (y == 0) {
+        pc__box_feed(p, s, r < h - 1 ? r : h - 1);
+        for (x = 0; x < w; x++) v->acc[x] = 0;
+        for (k = -r; k <= r; k++) {
+            int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
+            const uint16_t *q = v->ring + (size_t)(yy % v->L) * (size_t)w;
+            for (x = 0; x < w; x++) v->acc[x] += q[x];
+        }
+    }
+    for (x = 0; x < w; x++) dst[x] = (uint16_t)(((uint64_t)v->acc[x] * v->recip + half) >> v->sh);
+    hi = y + r + 1 >= h ? h - 1 : y + r + 1;
+    lo = y - r < 0 ? 0 : y - r;
+    pc__box_feed(p, s, hi);
+    a = v->ring + (size_t)(hi % v->L) * (size_t)w;
+    b = v->ring + (size_t)(lo % v->L) * (size_t)w;
+    for (x = 0; x < w; x++) v->acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
+    v->out++;
+}
+
 /* Gaussian blur of a u8 (is16 = 0) or u16 plane; dst may be src. s8 is the
-   range-checked Q8 sigma. Exact sampled kernel up to PC_GAUSS_EXACT_MAX,
-   three running-sum box passes above. */
+   range-checked Q8 sigma. Exact sampled kernel up to PC_GAUSS_EXACT_MAX
+   (a ring of 2r+1 horizontally filtered rows), three running-sum box passes
+   above. Both stream rows, so in-place works: row y of dst is written after
+   every source row it depends on has been read, and later reads are below. */
 static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, size_t ds,
                            int is16, int w, int h, int32_t s8)
 {
-    size_t n = (size_t)w * (size_t)h;
-    uint16_t *A, *B = NULL, *pad, *rowb, *orow;
-    uint32_t *acc;
-    int x, y, k;
+    uint16_t *ring = NULL, *pad = NULL, *rowb = NULL, *orow = NULL;
+    uint32_t *acc = NULL;
+    int x, y, k, i;
     pc_status st = PC_OK;
     if (s8 <= PC_GAUSS_EXACT_MAX * 256) {
         int32_t taps[2 * 9 + 1];
-        int r = pc__gauss_radius(s8);
+        int r = pc__gauss_radius(s8), L = 2 * r + 1, got = 0;
         int hs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT - 8, vs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT + 8;
         pc__gauss_make_taps(s8, r, taps);
-        A = (uint16_t *)pc__alloc_n(m, n, sizeof(uint16_t));
+        ring = (uint16_t *)pc__alloc_n(m, (size_t)L * (size_t)w, sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)r + 1, sizeof(uint16_t));
         acc = (uint32_t *)pc__alloc_n(m, (size_t)w, sizeof(uint32_t));
-        orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        if (!A || !pad || !acc || !orow) { st = PC_ERR_NOMEM; goto done_exact; }
+        if (!ring || !pad || !acc) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
-            const uint16_t *c = pad + r;
-            uint16_t *o = A + (size_t)y * (size_t)w;
+            int need = y + r < h - 1 ? y + r : h - 1;
+            const uint16_t *c;
             uint32_t t0 = (uint32_t)taps[r];
-            pc__load_pad(src, is16, (size_t)y * ss, w, r, 0, pad);
-            for (x = 0; x < w; x++) acc[x] = t0 * c[x];
-            for (k = 1; k <= r; k++) {
-                uint32_t tk = (uint32_t)taps[r + k];
-                for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)c[x - k] + c[x + k]);
+            while (got <= need) { /* horizontal pass of source row got */
+                const uint16_t *pc = pad + r;
+                uint16_t *o = ring + (size_t)(got % L) * (size_t)w;
+                pc__load_pad(src, is16, (size_t)got * ss, w, r, 0, pad);
+                for (x = 0; x < w; x++) acc[x] = t0 * pc[x];
+                for (k = 1; k <= r; k++) {
+                    uint32_t tk = (uint32_t)taps[r + k];
+                    for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pc[x - k] + pc[x + k]);
+                }
+                for (x = 0; x < w; x++) o[x] = (uint16_t)((acc[x] + (1u << (hs - 1))) >> hs);
+                got++;
             }
-            for (x = 0; x < w; x++) o[x] = (uint16_t)((acc[x] + (1u << (hs - 1))) >> hs);
-        }
-        for (y = 0; y < h; y++) {
-            const uint16_t *c = A + (size_t)y * (size_t)w;
-            uint32_t t0 = (uint32_t)taps[r];
+            c = ring + (size_t)(y % L) * (size_t)w;
             for (x = 0; x < w; x++) acc[x] = t0 * c[x];
             for (k = 1; k <= r; k++) {
                 int ya = y - k < 0 ? 0 : y - k, yb = y + k >= h ? h - 1 : y + k;
-                const uint16_t *pa = A + (size_t)ya * (size_t)w, *pb = A + (size_t)yb * (size_t)w;
+                const uint16_t *pa = ring + (size_t)(ya % L) * (size_t)w, *pb = ring + (size_t)(yb % L) * (size_t)w;
                 uint32_t tk = (uint32_t)taps[r + k];
                 for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pa[x] + pb[x]);
             }
@@ -589,44 +628,56 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
                 for (x = 0; x < w; x++) d[x] = (unsigned char)((acc[x] + (1u << (vs - 1))) >> vs);
             }
         }
-    done_exact:
-        pc__free(m, orow);
-        pc__free(m, acc);
-        pc__free(m, pad);
-        pc__free(m, A);
-        return st;
     } else {
-        int rad[3], rmax;
-        pc__box_radii(s8, rad);
-        rmax = rad[0] > rad[1] ? rad[0] : rad[1];
-        if (rad[2] > rmax) rmax = rad[2];
-        A = (uint16_t *)pc__alloc_n(m, n, sizeof(uint16_t));
-        B = (uint16_t *)pc__alloc_n(m, n, sizeof(uint16_t));
+        pc__boxpipe p;
+        size_t rows = 0;
+        int rmax;
+        pc__box_radii(s8, p.rad);
+        rmax = p.rad[0] > p.rad[1] ? p.rad[0] : p.rad[1];
+        if (p.rad[2] > rmax) rmax = p.rad[2];
+        p.src = src; p.ss = ss; p.is16 = is16; p.w = w; p.h = h;
+        for (i = 0; i < 3; i++) {
+            pc__vstage *v = &p.st[i];
+            int width = 2 * p.rad[i] + 1;
+            v->r = p.rad[i];
+            v->L = 2 * p.rad[i] + 2;
+            v->got = v->out = 0;
+            v->sh = i == 2 && !is16 ? 32 : 24;
+            v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
+            rows += (size_t)v->L;
+        }
+        ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)rmax + 1, sizeof(uint16_t));
         rowb = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
         orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        acc = (uint32_t *)pc__alloc_n(m, (size_t)w, sizeof(uint32_t));
-        if (!A || !B || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done_box; }
-        for (y = 0; y < h; y++) {
-            pc__load_pad(src, is16, (size_t)y * ss, w, rad[0], is16 ? 0 : 8, pad);
-            pc__box_row(pad, w, rad[0], rowb);
-            pc__load_pad(rowb, 1, 0, w, rad[1], 0, pad);
-            pc__box_row(pad, w, rad[1], rowb);
-            pc__load_pad(rowb, 1, 0, w, rad[2], 0, pad);
-            pc__box_row(pad, w, rad[2], A + (size_t)y * (size_t)w);
+        acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
+        if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
+        p.pad = pad; p.rowb = rowb;
+        {
+            uint16_t *q = ring;
+            for (i = 0; i < 3; i++) {
+                p.st[i].ring = q;
+                p.st[i].acc = acc + (size_t)i * (size_t)w;
+                q += (size_t)p.st[i].L * (size_t)w;
+            }
         }
-        pc__box_col(A, w, h, rad[0], 24, acc, B, NULL, 0, 0, NULL);
-        pc__box_col(B, w, h, rad[1], 24, acc, A, NULL, 0, 0, NULL);
-        pc__box_col(A, w, h, rad[2], is16 ? 24 : 32, acc, NULL, dst, is16, ds, orow);
-    done_box:
-        pc__free(m, acc);
-        pc__free(m, orow);
-        pc__free(m, rowb);
-        pc__free(m, pad);
-        pc__free(m, B);
-        pc__free(m, A);
-        return st;
+        for (y = 0; y < h; y++) {
+            pc__box_emit(&p, 2, orow);
+            if (is16) {
+                memcpy((uint16_t *)dst + (size_t)y * ds, orow, (size_t)w * sizeof(uint16_t));
+            } else {
+                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
+                for (x = 0; x < w; x++) d[x] = (unsigned char)orow[x];
+            }
+        }
     }
+done:
+    pc__free(m, orow);
+    pc__free(m, rowb);
+    pc__free(m, acc);
+    pc__free(m, pad);
+    pc__free(m, ring);
+    return st;
 }
 
 static pc_status pc__gauss_entry(const void *src, int w, int h, int ss, void *dst, int ds,
@@ -746,13 +797,21 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
     void *sm = NULL;
     int32_t *gxr = NULL, *gyr = NULL;
     uint32_t *mr = NULL, *hist = NULL, *zero;
-    size_t *stack = NULL, cand = 0, sp;
+    uint32_t *stack = NULL;
+    size_t cand = 0, sp;
     size_t wp = (size_t)w + 2;
     int x, y;
     pc_status st = PC_OK;
 
-    if (s8 > 0) {
-        sm = pc__alloc_n(m, (size_t)w * (size_t)h, is16 ? 2 : 1);
+    if (s8 > 0 && !is16) {
+        /* the smoothed u8 image lives in the edge buffer: NMS writes row y
+           only after the last gradient row that reads smoothed row y */
+        st = pc__gauss(m, src, stride, edges, es, 0, w, h, s8);
+        if (st != PC_OK) goto done;
+        src = edges;
+        stride = es;
+    } else if (s8 > 0) {
+        sm = pc__alloc_n(m, (size_t)w * (size_t)h, 2);
         if (!sm) return PC_ERR_NOMEM;
         st = pc__gauss(m, src, stride, sm, (size_t)w, is16, w, h, s8);
         if (st != PC_OK) goto done;
@@ -811,7 +870,7 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
 
     /* hysteresis: flood 8-connected weak pixels from strong ones */
     if (cand > 0) {
-        stack = (size_t *)pc__alloc_n(m, cand, sizeof(size_t));
+        stack = (uint32_t *)pc__alloc_n(m, cand, sizeof(uint32_t));
         if (!stack) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
             unsigned char *er = edges + (size_t)y * es;
@@ -819,7 +878,7 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
                 if (er[x] != 2) continue;
                 er[x] = 255;
                 sp = 0;
-                stack[sp++] = (size_t)y * (size_t)w + (size_t)x;
+                stack[sp++] = (uint32_t)((size_t)y * (size_t)w + (size_t)x);
                 while (sp > 0) {
                     size_t p = stack[--sp];
                     int px = (int)(p % (size_t)w), py = (int)(p / (size_t)w), dx, dy;
@@ -833,7 +892,7 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
                             q = edges + (size_t)ny * es + (size_t)nx;
                             if (*q == 1 || *q == 2) {
                                 *q = 255;
-                                stack[sp++] = (size_t)ny * (size_t)w + (size_t)nx;
+                                stack[sp++] = (uint32_t)((size_t)ny * (size_t)w + (size_t)nx);
                             }
                         }
                     }
@@ -867,6 +926,7 @@ static pc_status pc__canny_entry(const void *src, int is16, int w, int h, int st
     pc_status s;
     if (!src || !p || !edges) return PC_ERR_ARG;
     if (!pc__plane_ok(w, h, stride) || !pc__plane_ok(w, h, es)) return PC_ERR_SIZE;
+    if ((uint64_t)w * (uint64_t)h > UINT32_MAX) return PC_ERR_SIZE;
     if (p->sigma != 0) {
         s = pc__sigma_q8(p->sigma, &s8);
         if (s != PC_OK) return s;
@@ -1222,7 +1282,9 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     int nt = 180, minv = 20, nmt = 2, nmr = 2, nb, nrho, t, b, x, y, n = 0, i;
     int32_t rr16 = 65536;
     int32_t *acc = NULL;
-    int64_t *ct = NULL, *stt = NULL, dmax;
+    int32_t *ct = NULL, *stt = NULL;
+    int64_t dmax;
+    int q = 20;
     int32_t *bins = NULL;
     size_t cells;
     pc_status st = PC_OK;
@@ -1252,26 +1314,28 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     if (cells == 0) return PC_ERR_SIZE;
     m = pc__mem_make(a, 0);
     acc = (int32_t *)pc__alloc_n(&m, cells, sizeof(int32_t));
-    ct = (int64_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int64_t));
-    stt = (int64_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int64_t));
+    ct = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
+    stt = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     bins = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     if (!acc || !ct || !stt || !bins) { st = PC_ERR_NOMEM; goto done; }
     memset(acc, 0, cells * sizeof(int32_t));
-    /* per-theta steps in Q20 rho bins per px: cos(theta) * 2^20 / rho_res */
+    /* per-theta steps in Qq rho bins per px: cos(theta) * 2^q / rho_res, q
+       as large as keeps x cos + y sin + offset (< 2 nb + 2 bins) in int32 */
+    while (q > 8 && ((int64_t)nb + 2) << (q + 1) > INT32_MAX) q--;
     for (t = 0; t < nt; t++) {
         int64_t c, s;
         pc__sincos_q30((int64_t)t * PC__PI_Q30 / nt, &c, &s);
-        ct[t] = pc__div_round(c * 64, rr16);
-        stt[t] = pc__div_round(s * 64, rr16);
+        ct[t] = (int32_t)pc__div_round(c * ((int64_t)1 << (q - 14)), rr16);
+        stt[t] = (int32_t)pc__div_round(s * ((int64_t)1 << (q - 14)), rr16);
     }
     {
-        int64_t off = ((int64_t)nb << 20) + ((int64_t)1 << 19);
+        int32_t off = (int32_t)(((int64_t)nb << q) + ((int64_t)1 << (q - 1)));
         for (y = 0; y < h; y++) {
             const unsigned char *er = edges + (size_t)y * (size_t)stride;
             const unsigned char *mk = mask ? mask + (size_t)y * (size_t)mask_stride : NULL;
             for (x = 0; x < w; x++) {
                 if (!er[x] || (mk && !mk[x])) continue;
-                for (t = 0; t < nt; t++) bins[t] = (int32_t)((x * ct[t] + y * stt[t] + off) >> 20);
+                for (t = 0; t < nt; t++) bins[t] = (x * ct[t] + y * stt[t] + off) >> q;
                 for (t = 0; t < nt; t++) acc[(size_t)t * (size_t)nrho + (size_t)bins[t]]++;
             }
         }
@@ -2440,6 +2504,86 @@ static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
     return 1;
 }
 
+/* Quadratic side s(t) = a + b t + c t^2 in the frame (o, d) of the side's
+   line fit over p[i0..i1]; t is scaled by 1/64 to keep sums in range. */
+typedef struct pc__quad { pc_point o, d; pc_real a, b, c; } pc__quad;
+
+static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc_point d, pc__quad *q)
+{
+    pc_real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, r0 = 0, r1 = 0, r2 = 0, det;
+    pc_real m[3][4];
+    int k, r, c, cnt = 0;
+    for (k = i0; k <= i1; k++) {
+        pc_point v = p[((k % n) + n) % n];
+        pc_real dx = v.x - o.x, dy = v.y - o.y;
+        pc_real t = PC__DIV(PC__MUL(dx, d.x) + PC__MUL(dy, d.y), PC_RI(64));
+        pc_real sv = PC__MUL(dx, -d.y) + PC__MUL(dy, d.x), t2 = PC__MUL(t, t);
+        s0 += PC_RI(1); s1 += t; s2 += t2; s3 += PC__MUL(t2, t); s4 += PC__MUL(t2, t2);
+        r0 += sv; r1 += PC__MUL(sv, t); r2 += PC__MUL(sv, t2);
+        cnt++;
+    }
+    if (cnt < 6) return 0;
+    m[0][0] = s0; m[0][1] = s1; m[0][2] = s2; m[0][3] = r0;
+    m[1][0] = s1; m[1][1] = s2; m[1][2] = s3; m[1][3] = r1;
+    m[2][0] = s2; m[2][1] = s3; m[2][2] = s4; m[2][3] = r2;
+    for (c = 0; c < 3; c++) {     /* Gauss-Jordan with partial pivoting */
+        int piv = c;
+        for (r = c + 1; r < 3; r++) if (pc_r_abs(m[r][c]) > pc_r_abs(m[piv][c])) piv = r;
+        if (pc_r_abs(m[piv][c]) <= 0) return 0;
+        if (piv != c) for (k = 0; k < 4; k++) { pc_real t = m[c][k]; m[c][k] = m[piv][k]; m[piv][k] = t; }
+        for (r = 0; r < 3; r++) {
+            pc_real f;
+            if (r == c) continue;
+            f = PC__DIV(m[r][c], m[c][c]);
+            for (k = c; k < 4; k++) m[r][k] -= PC__MUL(f, m[c][k]);
+        }
+    }
+    det = m[0][0];
+    if (pc_r_abs(det) <= 0 || pc_r_abs(m[1][1]) <= 0 || pc_r_abs(m[2][2]) <= 0) return 0;
+    q->o = o; q->d = d;
+    q->a = PC__DIV(m[0][3], m[0][0]);
+    q->b = PC__DIV(m[1][3], m[1][1]);
+    q->c = PC__DIV(m[2][3], m[2][2]);
+    return 1;
+}
+
+static pc_point pc__quad_at(const pc__quad *q, pc_real t)
+{
+    pc_real ts = PC__DIV(t, PC_RI(64)), s = q->a + PC__MUL(q->b, ts) + PC__MUL(q->c, PC__MUL(ts, ts));
+    pc_point r;
+    r.x = q->o.x + PC__MUL(t, q->d.x) - PC__MUL(s, q->d.y);
+    r.y = q->o.y + PC__MUL(t, q->d.y) + PC__MUL(s, q->d.x);
+    return r;
+}
+
+/* Where two quadratic sides meet, by Newton from the lines' meeting point x. */
+static int pc__quad_meet(const pc__quad *qa, const pc__quad *qb, pc_point *x)
+{
+    pc_real ta = PC__MUL(x->x - qa->o.x, qa->d.x) + PC__MUL(x->y - qa->o.y, qa->d.y);
+    pc_real tb = PC__MUL(x->x - qb->o.x, qb->d.x) + PC__MUL(x->y - qb->o.y, qb->d.y);
+    pc_real h = PC_RQ(1, 4);
+    int it;
+    for (it = 0; it < 8; it++) {
+        pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
+        pc_point pa2 = pc__quad_at(qa, ta + h), pb2 = pc__quad_at(qb, tb + h);
+        pc_real fx = pa.x - pb.x, fy = pa.y - pb.y;
+        pc_real j11 = PC__DIV(pa2.x - pa.x, h), j12 = -PC__DIV(pb2.x - pb.x, h);
+        pc_real j21 = PC__DIV(pa2.y - pa.y, h), j22 = -PC__DIV(pb2.y - pb.y, h);
+        pc_real det = PC__MUL(j11, j22) - PC__MUL(j12, j21), da, db;
+        if (pc_r_abs(det) < PC_RQ(1, 10000)) return 0;
+        da = PC__DIV(PC__MUL(j22, fx) - PC__MUL(j12, fy), det);
+        db = PC__DIV(PC__MUL(j11, fy) - PC__MUL(j21, fx), det);
+        ta -= da; tb -= db;
+        if (pc_r_abs(da) + pc_r_abs(db) < PC_RQ(1, 1000)) break;
+    }
+    {
+        pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
+        if (pc__hypot(pa.x - pb.x, pa.y - pb.y) > PC_RQ(1, 2)) return 0;
+        x->x = (pa.x + pb.x) / 2; x->y = (pa.y + pb.y) / 2;
+    }
+    return 1;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
@@ -2489,8 +2633,8 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             order[j + 1] = v;
         }
         for (j = 0; j < nc && cs->n < cs->cap; j++) {
-            int ci = order[j], concave, k1, k2, ok, t, clash = 0, dartlike;
-            pc_point x, ca, da, cb, db;
+            int ci = order[j], concave, k1, k2, ok, t, clash = 0, dartlike, have_q = 0;
+            pc_point x, xq, ca, da, cb, db;
             pc_real cang, reach;
             k1 = 2 * w + 2 + rr;
             k2 = k1 + (k1 > 12 ? k1 : 12);
@@ -2511,15 +2655,28 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                     if (k2 * 4 > n) continue;
                     ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
                 }
+                if (ok) {   /* legs may curve (waistcoat darts): meet as quadratics */
+                    pc__quad qa, qb;
+                    int e2 = k1 + 3 * (k2 - k1);
+                    xq = x;
+                    if (e2 * 3 < n && pc__fit_quad(q, n, ci - e2, ci - k1, ca, da, &qa) &&
+                        pc__fit_quad(q, n, ci + k1, ci + e2, cb, db, &qb) && pc__quad_meet(&qa, &qb, &xq) &&
+                        pc__hypot(xq.x - x.x, xq.y - x.y) < PC_RI(2 * w + 4))
+                        have_q = 1;
+                }
                 reach = PC_RI(2 * k1 + 3 * w); /* the trace may stop short of the apex */
             } else {
                 reach = PC_RI(k1 + 2 * w);
             }
             if (!ok) continue;
             if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
-            {   /* the splice S -> X -> E must run on the stroke */
+            {   /* the splice S -> X -> E must run on the stroke; straight
+                   legs first, then the quadratic meeting point */
                 pc_point sa = q[((ci - k1) % n + n) % n], sb = q[(ci + k1) % n];
-                if (!pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) continue;
+                if (!pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) {
+                    if (!have_q || !pc__ink_along(im, sa, xq) || !pc__ink_along(im, xq, sb)) continue;
+                    x = xq;
+                }
             }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;
