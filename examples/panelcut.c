@@ -24,6 +24,7 @@
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
+#define STBI_MAX_DIMENSIONS PANELCUT_MAX_SIDE /* larger images are refused anyway */
 #include <stb_image.h>
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>

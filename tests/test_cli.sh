@@ -83,6 +83,15 @@ check json_quiet_stdout_empty test ! -s "$TMP/out"
 run svg_file                0 '' -- extract "$SHEET" --at "$C1" --at "$C2" -o "$TMP/a.svg"
 check svg_two_paths         test "$(grep -c '<path id="panel-[0-9]*" ' "$TMP/a.svg")" -eq 2
 check svg_ends              grep -q '</svg>' "$TMP/a.svg"
+if command -v rsvg-convert >/dev/null 2>&1; then
+  check svg_renders_in_rsvg rsvg-convert -o "$TMP/a.svg.png" "$TMP/a.svg"
+  check svg_render_is_png   test "$(head -c 4 "$TMP/a.svg.png" | od -An -c | tr -d ' ')" = '211PNG'
+  run svg_mm_file           0 '' -- extract "$SHEET" --at "$C2" --px-per-mm 2 -o "$TMP/mm.svg"
+  check svg_mm_size         grep -q 'width="471.000mm" height="292.000mm"' "$TMP/mm.svg"
+  check svg_mm_renders      rsvg-convert -o "$TMP/mm.svg.png" "$TMP/mm.svg"
+else
+  echo "    rsvg-convert not installed (Debian librsvg2-bin): SVG rendering not checked"
+fi
 run png_file                0 '' -- extract "$SHEET" --at "$C1" --at "$C3" -o "$TMP/a.png"
 check png_magic             test "$(head -c 4 "$TMP/a.png" | od -An -c | tr -d ' ')" = '211PNG'
 run no_darts_option         0 '' -- extract "$SHEET" --at "$C1" --no-darts --edge line --err-max 0.75 --dpi 50.8
