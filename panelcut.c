@@ -124,6 +124,17 @@ static void pc__free(pc__mem *m, void *q)
     m->a.free(m->a.user, p);
 }
 
+/* An allocator that allocates through m, for the calls that make their own
+   temporaries (kernels, GVF, Bezier fit): they count against the cap. */
+static void *pc__mem_cb_alloc(void *user, size_t n) { return pc__alloc((pc__mem *)user, n); }
+static void pc__mem_cb_free(void *user, void *p) { pc__free((pc__mem *)user, p); }
+static pc_allocator pc__mem_view(pc__mem *m)
+{
+    pc_allocator a;
+    a.alloc = pc__mem_cb_alloc; a.free = pc__mem_cb_free; a.user = m;
+    return a;
+}
+
 /* Frees memory that a panelcut call returned (arrays from pc_panel_sample,
    pc_bezier_fit, pc_bezier_sample), given the allocator passed to it. */
 PCDEF void pc_free(const pc_allocator *a, void *ptr)
@@ -1810,7 +1821,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
     dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
     if (!r->gs || !lab || !stack || !dist) { st = PC_ERR_NOMEM; goto done; }
-    st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &m->a);
+    { pc_allocator ma = pc__mem_view(m);
+      st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma); }
     if (st != PC_OK) goto done;
 
     memset(hist, 0, sizeof hist);
@@ -2344,10 +2356,23 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
             int it;
             tmp[i] = p[i];
             if (nrm.x == 0 && nrm.y == 0) continue;
-            /* start from the strongest response within reach */
-            for (t = -reach; t <= reach; t += step) {
-                pc_real d = pc__profile(im, p[i], nrm, t);
-                if (d > peak) { peak = d; c = t; }
+            /* start from the response peak nearest the point (not the
+               strongest: the other leg of a narrow dart may be in reach) */
+            {
+                pc_real prev2 = -PC_RI(1), prev = -PC_RI(1), tp = -reach - step, bestd = PC_REAL_MAX, top = 0, lim;
+                for (t = -reach; t <= reach; t += step) {
+                    pc_real d = pc__profile(im, p[i], nrm, t);
+                    if (d > top) top = d;
+                }
+                lim = PC__MUL(top, PC_RQ(7, 10));
+                if (lim < PC_RQ(35, 100)) lim = PC_RQ(35, 100);
+                for (t = -reach; t <= reach + step; t += step) {
+                    pc_real d = t <= reach ? pc__profile(im, p[i], nrm, t) : -PC_RI(1);
+                    if (prev >= prev2 && prev >= d && prev >= lim && pc_r_abs(tp) < bestd) {
+                        bestd = pc_r_abs(tp); peak = prev; c = tp;
+                    }
+                    prev2 = prev; prev = d; tp = t;
+                }
             }
             if (peak < PC_RQ(35, 100)) continue;
             for (it = 0; it < 4; it++) {
@@ -2646,10 +2671,19 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             concave = pc__inside(q, n, x);
             dartlike = concave && cang > cdart; /* legs meet at less than T1 */
             if (dartlike) {
+                pc_real s2, c2, tanh2;
+                int lm;
+                /* sides fitted inside the merge zone are one line (the
+                   bisector): move out along the legs until they part */
+                while (ok && cang > PC_RQ(998, 1000) && (k1 + 40) * 4 <= n) {
+                    k1 += 10; k2 = k1 + 30;
+                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+                }
+                if (!ok) continue;
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
-                pc_real s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
-                pc_real c2 = PC_RI(1) - s2, tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
-                int lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
+                s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
+                c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
+                lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
                 if (lm + 2 * w > k1) {
                     k1 = lm + 2 * w; k2 = k1 + 30;
                     if (k2 * 4 > n) continue;
@@ -2742,6 +2776,180 @@ done:
     pc__free(m, k1s);
     pc__free(m, order);
     pc__free(m, cosv);
+    return st;
+}
+
+/* ---- closed darts (Sec. 2, dart steps 1-7) ----
+   A dart whose mouth the outline closes (a shoulder dart under a straight
+   shoulder line) leaves z untouched: its legs are ink inside z. As the paper
+   does: Hough lines of the ink inside z (away from z itself), pairs at an
+   angle below T1 whose intersection p lies inside z with ink along both legs
+   from p to z; b_i, b_j are where the legs cross z. z is cut at b_i, b_j, the
+   longer part kept, and b_i -> p -> b_j inserted. The corner stage then
+   snaps p, b_i and b_j on the strokes. */
+
+/* First crossing of the ray o + t d (t > 0) with the closed polyline. */
+static int pc__ray_hit(const pc_point *z, int n, pc_point o, pc_point d, pc_point *hit, int *seg, pc_real *tout)
+{
+    int i, best = -1;
+    pc_real bt = PC_REAL_MAX;
+    for (i = 0; i < n; i++) {
+        pc_point a = z[i], b = z[(i + 1) % n];
+        pc_real ex = b.x - a.x, ey = b.y - a.y;
+        pc_real den = PC__MUL(d.x, ey) - PC__MUL(d.y, ex), t, u;
+        if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
+        t = PC__DIV(PC__MUL(a.x - o.x, ey) - PC__MUL(a.y - o.y, ex), den);
+        u = PC__DIV(PC__MUL(a.x - o.x, d.y) - PC__MUL(a.y - o.y, d.x), den);
+        if (t <= 0 || u < 0 || u > PC_RI(1)) continue;
+        if (t < bt) { bt = t; best = i; }
+    }
+    if (best < 0) return 0;
+    hit->x = o.x + PC__MUL(bt, d.x); hit->y = o.y + PC__MUL(bt, d.y);
+    *seg = best; *tout = bt;
+    return 1;
+}
+
+static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
+                                  pc_real line_w, const pc_extract_params *p, int *found)
+{
+    pc_point *z = *pts, *out = NULL;
+    int n = *np, i, j, x, y, bx0, by0, bw, bh, nl = 0, w = pc_r_round(line_w);
+    size_t nb;
+    unsigned char *mask = NULL;
+    uint16_t *dist = NULL;
+    pc_line lines[48];
+    pc_hough_params hp;
+    pc_status st = PC_OK;
+    pc_real minx = z[0].x, maxx = z[0].x, miny = z[0].y, maxy = z[0].y;
+    pc_real tcos = pc__cos_deg(p->dart_t1_deg), ink_thr = PC_RI((im->paper + im->ink) / 2);
+    *found = 0;
+    if (w < 1) w = 1;
+    if (im->kind != PC_EDGE_LINE) return PC_OK;
+    for (i = 1; i < n; i++) {
+        if (z[i].x < minx) minx = z[i].x;
+        if (z[i].x > maxx) maxx = z[i].x;
+        if (z[i].y < miny) miny = z[i].y;
+        if (z[i].y > maxy) maxy = z[i].y;
+    }
+    bx0 = pc_r_floor(minx); by0 = pc_r_floor(miny);
+    bw = pc_r_floor(maxx) - bx0 + 2; bh = pc_r_floor(maxy) - by0 + 2;
+    if (bw < 8 || bh < 8) return PC_OK;
+    nb = (size_t)bw * bh;
+    mask = (unsigned char *)pc__alloc(m, nb);
+    dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
+    if (!mask || !dist) { st = PC_ERR_NOMEM; goto done; }
+    /* inside of z, by even-odd crossings of each row */
+    memset(mask, 0, nb);
+    for (y = 0; y < bh; y++) {
+        pc_real yy = PC_RI(by0 + y);
+        for (i = 0; i < n; i++) {
+            pc_point a = z[i], b = z[(i + 1) % n];
+            if ((a.y > yy) != (b.y > yy)) {
+                pc_real t = PC__DIV(yy - a.y, b.y - a.y);
+                int xc = pc_r_round(a.x + PC__MUL(t, b.x - a.x)) - bx0;
+                if (xc < 0) xc = 0;
+                if (xc >= bw) xc = bw - 1;
+                mask[(size_t)y * bw + xc] ^= 1;
+            }
+        }
+        for (x = 0, j = 0; x < bw; x++) {
+            j ^= mask[(size_t)y * bw + x];
+            mask[(size_t)y * bw + x] = (unsigned char)j;
+        }
+    }
+    /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
+    pc__chamfer(mask, dist, bw, bh);
+    for (y = 0; y < bh; y++)
+        for (x = 0; x < bw; x++) {
+            size_t k = (size_t)y * bw + x;
+            int gx = bx0 + x - im->x0, gy = by0 + y - im->y0, ink = 0;
+            if (gx >= 0 && gy >= 0 && gx < im->w && gy < im->h)
+                ink = PC_RI(im->g[(size_t)gy * im->stride + gx]) < ink_thr;
+            mask[k] = (unsigned char)(dist[k] > 3 * (2 * w + 3) && ink ? 255 : 0);
+        }
+    memset(&hp, 0, sizeof hp);
+    hp.theta_steps = 360;
+    hp.min_votes = 24 * w > 60 ? 24 * w : 60;
+    hp.nms_theta = 3; hp.nms_rho = w + 2;
+    st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &m->a);
+    if (st != PC_OK) goto done;
+    for (i = 0; i < nl && !*found; i++)
+        for (j = i + 1; j < nl && !*found; j++) {
+            pc_real ci_ = pc__cos_deg(PC__MUL(lines[i].theta, PC_RQ(18000000, 314159)));
+            pc_real si_ = pc__cos_deg(PC_RI(90) - PC__MUL(lines[i].theta, PC_RQ(18000000, 314159)));
+            pc_real cj = pc__cos_deg(PC__MUL(lines[j].theta, PC_RQ(18000000, 314159)));
+            pc_real sj = pc__cos_deg(PC_RI(90) - PC__MUL(lines[j].theta, PC_RQ(18000000, 314159)));
+            pc_real dot = PC__MUL(ci_, cj) + PC__MUL(si_, sj), den, px, py;
+            pc_point apex, di, dj, bi, bj;
+            int si, sj2, segi, segj, leg;
+            pc_real ti, tj;
+            if (pc_r_abs(dot) < tcos || pc_r_abs(dot) > PC_RQ(9998, 10000)) continue; /* 0 < angle < T1 */
+            den = PC__MUL(ci_, sj) - PC__MUL(si_, cj);
+            if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
+            px = PC__DIV(PC__MUL(lines[i].rho, sj) - PC__MUL(lines[j].rho, si_), den);
+            py = PC__DIV(PC__MUL(lines[j].rho, ci_) - PC__MUL(lines[i].rho, cj), den);
+            apex.x = px + PC_RI(bx0); apex.y = py + PC_RI(by0);
+            if (!pc__inside(z, n, apex)) continue;
+            di.x = -si_; di.y = ci_; dj.x = -sj; dj.y = cj;
+            /* each leg runs from the apex to z with ink all the way */
+            for (leg = 0; leg < 2; leg++) {
+                pc_point *d = leg ? &dj : &di, probe;
+                int sgn, ok_sign = 0;
+                for (sgn = -1; sgn <= 1; sgn += 2) {
+                    pc_point dd, h; int sg; pc_real tt;
+                    dd.x = sgn * d->x; dd.y = sgn * d->y;
+                    if (!pc__ray_hit(z, n, apex, dd, &h, &sg, &tt)) continue;
+                    if (tt < PC_RI(10 * w)) continue;
+                    probe.x = apex.x + PC__MUL(PC_RI(2 * w), dd.x);
+                    probe.y = apex.y + PC__MUL(PC_RI(2 * w), dd.y);
+                    if (!pc__ink_along(im, probe, h)) continue;
+                    ok_sign = sgn;
+                }
+                if (!ok_sign) break;
+                d->x = ok_sign * d->x; d->y = ok_sign * d->y;
+            }
+            if (leg < 2) continue;
+            if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
+            si = segi; sj2 = segj;
+            if (si == sj2) continue;
+            {   /* splice. The ground truth of such sheets (and a cutter) keeps
+                   the mouth: the path runs F -> mouth -> S -> apex -> F ->
+                   mouth -> S, F and S the legs' crossings in path order. */
+                int fs, ss, k, s, len, no = 0, cnt, mouth;
+                pc_point F, S, from[3];
+                if ((sj2 - si + n) % n <= (si - sj2 + n) % n) { fs = si; ss = sj2; F = bi; S = bj; }
+                else { fs = sj2; ss = si; F = bj; S = bi; }
+                mouth = (ss - fs + n) % n;
+                cnt = n + mouth + 16 + 2 * (pc_r_round(ti) + pc_r_round(tj) + 4);
+                out = (pc_point *)pc__alloc_n(m, (size_t)cnt, sizeof *out);
+                if (!out) { st = PC_ERR_NOMEM; goto done; }
+                for (k = (ss + 1) % n; k != (fs + 1) % n; k = (k + 1) % n) out[no++] = z[k];
+                out[no++] = F;
+                for (k = (fs + 1) % n; k != (ss + 1) % n; k = (k + 1) % n) out[no++] = z[k];
+                from[0] = S; from[1] = apex; from[2] = F;
+                for (s = 0; s < 2; s++) {
+                    pc_point pa = from[s], pb = from[s + 1];
+                    len = pc_r_round(pc__hypot(pb.x - pa.x, pb.y - pa.y));
+                    if (len < 1) len = 1;
+                    for (k = 0; k < len && no < cnt; k++) {
+                        pc_real t = PC_RQ(k, 1) / len;
+                        out[no].x = pa.x + PC__MUL(t, pb.x - pa.x);
+                        out[no].y = pa.y + PC__MUL(t, pb.y - pa.y);
+                        no++;
+                    }
+                }
+                if (no < cnt) out[no++] = F;
+                for (k = (fs + 1) % n; k != (ss + 1) % n && no < cnt; k = (k + 1) % n) out[no++] = z[k];
+                pc__free(m, z);
+                z = out; n = no; out = NULL;
+                *found = 1;
+            }
+        }
+    *pts = z; *np = n;
+done:
+    pc__free(m, out);
+    pc__free(m, dist);
+    pc__free(m, mask);
     return st;
 }
 
@@ -3573,7 +3781,7 @@ static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, in
         pc_real sig = PC__DIV(r->line_w, PC_RI(2));
         if (sig < PC_RI(1)) sig = PC_RI(1);
         if (r->kind != PC_EDGE_LINE) sig = PC_RI(1);
-        st = pc_gaussian_u8(src, rw, rh, r->w, b, rw, sig, &m->a);
+        { pc_allocator ma = pc__mem_view(m); st = pc_gaussian_u8(src, rw, rh, r->w, b, rw, sig, &ma); }
     }
     if (st != PC_OK) { pc__free(m, b); return st; }
     if (r->kind == PC_EDGE_LINE) {
@@ -3616,10 +3824,15 @@ static pc_status pc__fit_panel(pc__mem *m, pc_panel *out, const pc_point *pts, i
         if (!brk) return PC_ERR_NOMEM;
         for (i = 0; i < cs->n; i++) brk[nb++] = cs->c[i].i;
     }
-    st = pc_bezier_fit(pts, n, brk, nb, err_max, &m->a, &segs, &nseg, &maxe);
+    { pc_allocator ma = pc__mem_view(m);
+      st = pc_bezier_fit(pts, n, brk, nb, err_max, &ma, &segs, &nseg, &maxe); }
     pc__free(m, brk);
     if (st != PC_OK) return st;
-    out->segments = segs;
+    /* segs was counted in m; the panel's copy is a plain allocation */
+    out->segments = (pc_bezier *)pc__alloc_out(m, (size_t)nseg, sizeof *segs);
+    if (out->segments) memcpy(out->segments, segs, (size_t)nseg * sizeof *segs);
+    pc__free(m, segs);
+    if (!out->segments) return PC_ERR_NOMEM;
     out->n_segments = nseg;
     out->diag.bezier_segments = nseg;
     out->diag.bezier_max_error = maxe;
@@ -3703,7 +3916,8 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     st = pc__edge_map(&m, &r, rx, ry, rw, rh, f);
     if (st != PC_OK) goto fail;
     if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
-    st = pc_gvf(f, rw, rh, p.gvf_mu, p.gvf_iterations, u, v, &m.a, p.progress, p.progress_user);
+    { pc_allocator ma = pc__mem_view(&m);
+      st = pc_gvf(f, rw, rh, p.gvf_mu, p.gvf_iterations, u, v, &ma, p.progress, p.progress_user); }
     if (st != PC_OK) goto fail;
     out->diag.gvf_iterations = p.gvf_iterations;
     pc__free(&m, f); f = NULL;
@@ -3733,7 +3947,21 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
                                                 PC_RI(pc_r_round(r.line_w) + 2), tmp);
     pc__free(&m, tmp); tmp = NULL;
 
-    /* Stage 5: corners and darts */
+    /* Stage 5: corners and darts (closed darts spliced in first) */
+    if (!p.no_darts) {
+        int nclosed = 0, pass;
+        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass */
+            st = pc__closed_darts(&m, &im, &c.pts, &c.n, r.line_w, &p, &nclosed);
+            if (st != PC_OK) goto fail;
+            if (!nclosed) break;
+        }
+        if (pass > 0) {   /* the spliced legs are Hough lines: move them onto the ink */
+            tmp = (pc_point *)pc__alloc_n(&m, (size_t)c.n, sizeof *tmp);
+            if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
+            pc__refine_points(&im, c.pts, c.n, r.line_w, PC_RI(pc_r_round(r.line_w) + 2), tmp);
+            pc__free(&m, tmp); tmp = NULL;
+        }
+    }
     if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
     {
         pc_real round_r = r.kind == PC_EDGE_LINE ? PC_RI(pc_r_round(r.line_w) + 1) : PC_RI(PC__FILL_OPEN);
