@@ -657,13 +657,11 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
             rows += (size_t)v->L;
         }
-        /* same allocation order as the exact path, freed in reverse (stack
-           order, for pc_block_allocator) */
         ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)rmax + 1, sizeof(uint16_t));
-        acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
         rowb = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
         orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
+        acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
         if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
         p.pad = pad; p.rowb = rowb;
         {
@@ -2667,12 +2665,6 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             k2 = k1 + (k1 > 12 ? k1 : 12);
             if (k2 * 4 > n) continue;
             ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
-            /* a U-turn whose sides are fitted inside a dart's merge zone is
-               one line (the bisector): move out along the legs until they part */
-            while ((!ok || cang > PC_RQ(998, 1000)) && (k1 + 40) * 4 <= n && k1 < 200) {
-                k1 += 10; k2 = k1 + 30;
-                ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
-            }
             if (!ok) continue;
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
@@ -2681,6 +2673,13 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             if (dartlike) {
                 pc_real s2, c2, tanh2;
                 int lm;
+                /* sides fitted inside the merge zone are one line (the
+                   bisector): move out along the legs until they part */
+                while (ok && cang > PC_RQ(998, 1000) && (k1 + 40) * 4 <= n) {
+                    k1 += 10; k2 = k1 + 30;
+                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+                }
+                if (!ok) continue;
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
                 s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
                 c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
@@ -2810,39 +2809,6 @@ static int pc__ray_hit(const pc_point *z, int n, pc_point o, pc_point d, pc_poin
     return 1;
 }
 
-/* A dart leg from the apex p along d for length len, re-fitted on the ink:
-   darkness centroids across the leg where it is well clear of the other
-   leg (35 % to 90 % of its length), then a total least-squares line. */
-static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len, int w,
-                          pc_point *c, pc_point *dir)
-{
-    pc_point pts[256], nrm;
-    int cnt = 0, k, steps = 60;
-    nrm.x = -d.y; nrm.y = d.x;
-    for (k = 0; k <= steps && cnt < 256; k++) {
-        pc_real t = PC__MUL(len, PC_RQ(35, 100) + PC_RQ(55 * k, 100 * steps)), o, sw = 0, so = 0, peak = 0;
-        pc_point q;
-        q.x = p.x + PC__MUL(t, d.x); q.y = p.y + PC__MUL(t, d.y);
-        for (o = -PC_RI(w + 1); o <= PC_RI(w + 1); o += PC_RQ(1, 4)) {
-            pc_real v = pc__profile(im, q, nrm, o);
-            if (v > peak) peak = v;
-        }
-        if (peak < PC_RQ(1, 2)) continue;
-        for (o = -PC_RI(w + 1); o <= PC_RI(w + 1); o += PC_RQ(1, 4)) {
-            pc_real v = pc__profile(im, q, nrm, o) - PC__MUL(peak, PC_RQ(1, 4));
-            if (v <= 0) continue;
-            sw += v; so += PC__MUL(v, o);
-        }
-        if (sw <= 0) continue;
-        o = PC__DIV(so, sw);
-        pts[cnt].x = q.x + PC__MUL(o, nrm.x); pts[cnt].y = q.y + PC__MUL(o, nrm.y);
-        cnt++;
-    }
-    if (cnt < 8 || !pc__fit_line(pts, cnt, 0, cnt - 1, c, dir)) return 0;
-    if (PC__MUL(dir->x, d.x) + PC__MUL(dir->y, d.y) < 0) { dir->x = -dir->x; dir->y = -dir->y; }
-    return 1;
-}
-
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
                                   pc_real line_w, const pc_extract_params *p, int *found)
 {
@@ -2905,7 +2871,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     hp.theta_steps = 360;
     hp.min_votes = 24 * w > 60 ? 24 * w : 60;
     hp.nms_theta = 3; hp.nms_rho = w + 2;
-    { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
+    st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &m->a);
     if (st != PC_OK) goto done;
     for (i = 0; i < nl && !*found; i++)
         for (j = i + 1; j < nl && !*found; j++) {
@@ -2944,15 +2910,6 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             }
             if (leg < 2) continue;
             if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
-            {   /* Hough lines are coarse: re-fit both legs on the ink and meet them */
-                pc_point c1, d1, c2, d2, x2;
-                if (pc__refine_leg(im, apex, di, ti, w, &c1, &d1) && pc__refine_leg(im, apex, dj, tj, w, &c2, &d2) &&
-                    pc__intersect(c1, d1, c2, d2, &x2) && pc__hypot(x2.x - apex.x, x2.y - apex.y) < PC_RI(4 * w + 4) &&
-                    pc__inside(z, n, x2)) {
-                    apex = x2; di = d1; dj = d2;
-                    if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
-                }
-            }
             si = segi; sj2 = segj;
             if (si == sj2) continue;
             {   /* splice. The ground truth of such sheets (and a cutter) keeps
@@ -3993,10 +3950,16 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     /* Stage 5: corners and darts (closed darts spliced in first) */
     if (!p.no_darts) {
         int nclosed = 0, pass;
-        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass, legs fitted on the ink */
+        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass */
             st = pc__closed_darts(&m, &im, &c.pts, &c.n, r.line_w, &p, &nclosed);
             if (st != PC_OK) goto fail;
             if (!nclosed) break;
+        }
+        if (pass > 0) {   /* the spliced legs are Hough lines: move them onto the ink */
+            tmp = (pc_point *)pc__alloc_n(&m, (size_t)c.n, sizeof *tmp);
+            if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
+            pc__refine_points(&im, c.pts, c.n, r.line_w, PC_RI(pc_r_round(r.line_w) + 2), tmp);
+            pc__free(&m, tmp); tmp = NULL;
         }
     }
     if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
@@ -4267,15 +4230,29 @@ static int pc__wr_seg_steps(const pc_bezier *s)
 
 /* The panel's outline: its curves (or, with no curves, its dense boundary)
    sampled at most 0.95 px apart, first point not repeated. */
-typedef struct pc__wr_poly { pc__out *o; int n; pc_point first, last; } pc__wr_poly;
+/* The outline as a stream of fine samples (consecutive ones at most 0.95 px
+   apart, on the curves) thinned greedily: a sample is written only when
+   the next one would be more than 0.95 px from the last written one, so the
+   written points are fine samples themselves and stay within 0.95 px of
+   each other. Forced points (segment joins, boundary vertices) are always
+   written; exact repeats are skipped; the closing point is not repeated. */
+typedef struct pc__wr_poly {
+    pc__out *o;
+    int n, has_pend;
+    pc_point first, last, pend;
+} pc__wr_poly;
 
-/* Adds a sample, skipping one equal to the previous (degenerate segments) or,
-   in the last piece, to the first (the closing point is not repeated). */
-static void pc__wr_poly_add(pc__wr_poly *w, pc_point q, int last_piece)
+static int pc__wr_far(pc_point a, pc_point b)
+{
+    pc_real dx = pc_r_sub(b.x, a.x), dy = pc_r_sub(b.y, a.y);
+    return pc_r_add(pc_r_mul(dx, dx), pc_r_mul(dy, dy)) > PC_RQ(361, 400); /* 0.95^2 */
+}
+
+static void pc__wr_emit(pc__wr_poly *w, pc_point q)
 {
     if (w->n > 0) {
-        if (q.x == w->last.x && q.y == w->last.y) return;
-        if (last_piece && q.x == w->first.x && q.y == w->first.y) return;
+        if ((q.x == w->last.x && q.y == w->last.y) || (q.x == w->first.x && q.y == w->first.y))
+            return;
         pc__out_str(w->o, ", ");
     } else w->first = q;
     pc__out_jpt(w->o, q);
@@ -4283,28 +4260,45 @@ static void pc__wr_poly_add(pc__wr_poly *w, pc_point q, int last_piece)
     w->n++;
 }
 
+static void pc__wr_sample(pc__wr_poly *w, pc_point q, int forced)
+{
+    if (w->n > 0 && w->has_pend && pc__wr_far(w->last, q)) pc__wr_emit(w, w->pend);
+    w->has_pend = 0;
+    if (forced || w->n == 0) { pc__wr_emit(w, q); return; }
+    if (pc__wr_far(w->last, q)) { pc__wr_emit(w, q); return; } /* not expected */
+    w->pend = q;
+    w->has_pend = 1;
+}
+
+static void pc__wr_close(pc__wr_poly *w)
+{
+    if (w->n > 0 && w->has_pend && pc__wr_far(w->last, w->first)) pc__wr_emit(w, w->pend);
+    w->has_pend = 0;
+}
+
 static void pc__wr_outline(pc__out *o, const pc_panel *p)
 {
     int i, j, k;
     pc__wr_poly w;
     w.o = o;
-    w.n = 0;
-    w.first = w.last = pc_point_make(0, 0);
+    w.n = w.has_pend = 0;
+    w.first = w.last = w.pend = pc_point_make(0, 0);
     if (p->n_segments > 0) {
         for (i = 0; i < p->n_segments && !o->failed; i++) {
             const pc_bezier *s = &p->segments[i];
             k = pc__wr_seg_steps(s);
-            for (j = 0; j < k && !o->failed; j++)
-                pc__wr_poly_add(&w, j == 0 ? s->p[0] : pc__wr_cubic(s, j, k), i == p->n_segments - 1);
+            pc__wr_sample(&w, s->p[0], 1);
+            for (j = 1; j < k && !o->failed; j++) pc__wr_sample(&w, pc__wr_cubic(s, j, k), 0);
         }
     } else {
         for (i = 0; i < p->n_boundary && !o->failed; i++) {
             pc_point a = p->boundary[i], b = p->boundary[(i + 1) % p->n_boundary];
             k = pc__wr_steps(pc__wr_len(a, b), 1);
-            for (j = 0; j < k && !o->failed; j++)
-                pc__wr_poly_add(&w, j == 0 ? a : pc__wr_lerp_pt(a, b, j, k), i == p->n_boundary - 1);
+            pc__wr_sample(&w, a, 1);
+            for (j = 1; j < k && !o->failed; j++) pc__wr_sample(&w, pc__wr_lerp_pt(a, b, j, k), 0);
         }
     }
+    pc__wr_close(&w);
 }
 
 static pc_status pc__wr_check(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
