@@ -657,11 +657,13 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
             rows += (size_t)v->L;
         }
+        /* same allocation order as the exact path, freed in reverse (stack
+           order, for pc_block_allocator) */
         ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)rmax + 1, sizeof(uint16_t));
+        acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
         rowb = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
         orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
         if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
         p.pad = pad; p.rowb = rowb;
         {
@@ -2665,6 +2667,12 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             k2 = k1 + (k1 > 12 ? k1 : 12);
             if (k2 * 4 > n) continue;
             ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+            /* a U-turn whose sides are fitted inside a dart's merge zone is
+               one line (the bisector): move out along the legs until they part */
+            while ((!ok || cang > PC_RQ(998, 1000)) && (k1 + 40) * 4 <= n && k1 < 200) {
+                k1 += 10; k2 = k1 + 30;
+                ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+            }
             if (!ok) continue;
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
@@ -2673,13 +2681,6 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             if (dartlike) {
                 pc_real s2, c2, tanh2;
                 int lm;
-                /* sides fitted inside the merge zone are one line (the
-                   bisector): move out along the legs until they part */
-                while (ok && cang > PC_RQ(998, 1000) && (k1 + 40) * 4 <= n) {
-                    k1 += 10; k2 = k1 + 30;
-                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
-                }
-                if (!ok) continue;
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
                 s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
                 c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
@@ -2779,6 +2780,57 @@ done:
     return st;
 }
 
+/* ---- notches (beyond the paper) ----
+   A notch drawn as a ring (or a dot) centred on the outline makes the trace
+   go round its outer half. Where the path between two points is more than
+   4/3 of their distance and the straight chord between them runs on ink (the
+   cutting line continues under the notch), the chord replaces the detour.
+   An open dart's mouth is paper, so darts are left alone. */
+static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, int *np, int lmax)
+{
+    pc_point *z = *pts, *out;
+    int n = *np, i, no = 0, cuts = 0;
+    if (im->kind != PC_EDGE_LINE || n < 4 * lmax) return PC_OK;
+    out = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *out);
+    if (!out) return PC_ERR_NOMEM;
+    for (i = 0; i < n; ) {
+        int L, cut = 0;
+        for (L = lmax; L >= 8 && i + L < n; L--) {
+            pc_point a = z[i], b = z[i + L];
+            pc_real chord = pc__hypot(b.x - a.x, b.y - a.y);
+            /* a half ring is pi/2 times its chord: cut below 3/4 */
+            if (PC__MUL(chord, PC_RI(4)) >= PC_RI(3 * L) || chord < PC_RI(2)) continue;
+            {   /* the outline must run on along the chord on both sides (not
+                   the two sides of an acute corner, whose tip is all ink) */
+                pc_point a0 = z[(i - 4 + n) % n], b1 = z[(i + L + 4) % n];
+                pc_real ux = PC__DIV(b.x - a.x, chord), uy = PC__DIV(b.y - a.y, chord);
+                pc_real la = pc__hypot(a.x - a0.x, a.y - a0.y), lb = pc__hypot(b1.x - b.x, b1.y - b.y);
+                if (la <= 0 || lb <= 0) continue;
+                if (PC__DIV(PC__MUL(a.x - a0.x, ux) + PC__MUL(a.y - a0.y, uy), la) < PC_RQ(85, 100)) continue;
+                if (PC__DIV(PC__MUL(b1.x - b.x, ux) + PC__MUL(b1.y - b.y, uy), lb) < PC_RQ(85, 100)) continue;
+            }
+            if (!pc__ink_along(im, a, b)) continue;
+            {   /* replace z[i+1 .. i+L-1] by the chord at ~1 px */
+                int k, len = pc_r_round(chord);
+                out[no++] = a;
+                for (k = 1; k < len && no < n - 1; k++) {
+                    pc_real t = PC_RQ(k, 1) / len;
+                    out[no].x = a.x + PC__MUL(t, b.x - a.x);
+                    out[no].y = a.y + PC__MUL(t, b.y - a.y);
+                    no++;
+                }
+            }
+            i += L; cut = 1; cuts++;
+            break;
+        }
+        if (!cut) out[no++] = z[i++];
+    }
+    if (!cuts) { pc__free(m, out); return PC_OK; }
+    pc__free(m, z);
+    *pts = out; *np = no;
+    return PC_OK;
+}
+
 /* ---- closed darts (Sec. 2, dart steps 1-7) ----
    A dart whose mouth the outline closes (a shoulder dart under a straight
    shoulder line) leaves z untouched: its legs are ink inside z. As the paper
@@ -2806,6 +2858,39 @@ static int pc__ray_hit(const pc_point *z, int n, pc_point o, pc_point d, pc_poin
     if (best < 0) return 0;
     hit->x = o.x + PC__MUL(bt, d.x); hit->y = o.y + PC__MUL(bt, d.y);
     *seg = best; *tout = bt;
+    return 1;
+}
+
+/* A dart leg from the apex p along d for length len, re-fitted on the ink:
+   darkness centroids across the leg where it is well clear of the other
+   leg (35 % to 90 % of its length), then a total least-squares line. */
+static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len, int w,
+                          pc_point *c, pc_point *dir)
+{
+    pc_point pts[256], nrm;
+    int cnt = 0, k, steps = 60;
+    nrm.x = -d.y; nrm.y = d.x;
+    for (k = 0; k <= steps && cnt < 256; k++) {
+        pc_real t = PC__MUL(len, PC_RQ(35, 100) + PC_RQ(55 * k, 100 * steps)), o, sw = 0, so = 0, peak = 0;
+        pc_point q;
+        q.x = p.x + PC__MUL(t, d.x); q.y = p.y + PC__MUL(t, d.y);
+        for (o = -PC_RI(w + 1); o <= PC_RI(w + 1); o += PC_RQ(1, 4)) {
+            pc_real v = pc__profile(im, q, nrm, o);
+            if (v > peak) peak = v;
+        }
+        if (peak < PC_RQ(1, 2)) continue;
+        for (o = -PC_RI(w + 1); o <= PC_RI(w + 1); o += PC_RQ(1, 4)) {
+            pc_real v = pc__profile(im, q, nrm, o) - PC__MUL(peak, PC_RQ(1, 4));
+            if (v <= 0) continue;
+            sw += v; so += PC__MUL(v, o);
+        }
+        if (sw <= 0) continue;
+        o = PC__DIV(so, sw);
+        pts[cnt].x = q.x + PC__MUL(o, nrm.x); pts[cnt].y = q.y + PC__MUL(o, nrm.y);
+        cnt++;
+    }
+    if (cnt < 8 || !pc__fit_line(pts, cnt, 0, cnt - 1, c, dir)) return 0;
+    if (PC__MUL(dir->x, d.x) + PC__MUL(dir->y, d.y) < 0) { dir->x = -dir->x; dir->y = -dir->y; }
     return 1;
 }
 
@@ -2871,7 +2956,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     hp.theta_steps = 360;
     hp.min_votes = 24 * w > 60 ? 24 * w : 60;
     hp.nms_theta = 3; hp.nms_rho = w + 2;
-    st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &m->a);
+    { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
     if (st != PC_OK) goto done;
     for (i = 0; i < nl && !*found; i++)
         for (j = i + 1; j < nl && !*found; j++) {
@@ -2910,6 +2995,15 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             }
             if (leg < 2) continue;
             if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
+            {   /* Hough lines are coarse: re-fit both legs on the ink and meet them */
+                pc_point c1, d1, c2, d2, x2;
+                if (pc__refine_leg(im, apex, di, ti, w, &c1, &d1) && pc__refine_leg(im, apex, dj, tj, w, &c2, &d2) &&
+                    pc__intersect(c1, d1, c2, d2, &x2) && pc__hypot(x2.x - apex.x, x2.y - apex.y) < PC_RI(4 * w + 4) &&
+                    pc__inside(z, n, x2)) {
+                    apex = x2; di = d1; dj = d2;
+                    if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
+                }
+            }
             si = segi; sj2 = segj;
             if (si == sj2) continue;
             {   /* splice. The ground truth of such sheets (and a cutter) keeps
@@ -3947,19 +4041,20 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
                                                 PC_RI(pc_r_round(r.line_w) + 2), tmp);
     pc__free(&m, tmp); tmp = NULL;
 
-    /* Stage 5: corners and darts (closed darts spliced in first) */
+    /* Stage 5: notches, then corners and darts (closed darts spliced in first) */
+    {
+        int lmax = p.px_per_mm > 0 ? pc_r_round(PC__MUL(p.px_per_mm, PC_RI(14)))
+                                   : pc_r_round(PC__MUL(r.line_w, PC_RI(28)));
+        if (lmax < 30) lmax = 30;
+        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax);
+        if (st != PC_OK) goto fail;
+    }
     if (!p.no_darts) {
         int nclosed = 0, pass;
-        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass */
+        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass, legs fitted on the ink */
             st = pc__closed_darts(&m, &im, &c.pts, &c.n, r.line_w, &p, &nclosed);
             if (st != PC_OK) goto fail;
             if (!nclosed) break;
-        }
-        if (pass > 0) {   /* the spliced legs are Hough lines: move them onto the ink */
-            tmp = (pc_point *)pc__alloc_n(&m, (size_t)c.n, sizeof *tmp);
-            if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
-            pc__refine_points(&im, c.pts, c.n, r.line_w, PC_RI(pc_r_round(r.line_w) + 2), tmp);
-            pc__free(&m, tmp); tmp = NULL;
         }
     }
     if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
