@@ -889,6 +889,40 @@ TEST(temporaries_freed_on_success_and_on_allocation_failure)
     CHECK(bad == 0, "%d", bad);
 }
 
+/* Temporaries are freed in stack order, so a pc_block_allocator block is
+   empty after every call, whether it succeeded or ran out of room. */
+TEST(block_allocator_empty_after_each_call_in_any_block_size)
+{
+    static unsigned char block[1 << 20];
+    int w = 80, h = 60, n, size, bad = 0, ok = 0, k;
+    unsigned char img[80 * 60], e[80 * 60];
+    uint16_t o16[80 * 60];
+    pc_canny_params cp;
+    pc_harris_params hp;
+    pc_corner cs[8];
+    pc_line ls[8];
+    disk_t d = { 40, 30, 20 };
+    draw(img, w, h, in_disk_v, &d, 40, 220);
+    memset(&hp, 0, sizeof hp); hp.sigma = PC_RI(2);
+    for (size = 0; size <= 200000; size += 1531) {
+        for (k = 0; k < 6; k++) {
+            pc_block_allocator b;
+            pc_allocator al = pc_block_allocator_init(&b, block, (size_t)size);
+            pc_status s = PC_OK;
+            memset(&cp, 0, sizeof cp); cp.relative = 1; cp.sigma = k == 1 ? PC_RI(6) : PC_RI(1);
+            if (k <= 1) s = pc_canny_u8(img, w, h, w, &cp, e, w, &al);
+            if (k == 2) s = pc_canny_u16(o16, w, h, w, &cp, e, w, &al);
+            if (k == 3) s = pc_gradient_blurred(img, w, h, w, k == 3 ? PC_RI(9) : PC_RI(2), o16, w, &al);
+            if (k == 4) s = pc_harris(img, w, h, w, NULL, 0, &hp, cs, 8, &n, &al);
+            if (k == 5) s = pc_hough_lines(e, w, h, w, NULL, 0, NULL, ls, 8, &n, &al);
+            if (b.used != 0 || (s != PC_OK && s != PC_ERR_NOMEM)) bad++;
+            ok += s == PC_OK;
+        }
+    }
+    NOTE("block sizes 0..200000: %d calls succeeded, %d left the block in use or gave a wrong status", ok, bad);
+    CHECK(bad == 0 && ok > 0, "%d %d", bad, ok);
+}
+
 int main(void)
 {
     RUN(grey_1_channel_is_a_copy);
@@ -915,5 +949,6 @@ int main(void)
     RUN(nearest_edge_matches_brute_force);
     RUN(bad_input_returns_named_status);
     RUN(temporaries_freed_on_success_and_on_allocation_failure);
+    RUN(block_allocator_empty_after_each_call_in_any_block_size);
     return TEST_SUMMARY();
 }
