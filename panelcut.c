@@ -300,6 +300,20 @@ static uint32_t pc__rsqrt32(uint32_t n)
     return r + (uint32_t)(n > r);
 }
 
+/* round(sqrt(n)) for any 32-bit n, branch-free. */
+static uint32_t pc__rsqrt32w(uint32_t n)
+{
+    uint32_t r = 0, b = 1u << 30;
+    int i;
+    for (i = 0; i < 16; i++) {
+        uint32_t t = r + b, ge = 0u - (uint32_t)(n >= t);
+        n -= t & ge;
+        r = (r >> 1) + (b & ge);
+        b >>= 2;
+    }
+    return r + (uint32_t)(n > r);
+}
+
 /* round(sqrt(n)) for n < 2^40, branch-free. */
 static uint32_t pc__rsqrt64(uint64_t n)
 {
@@ -359,8 +373,18 @@ static void pc__grad_row(const void *src, int is16, int w, int h, size_t stride,
     if (!is16) {
         for (x = 0; x < w; x++) mag[x] = pc__rsqrt32((uint32_t)(gx[x] * gx[x] + gy[x] * gy[x]));
     } else {
-        for (x = 0; x < w; x++)
-            mag[x] = pc__rsqrt64((uint64_t)((int64_t)gx[x] * gx[x] + (int64_t)gy[x] * gy[x]));
+        int32_t big = 0;
+        for (x = 0; x < w; x++) {
+            int32_t ax = gx[x] < 0 ? -gx[x] : gx[x], ay = gy[x] < 0 ? -gy[x] : gy[x];
+            big = ax > big ? ax : big;
+            big = ay > big ? ay : big;
+        }
+        if (big < 46340) /* gx^2 + gy^2 < 2^32: eight 32-bit lanes */
+            for (x = 0; x < w; x++)
+                mag[x] = pc__rsqrt32w((uint32_t)gx[x] * (uint32_t)gx[x] + (uint32_t)gy[x] * (uint32_t)gy[x]);
+        else
+            for (x = 0; x < w; x++)
+                mag[x] = pc__rsqrt64((uint64_t)((int64_t)gx[x] * gx[x] + (int64_t)gy[x] * gy[x]));
     }
 }
 
@@ -1863,7 +1887,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         /* drop bright streaks of the table (wood grain, mat lines), then
            bridge print inside the piece */
         pc__open_region(lab, dist, w, h, PC__FILL_OPEN);
-        pc__close_mask(lab, dist, w, h, 3);
+        pc__close_mask(lab, dist, w, h, 1);
     }
     /* bridge small gaps of a worn line: dilate the mask */
     for (i = 0; i < dilate; i++) {
@@ -1912,7 +1936,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         pc__flood_outside(lab, w, h, PC__L_COMP, PC__L_BG, stack);
         for (k = 0; k < n; k++) if (lab[k] != PC__L_BG) area_f++;
         if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
-            lw = pc__stroke_width(lab, w, h, best_seed, PC__L_COMP);
+            /* line mode: the stroke's width; fill mode: the edge's blur scale */
+            lw = r->kind == PC_EDGE_LINE ? pc__stroke_width(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
             for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG ? 0 : 1;
             break;
         }
@@ -2504,14 +2529,14 @@ static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_po
     return pc__intersect(*ca, *da, *cb, *db, x);
 }
 
-/* Line mode: is there ink all along a -> b? The weakest sample's darkness
-   (best of three across the segment) must reach half the line's. Keeps a
+/* Is there ink (line mode) or an edge (fill mode) all along a -> b? The
+   weakest sample (best of five across the segment) must reach half the
+   line's darkness, or a fifth of the piece/table step per px. Keeps a
    corner snap that two curved sides would throw off the line. */
 static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
 {
     pc_real len = pc__hypot(b.x - a.x, b.y - a.y), t, nx, ny;
     int steps, s;
-    if (im->kind != PC_EDGE_LINE) return 1;
     steps = pc_r_round(len) + 1;
     nx = len > 0 ? PC__DIV(-(b.y - a.y), len) : 0;
     ny = len > 0 ? PC__DIV(b.x - a.x, len) : 0;
@@ -2526,7 +2551,8 @@ static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
             d = pc__profile(im, p, n, o);
             if (d > best) best = d;
         }
-        if (best < PC_RQ(1, 2)) return 0;
+        /* fill mode: the profile is the edge's step across the segment */
+        if (best < (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 5))) return 0;
     }
     return 1;
 }
