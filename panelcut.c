@@ -1636,6 +1636,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
    refinement then move it onto the line's centre or the step edge. */
 
 #define PC__FILL_OPEN 2 /* px: opening of a cut piece's mask */
+#define PC__FILL_CLOSE 6 /* px: closing of a cut piece's region */
 #define PC__L_OUT 0
 #define PC__L_MASK 1
 #define PC__L_COMP 2
@@ -1960,6 +1961,9 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : PC__FILL_OPEN;
         size_t best_area = 0, area;
         int best = -1, touch = 0;
+        /* a cut piece: print touching its edge is as dark as the table and
+           eats into the region; closing bridges such bites */
+        if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, w, h, PC__FILL_CLOSE);
         pc__open_region(lab, dist, w, h, ro);
         /* keep the largest piece */
         for (k = 0; k < n; k++) {
