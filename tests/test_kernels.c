@@ -432,6 +432,19 @@ static int canny_shape(const char *name, inside_fn in, bdist_fn bd, const void *
         if (miss > *worst_miss) *worst_miss = miss;
         if (far > *worst_far) *worst_far = far;
     }
+    { /* u16 with the u8 values (the 32-bit magnitude path), no smoothing
+         (whose rounding differs by type): the same edges as u8 */
+        unsigned char *e8 = malloc((size_t)w * h);
+        int diff = 0;
+        pc_canny_params p0 = p;
+        p0.sigma = 0;
+        for (k = 0; k < w * h; k++) i16[k] = img[k];
+        pc_canny_u8(img, w, h, w, &p0, e8, w, NULL);
+        CHECK(pc_canny_u16(i16, w, h, w, &p0, e, w, NULL) == PC_OK, "u16");
+        for (k = 0; k < w * h; k++) diff += e[k] != e8[k];
+        if (diff) { fails++; NOTE("%s: u16 of the same values differs from u8 in %d px", name, diff); }
+        free(e8);
+    }
     free(img); free(e); free(i16);
     return fails;
 }
