@@ -953,6 +953,13 @@ done:
     return st;
 }
 
+/* Canny: optional Gaussian smoothing (u8: into the edge buffer), Sobel
+   gradients (32-bit), rounded integer magnitude, NMS in 4 quantised
+   directions, hysteresis by an 8-connected flood from strong pixels. A pixel
+   is strong when its magnitude >= ceil(high) and weak when >= ceil(low)
+   (at least 1). Relative mode: high = the smallest magnitude m such that at
+   least high_percentile of the non-zero magnitudes are <= m (histogram),
+   low = round(low_ratio * high). */
 static pc_status pc__canny_entry(const void *src, int is16, int w, int h, int stride,
                                  const pc_canny_params *p, unsigned char *edges, int es,
                                  const pc_allocator *a)
@@ -1121,6 +1128,10 @@ static int32_t pc__parabola_q16(int64_t a, int64_t b, int64_t c)
     return (int32_t)(off > 32768 ? 32768 : off < -32768 ? -32768 : off);
 }
 
+/* Harris: one streaming pass; responses kept in a ring of 2 nms_radius + 1
+   rows. The threshold is threshold_ratio times the largest response over the
+   allowed (mask) pixels; plateaus keep their first pixel in raster order.
+   Positions get a sub-pixel offset (separable parabola fit, within 0.5). */
 PCDEF pc_status pc_harris(const unsigned char *src, int w, int h, int stride,
                           const unsigned char *mask, int mask_stride,
                           const pc_harris_params *p, pc_corner *out, int max_out, int *n_out,
@@ -1310,6 +1321,9 @@ static int32_t pc__hough_at(const int32_t *acc, int nt, int nrho, int nb, int t,
     return acc[(size_t)t * (size_t)nrho + (size_t)b];
 }
 
+/* Hough: cos/sin of theta_t = t pi / theta_steps by integer Taylor series
+   (Q30, no floating point), turned into per-theta steps in fixed-point rho
+   bins; votes in int32. Peaks refined by parabola fits in theta and rho. */
 PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int stride,
                                const unsigned char *mask, int mask_stride,
                                const pc_hough_params *p, pc_line *out, int max_out, int *n_out,
@@ -4166,6 +4180,1161 @@ PCDEF pc_status pc_extract_workspace_size(int w, int h, const pc_extract_params 
     return PC_OK;
 }
 /* ==== PANEL-END */
+
+/* ==== TRANSFORMS-BEGIN */
+/* ==== transforms: section 3 of the paper. 3.1: the nonreflective
+   similarity H_s = [h1 h2 tx; -h2 h1 ty; 0 0 1] from two tapes; 3.2: the
+   affine H_a = [a1 a2 tx; a3 a4 ty; 0 0 1] from three pairs. Beyond it:
+   least squares over N pairs, projective by normalised DLT, inverse,
+   composition, panels mapped exactly (control points) or refitted, and the
+   landmark warps. Arithmetic in pc__w (the Bezier section's wide real:
+   float, or Q32.32 in the fixed build) on coordinates normalised to
+   [-1, 1] (centroid, largest offset), so Q16.16 keeps its range. */
+
+#define PC__TF_MAX_PAIRS 65536
+#define PC__TF_MAX_WARP 1024
+#define PC__TF_PSHIFT_MAX 14
+
+#ifdef PANELCUT_FIXED
+#define PC__TF_LN2 ((pc__w)2977044472LL) /* ln 2 in Q32.32 */
+static pc__w pc__tf_sqrt(pc__w x)
+{
+    uint64_t u;
+    int e = 0;
+    if (x <= 0) return 0;
+    u = (uint64_t)x;
+    while (e < 32 && u < ((uint64_t)1 << 60)) { u <<= 2; e += 2; }
+    return (pc__w)((uint64_t)pc__isqrt64(u) << ((32 - e) / 2));
+}
+/* natural log of x > 0: x = m 2^e, m in [1, 2), ln m = 2 atanh((m-1)/(m+1)) */
+static pc__w pc__tf_log(pc__w x)
+{
+    pc__w m = x, z, z2, term, sum = 0;
+    int e = 0, k;
+    if (x <= 0) return 0;
+    while (m >= 2 * PC__W_ONE) { m /= 2; e++; }
+    while (m < PC__W_ONE) { m *= 2; e--; }
+    z = pc__w_div(m - PC__W_ONE, m + PC__W_ONE);
+    z2 = pc__w_mul(z, z);
+    term = z;
+    for (k = 1; k < 64 && term != 0; k += 2) { sum += term / k; term = pc__w_mul(term, z2); }
+    return 2 * sum + (pc__w)e * PC__TF_LN2;
+}
+static int pc__tf_finite(pc_real v) { (void)v; return 1; }
+#else
+static pc__w pc__tf_sqrt(pc__w x) { return x > 0.0f ? sqrtf(x) : 0.0f; }
+static pc__w pc__tf_log(pc__w x) { return x > 0.0f ? logf(x) : 0.0f; }
+static int pc__tf_finite(pc_real v) { return v == v && v <= PC_REAL_MAX && v >= PC_REAL_MIN; }
+#endif
+
+static int pc__tf_pts_ok(const pc_point *p, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!pc__tf_finite(p[i].x) || !pc__tf_finite(p[i].y)) return 0;
+    return 1;
+}
+
+/* Normalisation of a point set: centre (mean) and the largest offset. */
+typedef struct pc__tfnorm { pc__wp c; pc__w r; } pc__tfnorm;
+
+static pc__tfnorm pc__tf_norm(const pc_point *p, int n)
+{
+    pc__tfnorm nm;
+    int i;
+#ifdef PANELCUT_FIXED
+    int64_t sx = 0, sy = 0;
+    for (i = 0; i < n; i++) { sx += p[i].x; sy += p[i].y; }
+    nm.c.x = (sx / n) * 65536 + ((sx % n) * 65536) / n;
+    nm.c.y = (sy / n) * 65536 + ((sy % n) * 65536) / n;
+#else
+    pc__w sx = 0, sy = 0;
+    for (i = 0; i < n; i++) { sx += p[i].x; sy += p[i].y; }
+    nm.c.x = sx / (pc__w)n;
+    nm.c.y = sy / (pc__w)n;
+#endif
+    nm.r = 0;
+    for (i = 0; i < n; i++) {
+        pc__w dx = pc__w_abs(pc__w_r(p[i].x) - nm.c.x), dy = pc__w_abs(pc__w_r(p[i].y) - nm.c.y);
+        if (dx > nm.r) nm.r = dx;
+        if (dy > nm.r) nm.r = dy;
+    }
+    return nm;
+}
+
+static pc__wp pc__tf_nrm(const pc__tfnorm *nm, pc_point p)
+{
+    return pc__wp_make(pc__w_div(pc__w_r(p.x) - nm->c.x, nm->r), pc__w_div(pc__w_r(p.y) - nm->c.y, nm->r));
+}
+
+/* Gaussian elimination with partial pivoting: A (n x n, row-major) x = B
+   (n x nrhs, row-major), in place (the solution replaces B). -1 singular. */
+static int pc__tf_gauss(pc__w *A, pc__w *B, int n, int nrhs)
+{
+    int c, r, k, p;
+    pc__w mx = 0, tol;
+    for (k = 0; k < n * n; k++) if (pc__w_abs(A[k]) > mx) mx = pc__w_abs(A[k]);
+    if (mx == 0) return -1;
+    tol = pc__w_ldexp(mx, -22);
+    for (c = 0; c < n; c++) {
+        p = c;
+        for (r = c + 1; r < n; r++) if (pc__w_abs(A[r * n + c]) > pc__w_abs(A[p * n + c])) p = r;
+        if (pc__w_abs(A[p * n + c]) <= tol) return -1;
+        if (p != c) {
+            for (k = 0; k < n; k++) { pc__w t = A[c * n + k]; A[c * n + k] = A[p * n + k]; A[p * n + k] = t; }
+            for (k = 0; k < nrhs; k++) { pc__w t = B[c * nrhs + k]; B[c * nrhs + k] = B[p * nrhs + k]; B[p * nrhs + k] = t; }
+        }
+        for (r = c + 1; r < n; r++) {
+            pc__w f = pc__w_div(A[r * n + c], A[c * n + c]);
+            if (f == 0) continue;
+            for (k = c; k < n; k++) A[r * n + k] -= pc__w_mul(f, A[c * n + k]);
+            for (k = 0; k < nrhs; k++) B[r * nrhs + k] -= pc__w_mul(f, B[c * nrhs + k]);
+        }
+    }
+    for (c = n - 1; c >= 0; c--)
+        for (k = 0; k < nrhs; k++) {
+            pc__w s = B[c * nrhs + k];
+            for (r = c + 1; r < n; r++) s -= pc__w_mul(A[c * n + r], B[r * nrhs + k]);
+            B[c * nrhs + k] = pc__w_div(s, A[c * n + c]);
+        }
+    return 0;
+}
+
+/* 3x3 product C = A B (C may not alias). */
+static void pc__tf_mul3(const pc__w *A, const pc__w *B, pc__w *C)
+{
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            C[i * 3 + j] = pc__w_mul(A[i * 3], B[j]) + pc__w_mul(A[i * 3 + 1], B[3 + j]) +
+                           pc__w_mul(A[i * 3 + 2], B[6 + j]);
+}
+
+static void pc__tf_scale_max(pc__w *M, pc__w target)
+{
+    pc__w mx = 0;
+    int k;
+    for (k = 0; k < 9; k++) if (pc__w_abs(M[k]) > mx) mx = pc__w_abs(M[k]);
+    if (mx == 0) return;
+    for (k = 0; k < 9; k++) M[k] = pc__w_mul(pc__w_div(M[k], mx), target);
+}
+
+/* The matrix of t in units of 2^s px (wide). Projective ones are scaled so
+   that the largest entry is 1. */
+static void pc__tf_units(const pc_transform *t, int s, pc__w *M)
+{
+    int k, d = s - t->shift;
+    for (k = 0; k < 9; k++) M[k] = pc__w_r(t->m[k]);
+    if (t->kind == PC_TRANSFORM_PROJECTIVE) pc__tf_scale_max(M, PC__W_ONE);
+    if (d != 0) {
+        M[2] = pc__w_ldexp(M[2], -d); M[5] = pc__w_ldexp(M[5], -d);
+        M[6] = pc__w_ldexp(M[6], d); M[7] = pc__w_ldexp(M[7], d);
+    }
+}
+
+/* Rounds M (units of 2^s px) into out. */
+static void pc__tf_store(pc__w *M, int s, pc_transform_kind kind, pc_transform *out)
+{
+    int k;
+    if (kind == PC_TRANSFORM_PROJECTIVE) {
+#ifdef PANELCUT_FIXED
+        pc__tf_scale_max(M, (pc__w)4096 * PC__W_ONE);
+#else
+        pc__w mx = 0;
+        for (k = 0; k < 9; k++) if (pc__w_abs(M[k]) > mx) mx = pc__w_abs(M[k]);
+        if (pc__w_abs(M[8]) > mx * 1e-6f) { pc__w d = M[8]; for (k = 0; k < 9; k++) M[k] /= d; }
+        else pc__tf_scale_max(M, PC__W_ONE);
+#endif
+    }
+    for (k = 0; k < 9; k++) out->m[k] = pc__w_to_r(M[k]);
+    out->shift = kind == PC_TRANSFORM_PROJECTIVE ? s : 0;
+    out->kind = kind;
+    if (kind != PC_TRANSFORM_PROJECTIVE) {
+        out->m[6] = out->m[7] = 0;
+        out->m[8] = PC_REAL_ONE;
+    }
+    if (kind == PC_TRANSFORM_SIMILARITY) { out->m[3] = -out->m[1]; out->m[4] = out->m[0]; }
+}
+
+/* Shift for a projective fit: 2^s about the data's extent (fixed build). */
+static int pc__tf_pshift(const pc_point *a, const pc_point *b, int n)
+{
+#ifdef PANELCUT_FIXED
+    int32_t mx = PC_RI(1);
+    int i, s = 0;
+    for (i = 0; i < n; i++) {
+        int32_t v[4];
+        int k;
+        v[0] = pc_r_abs(a[i].x); v[1] = pc_r_abs(a[i].y); v[2] = pc_r_abs(b[i].x); v[3] = pc_r_abs(b[i].y);
+        for (k = 0; k < 4; k++) if (v[k] > mx) mx = v[k];
+    }
+    while (s < PC__TF_PSHIFT_MAX && ((int64_t)PC_RI(1) << s) < mx) s++;
+    return s;
+#else
+    (void)a; (void)b; (void)n;
+    return 0;
+#endif
+}
+
+static pc__wp pc__tf_apply_w(const pc_transform *t, pc__wp p)
+{
+    pc__w M[9], w;
+    int k;
+    pc__wp q;
+    for (k = 0; k < 9; k++) M[k] = pc__w_r(t->m[k]);
+    if (t->kind != PC_TRANSFORM_PROJECTIVE) {
+        q.x = pc__w_mul(M[0], p.x) + pc__w_mul(M[1], p.y) + M[2];
+        q.y = pc__w_mul(M[3], p.x) + pc__w_mul(M[4], p.y) + M[5];
+        return q;
+    }
+    if (t->shift) { p.x = pc__w_ldexp(p.x, -t->shift); p.y = pc__w_ldexp(p.y, -t->shift); }
+    w = pc__w_mul(M[6], p.x) + pc__w_mul(M[7], p.y) + M[8];
+    q.x = pc__w_div(pc__w_mul(M[0], p.x) + pc__w_mul(M[1], p.y) + M[2], w);
+    q.y = pc__w_div(pc__w_mul(M[3], p.x) + pc__w_mul(M[4], p.y) + M[5], w);
+    if (t->shift) { q.x = pc__w_ldexp(q.x, t->shift); q.y = pc__w_ldexp(q.y, t->shift); }
+    return q;
+}
+
+PCDEF pc_point pc_transform_apply(const pc_transform *t, pc_point p)
+{
+    pc__wp q;
+    if (!t) return p;
+    q = pc__tf_apply_w(t, pc__wp_of(p));
+    return pc_point_make(pc__w_to_r(q.x), pc__w_to_r(q.y));
+}
+
+PCDEF pc_transform pc_transform_identity(void)
+{
+    pc_transform t;
+    memset(&t, 0, sizeof t);
+    t.m[0] = t.m[4] = t.m[8] = PC_REAL_ONE;
+    t.kind = PC_TRANSFORM_SIMILARITY;
+    return t;
+}
+
+/* sqrt(mean |t(src) - dst|^2) */
+static pc_real pc__tf_rms(const pc_transform *t, const pc_point *src, const pc_point *dst, int n)
+{
+    int i;
+#ifdef PANELCUT_FIXED
+    uint64_t acc = 0;
+    for (i = 0; i < n; i++) {
+        pc__wp q = pc__tf_apply_w(t, pc__wp_of(src[i]));
+        pc__w dx = q.x - pc__w_r(dst[i].x), dy = q.y - pc__w_r(dst[i].y);
+        uint64_t d2 = (uint64_t)pc__w_mul(dx, dx) + (uint64_t)pc__w_mul(dy, dy);
+        acc = acc + d2 < acc ? UINT64_MAX : acc + d2;
+    }
+    acc /= (uint64_t)n;
+    if (acc > (uint64_t)INT64_MAX) acc = (uint64_t)INT64_MAX;
+    return pc__w_to_r(pc__tf_sqrt((pc__w)acc));
+#else
+    pc__w acc = 0;
+    for (i = 0; i < n; i++) {
+        pc__wp q = pc__tf_apply_w(t, pc__wp_of(src[i]));
+        pc__w dx = q.x - dst[i].x, dy = q.y - dst[i].y;
+        acc += dx * dx + dy * dy;
+    }
+    return pc__tf_sqrt(acc / (pc__w)n);
+#endif
+}
+
+static pc_status pc__tf_args(const pc_point *src, const pc_point *dst, int n, int need, const void *out)
+{
+    if (!src || !dst || !out || n < need) return PC_ERR_ARG;
+    if (n > PC__TF_MAX_PAIRS) return PC_ERR_SIZE;
+    if (!pc__tf_pts_ok(src, n) || !pc__tf_pts_ok(dst, n)) return PC_ERR_ARG;
+    return PC_OK;
+}
+
+/* 2x2 scatter of normalised points: returns 1 when they are collinear */
+static int pc__tf_collinear(const pc_point *p, int n, const pc__tfnorm *nm)
+{
+    pc__w sxx = 0, sxy = 0, syy = 0, det, tr;
+    int i;
+    for (i = 0; i < n; i++) {
+        pc__wp u = pc__tf_nrm(nm, p[i]);
+        sxx += pc__w_mul(u.x, u.x); sxy += pc__w_mul(u.x, u.y); syy += pc__w_mul(u.y, u.y);
+    }
+    det = pc__w_mul(sxx, syy) - pc__w_mul(sxy, sxy);
+    tr = sxx + syy;
+    return det <= pc__w_ldexp(pc__w_mul(tr, tr), -20);
+}
+
+/* Pixel matrix from a normalised linear part A (2x2) between norms ns, nd:
+   q = cd + (rd / rs) A (p - cs). */
+static void pc__tf_denorm_affine(const pc__w *A, const pc__tfnorm *ns, const pc__tfnorm *nd, pc__w *M)
+{
+    pc__w k = pc__w_div(nd->r, ns->r);
+    M[0] = pc__w_mul(A[0], k); M[1] = pc__w_mul(A[1], k);
+    M[3] = pc__w_mul(A[2], k); M[4] = pc__w_mul(A[3], k);
+    M[2] = nd->c.x - pc__w_mul(M[0], ns->c.x) - pc__w_mul(M[1], ns->c.y);
+    M[5] = nd->c.y - pc__w_mul(M[3], ns->c.x) - pc__w_mul(M[4], ns->c.y);
+    M[6] = M[7] = 0;
+    M[8] = PC__W_ONE;
+}
+
+PCDEF pc_status pc_transform_fit_similarity(const pc_point *src, const pc_point *dst, int n,
+                                            pc_transform *out, pc_real *rms)
+{
+    pc__tfnorm ns, nd;
+    pc__w sa = 0, sc = 0, ss = 0, A[4], M[9];
+    int i;
+    pc_status st = pc__tf_args(src, dst, n, 2, out);
+    if (rms) *rms = 0;
+    if (st != PC_OK) return st;
+    ns = pc__tf_norm(src, n);
+    nd = pc__tf_norm(dst, n);
+    if (ns.r == 0 || nd.r == 0) return PC_ERR_DEGENERATE;
+    for (i = 0; i < n; i++) {
+        pc__wp u = pc__tf_nrm(&ns, src[i]), v = pc__tf_nrm(&nd, dst[i]);
+        sa += pc__w_mul(u.x, u.x) + pc__w_mul(u.y, u.y);
+        sc += pc__w_mul(u.x, v.x) + pc__w_mul(u.y, v.y);
+        ss += pc__w_mul(u.x, v.y) - pc__w_mul(u.y, v.x);
+    }
+    if (sa == 0) return PC_ERR_DEGENERATE;
+    A[0] = pc__w_div(sc, sa); A[1] = -pc__w_div(ss, sa);
+    A[2] = -A[1]; A[3] = A[0];
+    if (A[0] == 0 && A[1] == 0) return PC_ERR_DEGENERATE;
+    pc__tf_denorm_affine(A, &ns, &nd, M);
+    pc__tf_store(M, 0, PC_TRANSFORM_SIMILARITY, out);
+    if (rms) *rms = pc__tf_rms(out, src, dst, n);
+    return PC_OK;
+}
+
+PCDEF pc_status pc_transform_similarity_2pt(pc_point sp1, pc_point ep1, pc_point sp2, pc_point ep2,
+                                            pc_transform *out)
+{
+    pc_point s[2], d[2];
+    s[0] = sp1; s[1] = ep1; d[0] = sp2; d[1] = ep2;
+    return pc_transform_fit_similarity(s, d, 2, out, NULL);
+}
+
+static int pc__tf_reflects_affine(const pc_transform *t)
+{
+    return pc__w_mul(pc__w_r(t->m[0]), pc__w_r(t->m[4])) - pc__w_mul(pc__w_r(t->m[1]), pc__w_r(t->m[3])) < 0;
+}
+
+PCDEF pc_status pc_transform_fit_affine(const pc_point *src, const pc_point *dst, int n,
+                                        pc_transform *out, pc_real *rms, int *reflects)
+{
+    pc__tfnorm ns, nd;
+    pc__w sxx = 0, sxy = 0, syy = 0, sxu = 0, syu = 0, sxv = 0, syv = 0, det, A[4], M[9];
+    int i;
+    pc_status st = pc__tf_args(src, dst, n, 3, out);
+    if (rms) *rms = 0;
+    if (reflects) *reflects = 0;
+    if (st != PC_OK) return st;
+    ns = pc__tf_norm(src, n);
+    nd = pc__tf_norm(dst, n);
+    if (ns.r == 0 || nd.r == 0) return PC_ERR_DEGENERATE;
+    if (pc__tf_collinear(src, n, &ns) || pc__tf_collinear(dst, n, &nd)) return PC_ERR_DEGENERATE;
+    for (i = 0; i < n; i++) {
+        pc__wp u = pc__tf_nrm(&ns, src[i]), v = pc__tf_nrm(&nd, dst[i]);
+        sxx += pc__w_mul(u.x, u.x); sxy += pc__w_mul(u.x, u.y); syy += pc__w_mul(u.y, u.y);
+        sxu += pc__w_mul(u.x, v.x); syu += pc__w_mul(u.y, v.x);
+        sxv += pc__w_mul(u.x, v.y); syv += pc__w_mul(u.y, v.y);
+    }
+    det = pc__w_mul(sxx, syy) - pc__w_mul(sxy, sxy);
+    if (det == 0) return PC_ERR_SINGULAR;
+    A[0] = pc__w_div(pc__w_mul(syy, sxu) - pc__w_mul(sxy, syu), det);
+    A[1] = pc__w_div(pc__w_mul(sxx, syu) - pc__w_mul(sxy, sxu), det);
+    A[2] = pc__w_div(pc__w_mul(syy, sxv) - pc__w_mul(sxy, syv), det);
+    A[3] = pc__w_div(pc__w_mul(sxx, syv) - pc__w_mul(sxy, sxv), det);
+    pc__tf_denorm_affine(A, &ns, &nd, M);
+    pc__tf_store(M, 0, PC_TRANSFORM_AFFINE, out);
+    if (reflects) *reflects = pc__tf_reflects_affine(out);
+    if (rms) *rms = pc__tf_rms(out, src, dst, n);
+    return PC_OK;
+}
+
+PCDEF pc_status pc_transform_affine_3pt(const pc_point src[3], const pc_point dst[3],
+                                        pc_transform *out, int *reflects)
+{
+    return pc_transform_fit_affine(src, dst, 3, out, NULL, reflects);
+}
+
+/* 1 when the three points are (nearly) collinear, relative to their spread */
+static int pc__tf_tri_flat(pc_point a, pc_point b, pc_point c)
+{
+    pc_point p[3];
+    pc__tfnorm nm;
+    p[0] = a; p[1] = b; p[2] = c;
+    nm = pc__tf_norm(p, 3);
+    return nm.r == 0 || pc__tf_collinear(p, 3, &nm);
+}
+
+/* orientation of projective t at point p: sign of det(H) / w(p)^3 */
+static int pc__tf_reflects_at(const pc_transform *t, pc_point p)
+{
+    pc__w M[9], det, w;
+    pc__wp u;
+    if (t->kind != PC_TRANSFORM_PROJECTIVE) return pc__tf_reflects_affine(t);
+    pc__tf_units(t, t->shift, M);
+    det = pc__w_mul(M[0], pc__w_mul(M[4], M[8]) - pc__w_mul(M[5], M[7])) -
+          pc__w_mul(M[1], pc__w_mul(M[3], M[8]) - pc__w_mul(M[5], M[6])) +
+          pc__w_mul(M[2], pc__w_mul(M[3], M[7]) - pc__w_mul(M[4], M[6]));
+    u = pc__wp_of(p);
+    u.x = pc__w_ldexp(u.x, -t->shift); u.y = pc__w_ldexp(u.y, -t->shift);
+    w = pc__w_mul(M[6], u.x) + pc__w_mul(M[7], u.y) + M[8];
+    return (det < 0) != (w < 0);
+}
+
+PCDEF pc_status pc_transform_fit_projective(const pc_point *src, const pc_point *dst, int n,
+                                            pc_transform *out, pc_real *rms, int *reflects)
+{
+    pc__tfnorm ns, nd;
+    pc__w N[64], b[8], Hn[9], Ts[9], Tdi[9], T1[9], H[9];
+    int i, j, k, s;
+    pc_status st = pc__tf_args(src, dst, n, 4, out);
+    if (rms) *rms = 0;
+    if (reflects) *reflects = 0;
+    if (st != PC_OK) return st;
+    ns = pc__tf_norm(src, n);
+    nd = pc__tf_norm(dst, n);
+    if (ns.r == 0 || nd.r == 0) return PC_ERR_DEGENERATE;
+    if (n == 4) {
+        for (i = 0; i < 4; i++) {
+            int a0 = (i + 1) % 4, a1 = (i + 2) % 4, a2 = (i + 3) % 4;
+            if (pc__tf_tri_flat(src[a0], src[a1], src[a2]) || pc__tf_tri_flat(dst[a0], dst[a1], dst[a2]))
+                return PC_ERR_DEGENERATE;
+        }
+    } else if (pc__tf_collinear(src, n, &ns) || pc__tf_collinear(dst, n, &nd)) return PC_ERR_DEGENERATE;
+    for (k = 0; k < 64; k++) N[k] = 0;
+    for (k = 0; k < 8; k++) b[k] = 0;
+    for (i = 0; i < n; i++) {
+        pc__wp u = pc__tf_nrm(&ns, src[i]), v = pc__tf_nrm(&nd, dst[i]);
+        pc__w r[2][8], rb[2];
+        int q;
+        r[0][0] = u.x; r[0][1] = u.y; r[0][2] = PC__W_ONE; r[0][3] = r[0][4] = r[0][5] = 0;
+        r[0][6] = -pc__w_mul(u.x, v.x); r[0][7] = -pc__w_mul(u.y, v.x); rb[0] = v.x;
+        r[1][0] = r[1][1] = r[1][2] = 0; r[1][3] = u.x; r[1][4] = u.y; r[1][5] = PC__W_ONE;
+        r[1][6] = -pc__w_mul(u.x, v.y); r[1][7] = -pc__w_mul(u.y, v.y); rb[1] = v.y;
+        for (q = 0; q < 2; q++)
+            for (j = 0; j < 8; j++) {
+                if (r[q][j] == 0) continue;
+                for (k = 0; k < 8; k++) N[j * 8 + k] += pc__w_mul(r[q][j], r[q][k]);
+                b[j] += pc__w_mul(r[q][j], rb[q]);
+            }
+    }
+    if (pc__tf_gauss(N, b, 8, 1)) return PC_ERR_SINGULAR;
+    for (k = 0; k < 8; k++) Hn[k] = b[k];
+    Hn[8] = PC__W_ONE;
+    /* H = Td^-1 Hn Ts, Ts: p -> (p - cs) / rs, Td^-1: v -> cd + rd v */
+    for (k = 0; k < 9; k++) Ts[k] = Tdi[k] = 0;
+    Ts[0] = Ts[4] = pc__w_div(PC__W_ONE, ns.r);
+    Ts[2] = -pc__w_div(ns.c.x, ns.r); Ts[5] = -pc__w_div(ns.c.y, ns.r); Ts[8] = PC__W_ONE;
+    Tdi[0] = Tdi[4] = nd.r; Tdi[2] = nd.c.x; Tdi[5] = nd.c.y; Tdi[8] = PC__W_ONE;
+    pc__tf_mul3(Hn, Ts, T1);
+    pc__tf_mul3(Tdi, T1, H);
+    s = pc__tf_pshift(src, dst, n);
+    if (s) {
+        H[2] = pc__w_ldexp(H[2], -s); H[5] = pc__w_ldexp(H[5], -s);
+        H[6] = pc__w_ldexp(H[6], s); H[7] = pc__w_ldexp(H[7], s);
+    }
+    pc__tf_store(H, s, PC_TRANSFORM_PROJECTIVE, out);
+    if (reflects) {
+        pc_point c;
+        c.x = pc__w_to_r(ns.c.x); c.y = pc__w_to_r(ns.c.y);
+        *reflects = pc__tf_reflects_at(out, c);
+    }
+    if (rms) *rms = pc__tf_rms(out, src, dst, n);
+    return PC_OK;
+}
+
+PCDEF pc_status pc_transform_invert(const pc_transform *t, pc_transform *out)
+{
+    pc__w M[9], R[9], det;
+    if (!t || !out) return PC_ERR_ARG;
+    if (t->kind < PC_TRANSFORM_SIMILARITY || t->kind > PC_TRANSFORM_PROJECTIVE) return PC_ERR_ARG;
+    pc__tf_units(t, t->shift, M);
+    if (t->kind != PC_TRANSFORM_PROJECTIVE) {
+        det = pc__w_mul(M[0], M[4]) - pc__w_mul(M[1], M[3]);
+        if (det == 0) return PC_ERR_SINGULAR;
+        R[0] = pc__w_div(M[4], det); R[1] = -pc__w_div(M[1], det);
+        R[3] = -pc__w_div(M[3], det); R[4] = pc__w_div(M[0], det);
+        R[2] = -(pc__w_mul(R[0], M[2]) + pc__w_mul(R[1], M[5]));
+        R[5] = -(pc__w_mul(R[3], M[2]) + pc__w_mul(R[4], M[5]));
+        R[6] = R[7] = 0; R[8] = PC__W_ONE;
+        pc__tf_store(R, 0, t->kind, out);
+        return PC_OK;
+    }
+    /* adjugate (the inverse up to scale) of the balanced matrix */
+    R[0] = pc__w_mul(M[4], M[8]) - pc__w_mul(M[5], M[7]);
+    R[1] = pc__w_mul(M[2], M[7]) - pc__w_mul(M[1], M[8]);
+    R[2] = pc__w_mul(M[1], M[5]) - pc__w_mul(M[2], M[4]);
+    R[3] = pc__w_mul(M[5], M[6]) - pc__w_mul(M[3], M[8]);
+    R[4] = pc__w_mul(M[0], M[8]) - pc__w_mul(M[2], M[6]);
+    R[5] = pc__w_mul(M[2], M[3]) - pc__w_mul(M[0], M[5]);
+    R[6] = pc__w_mul(M[3], M[7]) - pc__w_mul(M[4], M[6]);
+    R[7] = pc__w_mul(M[1], M[6]) - pc__w_mul(M[0], M[7]);
+    R[8] = pc__w_mul(M[0], M[4]) - pc__w_mul(M[1], M[3]);
+    det = pc__w_mul(M[0], R[0]) + pc__w_mul(M[1], R[3]) + pc__w_mul(M[2], R[6]);
+    if (pc__w_abs(det) <= pc__w_ldexp(PC__W_ONE, -24)) return PC_ERR_SINGULAR;
+    pc__tf_store(R, t->shift, PC_TRANSFORM_PROJECTIVE, out);
+    return PC_OK;
+}
+
+PCDEF pc_status pc_transform_compose(const pc_transform *a, const pc_transform *b, pc_transform *out)
+{
+    pc__w A[9], B[9], C[9];
+    pc_transform_kind kind;
+    int s;
+    if (!a || !b || !out) return PC_ERR_ARG;
+    if (a->kind < PC_TRANSFORM_SIMILARITY || a->kind > PC_TRANSFORM_PROJECTIVE ||
+        b->kind < PC_TRANSFORM_SIMILARITY || b->kind > PC_TRANSFORM_PROJECTIVE) return PC_ERR_ARG;
+    kind = a->kind > b->kind ? a->kind : b->kind;
+    s = a->shift > b->shift ? a->shift : b->shift;
+    pc__tf_units(a, s, A);
+    pc__tf_units(b, s, B);
+    pc__tf_mul3(B, A, C);
+    pc__tf_store(C, s, kind, out);
+    return PC_OK;
+}
+
+/* ---- panels under a transform ------------------------------------------ */
+
+static void pc__tf_panel_init(pc_panel *out, const pc_panel *in, const pc_allocator *a)
+{
+    memset(out, 0, sizeof *out);
+    out->alloc = pc__allocator(a);
+    out->diag = in->diag;
+}
+
+/* nearest point index of pts to q (brute force) */
+static int pc__tf_nearest(const pc_point *pts, int n, pc_point q, pc__w *dist2)
+{
+    int i, best = 0;
+    pc__w bd = PC__W_MAX;
+    pc__wp w = pc__wp_of(q);
+    for (i = 0; i < n; i++) {
+        pc__wp d = pc__wp_sub(pc__wp_of(pts[i]), w);
+        pc__w d2;
+        if (pc__w_abs(d.x) > PC__W_ONE * 4096 || pc__w_abs(d.y) > PC__W_ONE * 4096) continue;
+        d2 = pc__wp_dot(d, d);
+        if (d2 < bd) { bd = d2; best = i; }
+    }
+    if (dist2) *dist2 = bd;
+    return best;
+}
+
+static int pc__tf_cmp_int(const void *x, const void *y)
+{
+    int a = *(const int *)x, b = *(const int *)y;
+    return a < b ? -1 : a > b;
+}
+
+/* sorts and dedupes an int array, returns the new count */
+static int pc__tf_uniq(int *v, int n)
+{
+    int i, m = 0;
+    if (n <= 0) return 0;
+    qsort(v, (size_t)n, sizeof *v, pc__tf_cmp_int);
+    for (i = 0; i < n; i++) if (m == 0 || v[m - 1] != v[i]) v[m++] = v[i];
+    return m;
+}
+
+/* Fits out's curves to pts (owned by out->boundary), given breakpoints. */
+static pc_status pc__tf_refit(pc_panel *out, const pc_allocator *a, int *brk, int nb, pc_real err_max)
+{
+    pc_bezier *segs = NULL;
+    int nseg = 0;
+    pc_real maxe = 0;
+    pc_status st;
+    nb = pc__tf_uniq(brk, nb);
+    st = pc_bezier_fit(out->boundary, out->n_boundary, brk, nb, err_max, a, &segs, &nseg, &maxe);
+    if (st != PC_OK) return st;
+    out->segments = segs;
+    out->n_segments = nseg;
+    out->diag.bezier_segments = nseg;
+    out->diag.bezier_max_error = maxe;
+    out->area = pc_bezier_chain_area(segs, nseg);
+    out->perimeter = pc_bezier_chain_length(segs, nseg);
+    return PC_OK;
+}
+
+/* The panel's outline polyline: its boundary, or its curves at 0.5 px. *own
+   = 1 when *pts was allocated (free with pc_free(a, *pts)). */
+static pc_status pc__tf_outline(const pc_panel *in, const pc_allocator *a, const pc_point **pts, int *n,
+                                pc_point **own)
+{
+    *own = NULL;
+    if (in->segments && in->n_segments > 0) {
+        pc_status st = pc_bezier_sample(in->segments, in->n_segments, PC_RQ(1, 2), a, own, n);
+        if (st != PC_OK) return st;
+        *pts = *own;
+        return PC_OK;
+    }
+    if (!in->boundary || in->n_boundary < 3) return PC_ERR_ARG;
+    *pts = in->boundary;
+    *n = in->n_boundary;
+    return PC_OK;
+}
+
+PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc_real err_max,
+                                   const pc_allocator *a, pc_panel *out)
+{
+    pc__mem m;
+    int i, k, refl;
+    if (out) memset(out, 0, sizeof *out);
+    if (!in || !t || !out) return PC_ERR_ARG;
+    if (t->kind < PC_TRANSFORM_SIMILARITY || t->kind > PC_TRANSFORM_PROJECTIVE) return PC_ERR_ARG;
+    if (in->n_segments < 0 || in->n_darts < 0 || in->n_boundary < 0) return PC_ERR_ARG;
+    if ((in->n_segments && !in->segments) || (in->n_darts && !in->darts) || (in->n_boundary && !in->boundary))
+        return PC_ERR_ARG;
+    m = pc__mem_make(a, 0);
+    pc__tf_panel_init(out, in, a);
+    out->click = pc_transform_apply(t, in->click);
+    if (in->n_darts) {
+        out->darts = (pc_dart *)pc__alloc_out(&m, (size_t)in->n_darts, sizeof *out->darts);
+        if (!out->darts) { pc_panel_free(out); return PC_ERR_NOMEM; }
+        for (i = 0; i < in->n_darts; i++) {
+            out->darts[i].apex = pc_transform_apply(t, in->darts[i].apex);
+            out->darts[i].legs[0] = pc_transform_apply(t, in->darts[i].legs[0]);
+            out->darts[i].legs[1] = pc_transform_apply(t, in->darts[i].legs[1]);
+        }
+        out->n_darts = in->n_darts;
+    }
+    if (t->kind != PC_TRANSFORM_PROJECTIVE) {
+        refl = pc__tf_reflects_affine(t);
+        if (in->n_segments) {
+            int ns = in->n_segments;
+            out->segments = (pc_bezier *)pc__alloc_out(&m, (size_t)ns, sizeof *out->segments);
+            if (!out->segments) { pc_panel_free(out); return PC_ERR_NOMEM; }
+            for (i = 0; i < ns; i++) {
+                const pc_bezier *b = &in->segments[refl ? ns - 1 - i : i];
+                for (k = 0; k < 4; k++) out->segments[i].p[k] = pc_transform_apply(t, b->p[refl ? 3 - k : k]);
+            }
+            out->n_segments = ns;
+            out->area = pc_bezier_chain_area(out->segments, ns);
+            out->perimeter = pc_bezier_chain_length(out->segments, ns);
+        }
+        if (in->n_boundary) {
+            int nb = in->n_boundary;
+            out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)nb, sizeof *out->boundary);
+            if (!out->boundary) { pc_panel_free(out); return PC_ERR_NOMEM; }
+            for (i = 0; i < nb; i++) out->boundary[i] = pc_transform_apply(t, in->boundary[refl ? nb - 1 - i : i]);
+            out->n_boundary = nb;
+        }
+        return PC_OK;
+    }
+    {
+        const pc_point *src;
+        pc_point *own = NULL;
+        int n = 0, nb = 0, *brk = NULL;
+        pc_status st = pc__tf_outline(in, a, &src, &n, &own);
+        pc__w sx = 0, sy = 0;
+        if (st != PC_OK) { pc_panel_free(out); return st; }
+        out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)n, sizeof *out->boundary);
+        brk = (int *)pc__alloc_n(&m, (size_t)in->n_segments + 1, sizeof *brk);
+        if (!out->boundary || !brk) { pc__free(&m, brk); pc_free(a, own); pc_panel_free(out); return PC_ERR_NOMEM; }
+        for (i = 0; i < in->n_segments; i++) brk[nb++] = pc__tf_nearest(src, n, in->segments[i].p[0], NULL);
+        for (i = 0; i < n; i++) {
+            sx += pc__w_div(pc__w_r(src[i].x), pc__w_q(n, 1));
+            sy += pc__w_div(pc__w_r(src[i].y), pc__w_q(n, 1));
+        }
+        refl = pc__tf_reflects_at(t, pc_point_make(pc__w_to_r(sx), pc__w_to_r(sy)));
+        for (i = 0; i < n; i++) out->boundary[i] = pc_transform_apply(t, src[refl ? n - 1 - i : i]);
+        if (refl) for (i = 0; i < nb; i++) brk[i] = n - 1 - brk[i];
+        out->n_boundary = n;
+        pc_free(a, own);
+        st = pc__tf_refit(out, a, brk, nb, err_max);
+        pc__free(&m, brk);
+        if (st != PC_OK) { pc_panel_free(out); return st; }
+        return PC_OK;
+    }
+}
+
+/* ---- landmark warps: thin-plate spline and the arc warp ---------------- */
+
+/* TPS kernel on a squared normalised distance: U = r^2 ln r = r2 ln(r2) / 2 */
+static pc__w pc__tf_tps_u(pc__w r2)
+{
+    if (r2 <= 0) return 0;
+    return pc__w_mul(r2, pc__tf_log(r2)) / 2;
+}
+
+PCDEF void pc_warp_free(pc_warp *w)
+{
+    pc_allocator d;
+    if (!w) return;
+    d = pc__allocator(&w->alloc);
+    if (w->c) d.free(d.user, w->c);
+    if (w->wx) d.free(d.user, w->wx);
+    if (w->wy) d.free(d.user, w->wy);
+    w->c = NULL; w->wx = w->wy = NULL; w->n = 0;
+}
+
+PCDEF pc_status pc_warp_fit(const pc_point *src, const pc_point *dst, int n,
+                            const pc_allocator *a, pc_warp *out)
+{
+    pc__mem m;
+    pc__tfnorm ns, nd;
+    pc__w *A = NULL, *B = NULL;
+    pc_point *us = NULL, *ud = NULL;
+    int *cnt = NULL, i, j, k, N;
+    pc_status st;
+    if (out) memset(out, 0, sizeof *out);
+    if (!src || !dst || !out || n < 3) return PC_ERR_ARG;
+    if (n > PC__TF_MAX_WARP) return PC_ERR_SIZE;
+    if (!pc__tf_pts_ok(src, n) || !pc__tf_pts_ok(dst, n)) return PC_ERR_ARG;
+    m = pc__mem_make(a, 0);
+    out->alloc = m.a;
+    us = (pc_point *)pc__alloc_n(&m, (size_t)n, sizeof *us);
+    ud = (pc_point *)pc__alloc_n(&m, (size_t)n, sizeof *ud);
+    cnt = (int *)pc__alloc_n(&m, (size_t)n, sizeof *cnt);
+    if (!us || !ud || !cnt) { st = PC_ERR_NOMEM; goto done; }
+    /* merge coincident sources (within 2^-8 px), averaging their targets */
+    k = 0;
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < k; j++)
+            if (pc_r_abs(pc_r_sub(us[j].x, src[i].x)) <= PC_RQ(1, 256) &&
+                pc_r_abs(pc_r_sub(us[j].y, src[i].y)) <= PC_RQ(1, 256)) break;
+        if (j < k) {
+            int c = cnt[j];
+            ud[j].x = pc__w_to_r(pc__w_div(pc__w_mul(pc__w_r(ud[j].x), pc__w_q(c, 1)) + pc__w_r(dst[i].x), pc__w_q(c + 1, 1)));
+            ud[j].y = pc__w_to_r(pc__w_div(pc__w_mul(pc__w_r(ud[j].y), pc__w_q(c, 1)) + pc__w_r(dst[i].y), pc__w_q(c + 1, 1)));
+            cnt[j]++;
+            continue;
+        }
+        us[k] = src[i]; ud[k] = dst[i]; cnt[k] = 1; k++;
+    }
+    if (k < 3) { st = PC_ERR_DEGENERATE; goto done; }
+    ns = pc__tf_norm(us, k);
+    nd = pc__tf_norm(ud, k);
+    if (ns.r == 0 || pc__tf_collinear(us, k, &ns)) { st = PC_ERR_DEGENERATE; goto done; }
+    N = k + 3;
+    A = (pc__w *)pc__alloc_n(&m, (size_t)N * N, sizeof *A);
+    B = (pc__w *)pc__alloc_n(&m, (size_t)N * 2, sizeof *B);
+    out->c = (pc_point *)pc__alloc_out(&m, (size_t)k, sizeof *out->c);
+    out->wx = (pc_real *)pc__alloc_out(&m, (size_t)N, sizeof *out->wx);
+    out->wy = (pc_real *)pc__alloc_out(&m, (size_t)N, sizeof *out->wy);
+    if (!A || !B || !out->c || !out->wx || !out->wy) { st = PC_ERR_NOMEM; goto done; }
+    for (i = 0; i < k; i++) {
+        pc__wp u = pc__tf_nrm(&ns, us[i]);
+        out->c[i] = pc_point_make(pc__w_to_r(u.x), pc__w_to_r(u.y));
+    }
+    for (i = 0; i < N * N; i++) A[i] = 0;
+    for (i = 0; i < k; i++) {
+        pc__wp ui = pc__wp_of(out->c[i]);
+        for (j = 0; j < k; j++) {
+            pc__wp d = pc__wp_sub(ui, pc__wp_of(out->c[j]));
+            A[i * N + j] = pc__tf_tps_u(pc__wp_dot(d, d));
+        }
+        A[i * N + k] = A[k * N + i] = PC__W_ONE;
+        A[i * N + k + 1] = A[(k + 1) * N + i] = ui.x;
+        A[i * N + k + 2] = A[(k + 2) * N + i] = ui.y;
+        B[i * 2] = pc__w_r(ud[i].x) - nd.c.x;
+        B[i * 2 + 1] = pc__w_r(ud[i].y) - nd.c.y;
+    }
+    for (i = k; i < N; i++) B[i * 2] = B[i * 2 + 1] = 0;
+    if (pc__tf_gauss(A, B, N, 2)) { st = PC_ERR_SINGULAR; goto done; }
+    for (i = 0; i < N; i++) { out->wx[i] = pc__w_to_r(B[i * 2]); out->wy[i] = pc__w_to_r(B[i * 2 + 1]); }
+    out->wx[k] = pc__w_to_r(B[k * 2] + nd.c.x);
+    out->wy[k] = pc__w_to_r(B[k * 2 + 1] + nd.c.y);
+    out->center = pc_point_make(pc__w_to_r(ns.c.x), pc__w_to_r(ns.c.y));
+    out->scale = pc__w_to_r(ns.r);
+    out->n = k;
+    st = PC_OK;
+done:
+    pc__free(&m, B); pc__free(&m, A);
+    pc__free(&m, cnt); pc__free(&m, ud); pc__free(&m, us);
+    if (st != PC_OK) pc_warp_free(out);
+    return st;
+}
+
+PCDEF pc_point pc_warp_apply(const pc_warp *w, pc_point p)
+{
+    pc__wp u;
+    pc__w sx, sy, sc;
+    int i, k;
+    if (!w || w->n < 3 || !w->c || !w->wx || !w->wy) return p;
+    k = w->n;
+    sc = pc__w_r(w->scale);
+    u = pc__wp_make(pc__w_div(pc__w_r(p.x) - pc__w_r(w->center.x), sc),
+                    pc__w_div(pc__w_r(p.y) - pc__w_r(w->center.y), sc));
+    sx = pc__w_r(w->wx[k]) + pc__w_mul(pc__w_r(w->wx[k + 1]), u.x) + pc__w_mul(pc__w_r(w->wx[k + 2]), u.y);
+    sy = pc__w_r(w->wy[k]) + pc__w_mul(pc__w_r(w->wy[k + 1]), u.x) + pc__w_mul(pc__w_r(w->wy[k + 2]), u.y);
+    for (i = 0; i < k; i++) {
+        pc__wp d = pc__wp_sub(u, pc__wp_of(w->c[i]));
+        pc__w U = pc__tf_tps_u(pc__wp_dot(d, d));
+        sx += pc__w_mul(pc__w_r(w->wx[i]), U);
+        sy += pc__w_mul(pc__w_r(w->wy[i]), U);
+    }
+    return pc_point_make(pc__w_to_r(sx), pc__w_to_r(sy));
+}
+
+/* one landmark on the outline: its vertex index and pair */
+typedef struct pc__tfmark { int idx; pc_point s, d; } pc__tfmark;
+
+static int pc__tf_cmp_mark(const void *x, const void *y)
+{
+    const pc__tfmark *a = (const pc__tfmark *)x, *b = (const pc__tfmark *)y;
+    return a->idx < b->idx ? -1 : a->idx > b->idx;
+}
+
+/* the arc (index into marks) that vertex i lies on: marks sorted by idx */
+static int pc__tf_arc_of(const pc__tfmark *mk, int nm, int i)
+{
+    int lo = 0, hi = nm - 1;
+    if (i < mk[0].idx || i >= mk[nm - 1].idx) return nm - 1;
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (mk[mid].idx <= i) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+}
+
+PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_point *dst, int n,
+                              pc_real err_max, const pc_allocator *a, pc_panel *out)
+{
+    pc__mem m;
+    const pc_point *pts;
+    pc_point *own = NULL;
+    pc__tfmark *mk = NULL;
+    pc_transform *arc = NULL;
+    char *arc_ok = NULL;
+    int *brk = NULL, np = 0, nm = 0, nb = 0, i, j, have_tps = 0;
+    pc_warp tps;
+    pc_status st;
+    if (out) memset(out, 0, sizeof *out);
+    memset(&tps, 0, sizeof tps);
+    if (!in || !src || !dst || !out || n < 2) return PC_ERR_ARG;
+    if (n > PC__TF_MAX_WARP) return PC_ERR_SIZE;
+    if (!pc__tf_pts_ok(src, n) || !pc__tf_pts_ok(dst, n)) return PC_ERR_ARG;
+    if (in->n_darts < 0 || (in->n_darts && !in->darts)) return PC_ERR_ARG;
+    m = pc__mem_make(a, 0);
+    pc__tf_panel_init(out, in, a);
+    st = pc__tf_outline(in, a, &pts, &np, &own);
+    if (st != PC_OK) { pc_panel_free(out); return st; }
+    if (n >= 3) {
+        st = pc_warp_fit(src, dst, n, a, &tps);
+        if (st == PC_OK) have_tps = 1;
+        else if (st == PC_ERR_NOMEM) goto fail;
+    }
+    mk = (pc__tfmark *)pc__alloc_n(&m, (size_t)n, sizeof *mk);
+    arc = (pc_transform *)pc__alloc_n(&m, (size_t)n, sizeof *arc);
+    arc_ok = (char *)pc__alloc_n(&m, (size_t)n, 1);
+    brk = (int *)pc__alloc_n(&m, (size_t)n + 3 * (size_t)in->n_darts + 1, sizeof *brk);
+    if (!mk || !arc || !arc_ok || !brk) { st = PC_ERR_NOMEM; goto fail; }
+    for (i = 0; i < n; i++) {
+        pc__w d2;
+        int k = pc__tf_nearest(pts, np, src[i], &d2);
+        if (d2 > PC__W_ONE) continue; /* more than 1 px off the outline */
+        mk[nm].idx = k; mk[nm].s = src[i]; mk[nm].d = dst[i]; nm++;
+    }
+    qsort(mk, (size_t)nm, sizeof *mk, pc__tf_cmp_mark);
+    for (i = j = 0; i < nm; i++) if (j == 0 || mk[j - 1].idx != mk[i].idx) mk[j++] = mk[i];
+    nm = j;
+    if (nm < 2 && !have_tps) { st = n < 3 ? PC_ERR_DEGENERATE : PC_ERR_DEGENERATE; goto fail; }
+    for (i = 0; i < nm; i++) {
+        const pc__tfmark *p0 = &mk[i], *p1 = &mk[(i + 1) % nm];
+        arc_ok[i] = nm >= 2 && pc_transform_similarity_2pt(p0->s, p1->s, p0->d, p1->d, &arc[i]) == PC_OK;
+        brk[nb++] = p0->idx;
+    }
+    out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)np, sizeof *out->boundary);
+    if (!out->boundary) { st = PC_ERR_NOMEM; goto fail; }
+    for (i = 0; i < np; i++) {
+        int q = nm >= 2 ? pc__tf_arc_of(mk, nm, i) : -1;
+        if (q >= 0 && arc_ok[q]) out->boundary[i] = pc_transform_apply(&arc[q], pts[i]);
+        else if (have_tps) out->boundary[i] = pc_warp_apply(&tps, pts[i]);
+        else out->boundary[i] = pc_point_make(pc_r_add(pts[i].x, pc_r_sub(mk[q].d.x, mk[q].s.x)),
+                                              pc_r_add(pts[i].y, pc_r_sub(mk[q].d.y, mk[q].s.y)));
+    }
+    out->n_boundary = np;
+    out->click = out->boundary[pc__tf_nearest(pts, np, in->click, NULL)];
+    if (in->n_darts) {
+        out->darts = (pc_dart *)pc__alloc_out(&m, (size_t)in->n_darts, sizeof *out->darts);
+        if (!out->darts) { st = PC_ERR_NOMEM; goto fail; }
+        for (i = 0; i < in->n_darts; i++) {
+            const pc_dart *d = &in->darts[i];
+            int k0 = pc__tf_nearest(pts, np, d->legs[0], NULL), k1 = pc__tf_nearest(pts, np, d->legs[1], NULL);
+            int ka = pc__tf_nearest(pts, np, d->apex, NULL);
+            out->darts[i].legs[0] = out->boundary[k0];
+            out->darts[i].legs[1] = out->boundary[k1];
+            out->darts[i].apex = have_tps ? pc_warp_apply(&tps, d->apex) : out->boundary[ka];
+            brk[nb++] = k0; brk[nb++] = k1; brk[nb++] = ka;
+        }
+        out->n_darts = in->n_darts;
+    }
+    st = pc__tf_refit(out, a, brk, nb, err_max);
+    if (st != PC_OK) goto fail;
+    pc__free(&m, brk); pc__free(&m, arc_ok); pc__free(&m, arc); pc__free(&m, mk);
+    pc_warp_free(&tps);
+    pc_free(a, own);
+    return PC_OK;
+fail:
+    pc__free(&m, brk); pc__free(&m, arc_ok); pc__free(&m, arc); pc__free(&m, mk);
+    pc_warp_free(&tps);
+    pc_free(a, own);
+    pc_panel_free(out);
+    return st;
+}
+/* ==== TRANSFORMS-END */
+
+/* ==== BODY-BEGIN */
+/* ==== body: the "cross-section" of section 3 (Fig. 3b): the 2D front view
+   of the 3D character on which the second tape is drawn, and (beyond the
+   paper) its girths from horizontal slices, the tape rule of pc_body_tape. */
+
+static pc_status pc__body_check(const pc_real *verts, int nv, const int32_t *tris, int nt)
+{
+    int i;
+    if (!verts || !tris || nv < 3 || nt < 1) return PC_ERR_ARG;
+    if (nv > (1 << 24) || nt > (1 << 24)) return PC_ERR_SIZE;
+    for (i = 0; i < 3 * nt; i++) if (tris[i] < 0 || tris[i] >= nv) return PC_ERR_ARG;
+    for (i = 0; i < 3 * nv; i++) if (!pc__tf_finite(verts[i])) return PC_ERR_ARG;
+    return PC_OK;
+}
+
+PCDEF pc_status pc_body_render(const pc_real *verts, int nv, const int32_t *tris, int nt,
+                               pc_body_view view, pc_real px_per_mm, int margin,
+                               const pc_allocator *a, unsigned char **pixels,
+                               int *width, int *height, pc_body_map *map)
+{
+    pc__mem m;
+    pc__w s, hmin = PC__W_MAX, hmax = -PC__W_MAX, ymin = PC__W_MAX, ymax = -PC__W_MAX, ox, oy;
+    int i, w, h, ho = view == PC_VIEW_SIDE ? 2 : 0;
+    unsigned char *img;
+    pc_status st;
+    if (pixels) *pixels = NULL;
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (!pixels || !width || !height || !map) return PC_ERR_ARG;
+    if (view != PC_VIEW_FRONT && view != PC_VIEW_SIDE) return PC_ERR_ARG;
+    st = pc__body_check(verts, nv, tris, nt);
+    if (st != PC_OK) return st;
+    if (!(px_per_mm > 0) || margin < 0 || margin > PC_MAX_SIDE) return PC_ERR_RANGE;
+    for (i = 0; i < nv; i++) {
+        pc__w hv = pc__w_r(verts[3 * i + ho]), yv = pc__w_r(verts[3 * i + 1]);
+        if (hv < hmin) hmin = hv;
+        if (hv > hmax) hmax = hv;
+        if (yv < ymin) ymin = yv;
+        if (yv > ymax) ymax = yv;
+    }
+    s = pc__w_r(px_per_mm);
+    {
+        pc__w ew = pc__w_mul(hmax - hmin, s), eh = pc__w_mul(ymax - ymin, s);
+        if (ew > pc__w_q(PC_MAX_SIDE, 1) || eh > pc__w_q(PC_MAX_SIDE, 1)) return PC_ERR_SIZE;
+        w = pc_r_floor(pc__w_to_r(ew)) + 2 + 2 * margin;
+        h = pc_r_floor(pc__w_to_r(eh)) + 2 + 2 * margin;
+    }
+    if (w > PC_MAX_SIDE || h > PC_MAX_SIDE) return PC_ERR_SIZE;
+    ox = pc__w_q(margin, 1) - pc__w_mul(hmin, s);
+    oy = pc__w_q(margin, 1) + pc__w_mul(ymax, s);
+    m = pc__mem_make(a, 0);
+    img = (unsigned char *)pc__alloc_out(&m, (size_t)w, (size_t)h);
+    if (!img) return PC_ERR_NOMEM;
+    memset(img, PC_BODY_PAPER, (size_t)w * h);
+    for (i = 0; i < nt; i++) {
+        pc__wp p[3];
+        pc__w xlo, xhi, ylo, yhi;
+        int k, x0, x1, y0, y1, x, y;
+        for (k = 0; k < 3; k++) {
+            const pc_real *v = verts + 3 * (size_t)tris[3 * i + k];
+            p[k].x = ox + pc__w_mul(pc__w_r(v[ho]), s);
+            p[k].y = oy - pc__w_mul(pc__w_r(v[1]), s);
+        }
+        xlo = xhi = p[0].x; ylo = yhi = p[0].y;
+        for (k = 1; k < 3; k++) {
+            if (p[k].x < xlo) xlo = p[k].x;
+            if (p[k].x > xhi) xhi = p[k].x;
+            if (p[k].y < ylo) ylo = p[k].y;
+            if (p[k].y > yhi) yhi = p[k].y;
+        }
+        x0 = pc_r_floor(pc__w_to_r(xlo)); x1 = pc_r_floor(pc__w_to_r(xhi)) + 1;
+        y0 = pc_r_floor(pc__w_to_r(ylo)); y1 = pc_r_floor(pc__w_to_r(yhi)) + 1;
+        if (x0 < 0) x0 = 0;
+        if (y0 < 0) y0 = 0;
+        if (x1 > w - 1) x1 = w - 1;
+        if (y1 > h - 1) y1 = h - 1;
+        for (y = y0; y <= y1; y++)
+            for (x = x0; x <= x1; x++) {
+                pc__wp q = pc__wp_make(pc__w_q(x, 1), pc__w_q(y, 1));
+                int pos = 0, neg = 0;
+                for (k = 0; k < 3; k++) {
+                    pc__wp e = pc__wp_sub(p[(k + 1) % 3], p[k]), d = pc__wp_sub(q, p[k]);
+                    pc__w c = pc__w_mul(e.x, d.y) - pc__w_mul(e.y, d.x);
+                    if (c > 0) pos = 1; else if (c < 0) neg = 1;
+                }
+                if (!(pos && neg)) img[(size_t)y * w + x] = PC_BODY_INK;
+            }
+    }
+    *pixels = img;
+    *width = w;
+    *height = h;
+    map->scale = px_per_mm;
+    map->ox = pc__w_to_r(ox);
+    map->oy = pc__w_to_r(oy);
+    map->view = view;
+    return PC_OK;
+}
+
+typedef struct pc__bend { uint64_t key; int seg; } pc__bend;
+
+static int pc__body_cmp_end(const void *x, const void *y)
+{
+    const pc__bend *a = (const pc__bend *)x, *b = (const pc__bend *)y;
+    return a->key < b->key ? -1 : a->key > b->key;
+}
+
+static int pc__body_cmp_pt(const void *x, const void *y)
+{
+    const pc__wp *a = (const pc__wp *)x, *b = (const pc__wp *)y;
+    if (a->x != b->x) return a->x < b->x ? -1 : 1;
+    return a->y < b->y ? -1 : a->y > b->y;
+}
+
+static pc__w pc__body_cross(pc__wp o, pc__wp a, pc__wp b)
+{
+    return pc__w_mul(a.x - o.x, b.y - o.y) - pc__w_mul(a.y - o.y, b.x - o.x);
+}
+
+/* Convex hull (monotone chain) of p[0..n-1] (sorted in place; hull needs
+   room for n + 1 points): its perimeter and area. */
+static void pc__body_hull(pc__wp *p, int n, pc__wp *hull, pc__w *perim, pc__w *area)
+{
+    int i, k = 0, lo;
+    qsort(p, (size_t)n, sizeof *p, pc__body_cmp_pt);
+    for (i = 0; i < n; i++) {
+        while (k >= 2 && pc__body_cross(hull[k - 2], hull[k - 1], p[i]) <= 0) k--;
+        hull[k++] = p[i];
+    }
+    lo = k + 1;
+    for (i = n - 2; i >= 0; i--) {
+        while (k >= lo && pc__body_cross(hull[k - 2], hull[k - 1], p[i]) <= 0) k--;
+        hull[k++] = p[i];
+    }
+    if (k > 1) k--; /* last equals first */
+    *perim = 0;
+    *area = 0;
+    for (i = 0; i < k; i++) {
+        pc__wp u = hull[i], v = hull[(i + 1) % k];
+        *perim += pc__w_hypot(v.x - u.x, v.y - u.y);
+        *area += (pc__w_mul(u.x, v.y) - pc__w_mul(v.x, u.y)) / 2;
+    }
+    *area = pc__w_abs(*area);
+}
+
+PCDEF pc_status pc_body_girth(const pc_real *verts, int nv, const int32_t *tris, int nt,
+                              pc_real height_mm, const pc_allocator *a, pc_body_slice *out)
+{
+    pc__mem m;
+    pc__bend *ends = NULL;
+    int *pos = NULL, nseg = 0, i, k;
+    char *seen = NULL;
+    pc__wp *pts = NULL, *hull = NULL;
+    pc__w hy, best_area = -1;
+    int best_straddle = -1;
+    pc_status st;
+    if (out) memset(out, 0, sizeof *out);
+    if (!out) return PC_ERR_ARG;
+    st = pc__body_check(verts, nv, tris, nt);
+    if (st != PC_OK) return st;
+    if (!pc__tf_finite(height_mm)) return PC_ERR_ARG;
+    out->height = height_mm;
+    out->torso = -1;
+    m = pc__mem_make(a, 0);
+    hy = pc__w_r(height_mm);
+    ends = (pc__bend *)pc__alloc_n(&m, 2 * (size_t)nt, sizeof *ends);
+    if (!ends) return PC_ERR_NOMEM;
+    for (i = 0; i < nt; i++) {
+        int c = 0;
+        for (k = 0; k < 3; k++) {
+            int32_t u = tris[3 * i + k], v = tris[3 * i + (k + 1) % 3];
+            int bu = pc__w_r(verts[3 * (size_t)u + 1]) < hy, bv = pc__w_r(verts[3 * (size_t)v + 1]) < hy;
+            if (bu == bv) continue;
+            if (c < 2) {
+                int32_t lo = u < v ? u : v, hi = u < v ? v : u;
+                ends[2 * nseg + c].key = (uint64_t)lo * (uint64_t)nv + (uint64_t)hi;
+                ends[2 * nseg + c].seg = 2 * nseg + c;
+            }
+            c++;
+        }
+        if (c == 2) nseg++;
+    }
+    if (nseg == 0) { pc__free(&m, ends); return PC_ERR_DEGENERATE; }
+    pos = (int *)pc__alloc_n(&m, 2 * (size_t)nseg, sizeof *pos);
+    seen = (char *)pc__alloc_n(&m, (size_t)nseg, 1);
+    pts = (pc__wp *)pc__alloc_n(&m, (size_t)nseg + 1, sizeof *pts);
+    hull = (pc__wp *)pc__alloc_n(&m, 2 * (size_t)nseg + 2, sizeof *hull);
+    if (!pos || !seen || !pts || !hull) { st = PC_ERR_NOMEM; goto done; }
+    qsort(ends, 2 * (size_t)nseg, sizeof *ends, pc__body_cmp_end);
+    for (i = 0; i < 2 * nseg; i += 2)
+        if (ends[i].key != ends[i + 1].key || (i + 2 < 2 * nseg && ends[i + 2].key == ends[i].key)) {
+            st = PC_ERR_LIMIT; goto done;
+        }
+    for (i = 0; i < 2 * nseg; i++) pos[ends[i].seg] = i;
+    memset(seen, 0, (size_t)nseg);
+    for (i = 0; i < nseg; i++) {
+        int sgi = i, e = 2 * i + 1, np = 0;
+        pc__w len = 0, perim, area, xmn = PC__W_MAX, xmx = -PC__W_MAX, zmn = PC__W_MAX, zmx = -PC__W_MAX;
+        if (seen[i]) continue;
+        /* walk: leave segment sgi by its end e, enter the segment sharing that edge */
+        while (!seen[sgi]) {
+            uint64_t key;
+            int32_t u, v;
+            pc__w yu, yv, t;
+            const pc_real *pu, *pv;
+            seen[sgi] = 1;
+            key = ends[pos[e]].key;
+            u = (int32_t)(key / (uint64_t)nv); v = (int32_t)(key % (uint64_t)nv);
+            pu = verts + 3 * (size_t)u; pv = verts + 3 * (size_t)v;
+            yu = pc__w_r(pu[1]); yv = pc__w_r(pv[1]);
+            t = pc__w_div(hy - yu, yv - yu);
+            pts[np].x = pc__w_r(pu[0]) + pc__w_mul(t, pc__w_r(pv[0]) - pc__w_r(pu[0]));
+            pts[np].y = pc__w_r(pu[2]) + pc__w_mul(t, pc__w_r(pv[2]) - pc__w_r(pu[2]));
+            np++;
+            e = ends[pos[e] ^ 1].seg;   /* the other segment's end on this edge */
+            sgi = e / 2;
+            e ^= 1;                     /* leave it by its other end */
+        }
+        if (sgi != i || np < 3) { st = PC_ERR_LIMIT; goto done; }
+        for (k = 0; k < np; k++) {
+            pc__wp p = pts[k], q = pts[(k + 1) % np];
+            len += pc__w_hypot(q.x - p.x, q.y - p.y);
+            if (p.x < xmn) xmn = p.x;
+            if (p.x > xmx) xmx = p.x;
+            if (p.y < zmn) zmn = p.y;
+            if (p.y > zmx) zmx = p.y;
+        }
+        pc__body_hull(pts, np, hull, &perim, &area);
+        out->n_loops++;
+        {
+            int straddle = xmn < 0 && xmx > 0;
+            if (straddle > best_straddle || (straddle == best_straddle && area > best_area)) {
+                best_straddle = straddle;
+                best_area = area;
+                out->torso = out->n_loops - 1;
+                out->girth = pc__w_to_r(perim);
+                out->loop_length = pc__w_to_r(len);
+                out->xmin = pc__w_to_r(xmn); out->xmax = pc__w_to_r(xmx);
+                out->zmin = pc__w_to_r(zmn); out->zmax = pc__w_to_r(zmx);
+            }
+        }
+    }
+    st = PC_OK;
+done:
+    pc__free(&m, hull); pc__free(&m, pts); pc__free(&m, seen); pc__free(&m, pos); pc__free(&m, ends);
+    if (st != PC_OK) { memset(out, 0, sizeof *out); out->torso = -1; out->height = height_mm; }
+    return st;
+}
+
+PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
+                             pc_real fraction, pc_real ease_mm, pc_point *sp, pc_point *ep)
+{
+    pc__w L, y;
+    if (!s || !map || !sp || !ep) return PC_ERR_ARG;
+    if (!(fraction > 0) || !pc__tf_finite(ease_mm)) return PC_ERR_RANGE;
+    L = pc__w_mul(pc__w_r(s->girth), pc__w_r(fraction)) + pc__w_r(ease_mm);
+    if (L <= 0) return PC_ERR_RANGE;
+    y = pc__w_r(map->oy) - pc__w_mul(pc__w_r(map->scale), pc__w_r(s->height));
+    sp->x = map->ox;
+    sp->y = pc__w_to_r(y);
+    ep->x = pc__w_to_r(pc__w_r(map->ox) + pc__w_mul(pc__w_r(map->scale), L));
+    ep->y = sp->y;
+    return PC_OK;
+}
+/* ==== BODY-END */
 
 /* ==== WRITERS-BEGIN */
 /* ==== writers: pc_write_json, pc_write_svg
