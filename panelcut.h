@@ -473,6 +473,163 @@ PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n);
    PC_REAL_MAX in the fixed build. 0 for NULL / n < 1. */
 PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n);
 
+/* ==== Transforms (section 3 of the paper) */
+/* ===========================================================================
+   Transforms, landmark warps and bodies (section 3 of the paper: resizing)
+   ======================================================================== */
+
+/* A plane transform: a 3x3 matrix m (row-major) acting on homogeneous
+   points. With shift = 0, (x, y) maps to ((m0 x + m1 y + m2) / w,
+   (m3 x + m4 y + m5) / w), w = m6 x + m7 y + m8. shift is 0 for every
+   similarity and affine transform and for every transform of the float
+   build. A projective transform of the fixed build has shift > 0: m then
+   acts on coordinates in units of 2^shift px (input divided by 2^shift, the
+   result multiplied by it) and is scaled as a whole, so that Q16.16 keeps
+   its perspective row (about 1e-4 per px). Build transforms with the calls
+   below rather than by hand.
+   Similarity: m = [h1 h2 tx; -h2 h1 ty; 0 0 1] (the paper's eq. in 3.1:
+   rotation, one scale, translation; never a reflection). Affine:
+   [a1 a2 tx; a3 a4 ty; 0 0 1] (3.2). Projective: any invertible matrix.
+   Precision: in float, a transform recovered from exact pairs maps them to
+   within ~1e-4 px (coordinates up to ~1000 px); in Q16.16 each matrix entry
+   is rounded to 2^-16, which bounds the error by about 2^-17 (|x| + |y| + 1)
+   px (0.02 px at 1000 px; projective: ~0.05 px). Coordinates must stay
+   below PC_REAL_MAX (32767) in the fixed build. */
+typedef enum pc_transform_kind {
+    PC_TRANSFORM_SIMILARITY = 1, PC_TRANSFORM_AFFINE, PC_TRANSFORM_PROJECTIVE
+} pc_transform_kind;
+typedef struct pc_transform {
+    pc_real m[9];
+    int shift;
+    pc_transform_kind kind;
+} pc_transform;
+
+/* The identity (kind similarity). */
+PCDEF pc_transform pc_transform_identity(void);
+/* Section 3.1: the nonreflective similarity that maps tape (sp1, ep1) on the
+   panel onto tape (sp2, ep2). PC_ERR_DEGENERATE when either tape has zero
+   length, PC_ERR_ARG for NULL or NaN/inf input. */
+PCDEF pc_status pc_transform_similarity_2pt(pc_point sp1, pc_point ep1, pc_point sp2, pc_point ep2,
+                                            pc_transform *out);
+/* Section 3.2: the affine transform with src[i] -> dst[i], i = 0..2.
+   PC_ERR_DEGENERATE when src or dst is collinear (or has coincident
+   points); *reflects (may be NULL) = 1 when the map reverses orientation. */
+PCDEF pc_status pc_transform_affine_3pt(const pc_point src[3], const pc_point dst[3],
+                                        pc_transform *out, int *reflects);
+/* Least squares from n pairs (beyond the paper): similarity needs n >= 2,
+   affine n >= 3, projective n >= 4 (normalised DLT: Hartley's
+   normalisation, h33 = 1, 8x8 normal equations by Gaussian elimination with
+   partial pivoting). *rms (may be NULL) = sqrt(mean |T(src_i) - dst_i|^2),
+   px. *reflects (may be NULL): orientation reversed (at the centroid of src
+   for a projective map). Errors: PC_ERR_ARG NULL, NaN/inf coordinates or
+   n below the model's minimum; PC_ERR_SIZE n > 65536; PC_ERR_DEGENERATE all
+   src (or dst) points coincident, or collinear for affine/projective (for
+   n = 4, any collinear triple); PC_ERR_SINGULAR the system is singular. */
+PCDEF pc_status pc_transform_fit_similarity(const pc_point *src, const pc_point *dst, int n,
+                                            pc_transform *out, pc_real *rms);
+PCDEF pc_status pc_transform_fit_affine(const pc_point *src, const pc_point *dst, int n,
+                                        pc_transform *out, pc_real *rms, int *reflects);
+PCDEF pc_status pc_transform_fit_projective(const pc_point *src, const pc_point *dst, int n,
+                                            pc_transform *out, pc_real *rms, int *reflects);
+/* T(p). A projective point mapped to infinity saturates (PC_REAL_MAX). */
+PCDEF pc_point pc_transform_apply(const pc_transform *t, pc_point p);
+/* The inverse. PC_ERR_SINGULAR when t is not invertible. */
+PCDEF pc_status pc_transform_invert(const pc_transform *t, pc_transform *out);
+/* out = first `a`, then `b`: out(p) = b(a(p)); kind is the more general. */
+PCDEF pc_status pc_transform_compose(const pc_transform *a, const pc_transform *b, pc_transform *out);
+
+/* The panel mapped by t. Similarity / affine: control points, darts,
+   boundary and click mapped exactly (the affine image of a cubic Bezier is
+   the cubic of the mapped control points), area and perimeter recomputed.
+   Projective: the dense boundary (or, without one, the curves sampled at
+   0.5 px) is mapped and refitted with pc_bezier_fit at err_max (px, 0 = 0.5;
+   breakpoints at the mapped segment ends); darts mapped pointwise. out is
+   allocated with a (NULL = malloc) and freed by pc_panel_free. */
+PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc_real err_max,
+                                   const pc_allocator *a, pc_panel *out);
+
+/* ---- landmark warps (beyond the paper) ---------------------------------
+   pc_warp: the thin-plate spline through n >= 3 landmark pairs (src[i] ->
+   dst[i] exactly; the least-bending smooth map; affine far away).
+   Coincident source landmarks are merged (their targets averaged).
+   PC_ERR_ARG NULL / NaN / n < 3, PC_ERR_SIZE n > 1024, PC_ERR_DEGENERATE
+   fewer than 3 distinct or all collinear source points, PC_ERR_SINGULAR. */
+typedef struct pc_warp {
+    int n;                 /* distinct landmarks */
+    pc_point *c;           /* their source positions, normalised */
+    pc_real *wx, *wy;      /* n kernel weights + 3 affine terms, per axis */
+    pc_point center; pc_real scale; /* normalisation: (p - center) / scale */
+    pc_allocator alloc;
+} pc_warp;
+PCDEF pc_status pc_warp_fit(const pc_point *src, const pc_point *dst, int n,
+                            const pc_allocator *a, pc_warp *out);
+PCDEF pc_point pc_warp_apply(const pc_warp *w, pc_point p);
+PCDEF void pc_warp_free(pc_warp *w);
+
+/* Grading a panel to another size from n >= 2 landmark pairs (measured on
+   patterns-dev/resize.json, see the README: the thin-plate spline alone
+   leaves up to ~5 px where a curve's depth changes between sizes). Landmarks
+   within 1 px of the panel's outline cut it into arcs; each arc is mapped by
+   the similarity that takes its two end landmarks to theirs (so the curve
+   keeps its shape relative to its chord); landmarks off the outline, darts'
+   apexes and (with fewer than 2 landmarks on the outline) the whole outline
+   use the thin-plate spline (n >= 3). The mapped outline is refitted with
+   pc_bezier_fit at err_max (0 = 0.5 px), breakpoints at the landmarks. The
+   outline is the panel's curves sampled at 0.5 px, or its boundary when it
+   has no curves. Errors as pc_warp_fit, plus PC_ERR_ARG n < 2. */
+PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_point *dst, int n,
+                              pc_real err_max, const pc_allocator *a, pc_panel *out);
+
+/* ---- bodies: front / side view and girths -------------------------------
+   A body is a triangle mesh: verts[3 * nv] (x, y, z in mm as pc_real; +y up,
+   the body faces +z, +x its left, as /shared/bodies) and tris[3 * nt]
+   (0-based int32 indices). The fixed build holds mm up to 32767 (a body is
+   ~1800 mm: fine; squared lengths are taken in 64-bit). */
+typedef enum pc_body_view { PC_VIEW_FRONT = 0, PC_VIEW_SIDE = 1 } pc_body_view;
+/* mm to px: px = ox + scale * h_mm, py = oy - scale * y_mm, where h is x
+   (front view, seen from the front: +x to the right) or z (side view, seen
+   from the body's right: the front, +z, to the right). */
+typedef struct pc_body_map { pc_real scale, ox, oy; pc_body_view view; } pc_body_map;
+/* The silhouette: every triangle's projection filled (pixel centres inside),
+   PC_BODY_INK on PC_BODY_PAPER, with margin px round the bounding box. The
+   image (width x height, stride = width) is allocated with a: pc_free(a,
+   *pixels). PC_ERR_RANGE px_per_mm <= 0 or margin < 0; PC_ERR_SIZE a side
+   beyond PC_MAX_SIDE; PC_ERR_ARG bad indices / NULL. Work O(nt + pixels). */
+#define PC_BODY_INK 64
+#define PC_BODY_PAPER 255
+PCDEF pc_status pc_body_render(const pc_real *verts, int nv, const int32_t *tris, int nt,
+                               pc_body_view view, pc_real px_per_mm, int margin,
+                               const pc_allocator *a, unsigned char **pixels,
+                               int *width, int *height, pc_body_map *map);
+/* The mesh cut by the plane y = height_mm: its closed loops (a vertex on the
+   plane counts as above it). The torso loop is the one that straddles x = 0
+   (largest convex-hull area if several; if none does, the largest). girth =
+   the perimeter of the torso loop's convex hull in the x-z plane: what a
+   tape pulled taut round the body reads (it bridges the hollows between
+   the breasts, of the spine, between the buttocks), as the bodies' README
+   measures; loop_length is the raw loop's length. PC_ERR_DEGENERATE when
+   the plane misses the mesh (n_loops 0), PC_ERR_LIMIT an open loop
+   (non-manifold mesh). Work O(nt log nt). */
+typedef struct pc_body_slice {
+    pc_real height;                      /* mm, the plane */
+    int n_loops, torso;
+    pc_real girth, loop_length;          /* mm, torso loop */
+    pc_real xmin, xmax, zmin, zmax;      /* torso loop's extent, mm */
+} pc_body_slice;
+PCDEF pc_status pc_body_girth(const pc_real *verts, int nv, const int32_t *tris, int nt,
+                              pc_real height_mm, const pc_allocator *a, pc_body_slice *out);
+/* Beyond the paper: the target tape on the body's view for a panel that
+   covers `fraction` of the girth (0.25 for a quarter panel: a skirt front
+   from the centre front to the side seam), with ease_mm added: length L =
+   fraction * girth + ease_mm, drawn horizontally at the slice height from
+   the centre line (x = 0, or z = 0 in the side view) towards +x:
+   sp = map(0, s->height), ep = map(L, s->height). PC_ERR_RANGE fraction <= 0
+   or L <= 0. The panel's own tape (e.g. its
+   waist line from centre front to side) then resizes it with
+   pc_transform_similarity_2pt, no hand-drawn second tape needed. */
+PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
+                             pc_real fraction, pc_real ease_mm, pc_point *sp, pc_point *ep);
+
 /* ===========================================================================
    Writers (through a write callback)
    ======================================================================== */
