@@ -81,6 +81,8 @@ bench: check-stb
 	@mkdir -p $(B)
 	$(CC) -std=c99 -O3 -march=x86-64-v3 $(DEFS) -I. -isystem $(STB_INCLUDE) bench/bench_kernels.c panelcut.c $(LDLIBS) -o $(B)/bench_kernels
 	$(B)/bench_kernels
+	$(CC) -std=c99 -O3 -march=x86-64-v3 $(DEFS) -I. -isystem $(STB_INCLUDE) bench/bench_extract.c panelcut.c $(LDLIBS) -o $(B)/bench_extract
+	$(B)/bench_extract
 
 clean:
 	rm -rf build

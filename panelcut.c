@@ -1894,6 +1894,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
             for (i = 0; i < 256; i++) { if (i <= thr) ta += hist[i]; else tb += hist[i]; }
             for (i = 0; i <= thr; i++) { a += hist[i]; if (a * 2 >= ta) { lo = i; break; } }
             for (i = thr + 1; i < 256; i++) { b += hist[i]; if (b * 2 >= tb) { hi = i; break; } }
+            if (!ta || !tb) lo = hi = thr; /* one class empty (a flat window): no contrast */
         }
         r->paper = hi; r->ink = lo;
         if (hi - lo < 16) { st = PC_ERR_NO_EDGE; goto done; }
@@ -2019,18 +2020,29 @@ done:
     return st;
 }
 
-/* Line or fill: a line drawing is mostly paper; a photo of cut pieces on a
-   table has large areas on both sides of its Otsu threshold. */
-static pc_edge_kind pc__guess_edge_kind(const unsigned char *grey, int gstride, int x0, int y0, int w, int h)
+/* Line or fill, decided where the user clicked: around a drawn line the
+   pixels darker than mid-way between the box's extremes are a thin stroke
+   (a line 3 px wide crosses a 41 px box in under a fifth of it); at a cut
+   piece's edge they are the table, about half the box. */
+static pc_edge_kind pc__guess_edge_kind(const unsigned char *grey, int gstride, int W, int H, pc_point click)
 {
-    uint32_t hist[256], below = 0, total = (uint32_t)w * (uint32_t)h;
-    int x, y, t;
-    memset(hist, 0, sizeof hist);
-    for (y = 0; y < h; y++)
-        for (x = 0; x < w; x++) hist[grey[(size_t)(y0 + y) * gstride + x0 + x]]++;
-    t = pc__otsu(hist, total);
-    for (x = 0; x <= t; x++) below += hist[x];
-    return below * 100u < total * 15u ? PC_EDGE_LINE : PC_EDGE_FILL;
+    int cx = pc_r_round(click.x), cy = pc_r_round(click.y), x, y, lo = 255, hi = 0, t;
+    int x0 = cx - 20 < 0 ? 0 : cx - 20, x1 = cx + 20 >= W ? W - 1 : cx + 20;
+    int y0 = cy - 20 < 0 ? 0 : cy - 20, y1 = cy + 20 >= H ? H - 1 : cy + 20;
+    uint32_t dark = 0, total = 0;
+    for (y = y0; y <= y1; y++)
+        for (x = x0; x <= x1; x++) {
+            int v = grey[(size_t)y * gstride + x];
+            if (v < lo) lo = v;
+            if (v > hi) hi = v;
+        }
+    t = (lo + hi) / 2;
+    for (y = y0; y <= y1; y++)
+        for (x = x0; x <= x1; x++) {
+            total++;
+            if (grey[(size_t)y * gstride + x] < t) dark++;
+        }
+    return dark * 100u < total * 25u ? PC_EDGE_LINE : PC_EDGE_FILL;
 }
 
 static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
@@ -2051,7 +2063,7 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
             r->w = x1 - r->x0 + 1; r->h = y1 - r->y0 + 1;
             if (p->edge == PC_EDGE_AUTO) {
                 if (r->kind == PC_EDGE_AUTO)
-                    r->kind = pc__guess_edge_kind(grey, gstride, r->x0, r->y0, r->w, r->h);
+                    r->kind = pc__guess_edge_kind(grey, gstride, W, H, click);
             } else r->kind = p->edge;
             st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
             if (st != PC_ERR_LIMIT) break;
@@ -5337,7 +5349,7 @@ PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
 /* ==== BODY-END */
 
 /* ==== WRITERS-BEGIN */
-/* ==== writers: pc_write_json, pc_write_svg
+/* ==== writers: pc_write_json, pc_write_svg, pc_write_dxf
 
    Output goes through a small stack buffer (PC__OUT_BUF bytes) to the
    caller's write callback; nothing is allocated. Numbers are formatted here
@@ -5534,6 +5546,9 @@ typedef struct pc__wr_poly {
     pc__out *o;
     int n, has_pend;
     pc_point first, last, pend;
+    /* NULL: JSON "[x, y]" items; otherwise called once per written point */
+    void (*put)(void *ctx, pc_point q);
+    void *ctx;
 } pc__wr_poly;
 
 static int pc__wr_far(pc_point a, pc_point b)
@@ -5547,9 +5562,10 @@ static void pc__wr_emit(pc__wr_poly *w, pc_point q)
     if (w->n > 0) {
         if ((q.x == w->last.x && q.y == w->last.y) || (q.x == w->first.x && q.y == w->first.y))
             return;
-        pc__out_str(w->o, ", ");
+        if (!w->put) pc__out_str(w->o, ", ");
     } else w->first = q;
-    pc__out_jpt(w->o, q);
+    if (w->put) w->put(w->ctx, q);
+    else pc__out_jpt(w->o, q);
     w->last = q;
     w->n++;
 }
@@ -5570,11 +5586,13 @@ static void pc__wr_close(pc__wr_poly *w)
     w->has_pend = 0;
 }
 
-static void pc__wr_outline(pc__out *o, const pc_panel *p)
+static void pc__wr_outline(pc__out *o, const pc_panel *p, void (*put)(void *, pc_point), void *ctx)
 {
     int i, j, k;
     pc__wr_poly w;
     w.o = o;
+    w.put = put;
+    w.ctx = ctx;
     w.n = w.has_pend = 0;
     w.first = w.last = w.pend = pc_point_make(0, 0);
     if (p->n_segments > 0) {
@@ -5659,7 +5677,7 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
             pc__out_str(&o, "]");
         }
         pc__out_str(&o, "],\n   \"outline\": [");
-        pc__wr_outline(&o, p);
+        pc__wr_outline(&o, p, NULL, NULL);
         pc__out_str(&o, "],\n   \"darts\": [");
         for (j = 0; j < p->n_darts && !o.failed; j++) {
             pc__out_str(&o, j ? ", {\"apex\": " : "{\"apex\": ");
@@ -5784,5 +5802,343 @@ PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels,
     }
     pc__out_str(&g.o, "</g>\n</svg>\n");
     return pc__out_end(&g.o);
+}
+/* DXF R12 (AC1009), ASCII, CR LF line ends, for pattern CAD (AAMA / ASTM
+   D6673 layers; see panelcut.h). Coordinates: x / s, (H - 1 - y) / s with
+   s = px_per_mm (mm) or 1 (px), 4 decimals. */
+typedef struct pc__dxf { pc__out o; pc_real scale, top; int mm; } pc__dxf;
+
+static void pc__dxf_code(pc__dxf *d, int code)
+{
+    pc__out_str(&d->o, code < 10 ? "  " : code < 100 ? " " : "");
+    pc__out_int(&d->o, code);
+    pc__out_str(&d->o, "\r\n");
+}
+
+static void pc__dxf_str(pc__dxf *d, int code, const char *s)
+{
+    pc__dxf_code(d, code);
+    pc__out_str(&d->o, s);
+    pc__out_str(&d->o, "\r\n");
+}
+
+static void pc__dxf_int(pc__dxf *d, int code, long v)
+{
+    pc__dxf_code(d, code);
+    pc__out_int(&d->o, v);
+    pc__out_str(&d->o, "\r\n");
+}
+
+/* A value already in DXF units. */
+static void pc__dxf_num(pc__dxf *d, int code, pc_real v)
+{
+    pc__dxf_code(d, code);
+    pc__out_real(&d->o, v, 4, "0");
+    pc__out_str(&d->o, "\r\n");
+}
+
+static pc_point pc__dxf_map(const pc__dxf *d, pc_point p)
+{
+    pc_real y = pc_r_sub(d->top, p.y);
+    if (!d->mm) return pc_point_make(p.x, y);
+    return pc_point_make(pc_r_div(p.x, d->scale), pc_r_div(y, d->scale));
+}
+
+/* 10/20/30 (or 11/21/31 with base 11) of an image point. */
+static void pc__dxf_xy(pc__dxf *d, int base, pc_point p)
+{
+    pc_point q = pc__dxf_map(d, p);
+    pc__dxf_num(d, base, q.x);
+    pc__dxf_num(d, base + 10, q.y);
+    pc__dxf_num(d, base + 20, 0);
+}
+
+static void pc__dxf_vertex(void *ctx, pc_point q)
+{
+    pc__dxf *d = (pc__dxf *)ctx;
+    pc__dxf_str(d, 0, "VERTEX");
+    pc__dxf_str(d, 8, "1");
+    pc__dxf_xy(d, 10, q);
+}
+
+static void pc__dxf_point(pc__dxf *d, const char *layer, pc_point p)
+{
+    pc__dxf_str(d, 0, "POINT");
+    pc__dxf_str(d, 8, layer);
+    pc__dxf_xy(d, 10, p);
+}
+
+static void pc__dxf_text(pc__dxf *d, pc_point at_dxf, pc_real height, const char *a, int num)
+{
+    char s[64];
+    size_t n = strlen(a);
+    if (n > 40) n = 40;
+    memcpy(s, a, n);
+    n += pc__fmt_scaled((int64_t)num, 0, s + n);
+    s[n] = 0;
+    pc__dxf_str(d, 0, "TEXT");
+    pc__dxf_str(d, 8, "1");
+    pc__dxf_num(d, 10, at_dxf.x);
+    pc__dxf_num(d, 20, at_dxf.y);
+    pc__dxf_num(d, 30, 0);
+    pc__dxf_num(d, 40, height);
+    pc__dxf_str(d, 1, s);
+}
+
+/* A direction scaled so its larger component is +-1 (0 when it is zero). */
+static int pc__dxf_dir(pc_point a, pc_point b, pc_point *u)
+{
+    pc_real dx = pc_r_sub(b.x, a.x), dy = pc_r_sub(b.y, a.y);
+    pc_real m = pc_r_abs(dx) > pc_r_abs(dy) ? pc_r_abs(dx) : pc_r_abs(dy);
+    if (!(m > 0)) return 0;
+    *u = pc_point_make(pc_r_div(dx, m), pc_r_div(dy, m));
+    return 1;
+}
+
+/* The chain's direction arriving at the end of segs[i] (from the nearest
+   segment before that is not a point) or, out = 1, leaving the start of
+   segs[i] (from the nearest one after); 0 when every segment is a point. */
+static int pc__dxf_tangent(const pc_bezier *segs, int n, int i, int out, pc_point *u)
+{
+    int k;
+    for (k = 0; k < n; k++) {
+        const pc_bezier *b = &segs[((out ? i + k : i - k) % n + n) % n];
+        if (out ? pc__dxf_dir(b->p[0], b->p[1], u) || pc__dxf_dir(b->p[0], b->p[2], u) ||
+                      pc__dxf_dir(b->p[0], b->p[3], u)
+                : pc__dxf_dir(b->p[2], b->p[3], u) || pc__dxf_dir(b->p[1], b->p[3], u) ||
+                      pc__dxf_dir(b->p[0], b->p[3], u))
+            return 1;
+    }
+    return 0;
+}
+
+/* Is the join at the start of segs[i] smooth (tangents within ~8 degrees)? */
+static int pc__dxf_smooth(const pc_bezier *segs, int n, int i)
+{
+    pc_point u, v;
+    pc_real cr, dt, uu, vv;
+    if (!pc__dxf_tangent(segs, n, i - 1, 0, &u) || !pc__dxf_tangent(segs, n, i, 1, &v)) return 0;
+    cr = pc_r_sub(pc_r_mul(u.x, v.y), pc_r_mul(u.y, v.x));
+    dt = pc_r_add(pc_r_mul(u.x, v.x), pc_r_mul(u.y, v.y));
+    uu = pc_r_add(pc_r_mul(u.x, u.x), pc_r_mul(u.y, u.y));
+    vv = pc_r_add(pc_r_mul(v.x, v.x), pc_r_mul(v.y, v.y));
+    /* sin^2 < 0.02 (8.1 degrees); |u|^2, |v|^2 <= 2 so nothing overflows */
+    return dt > 0 && pc_r_mul(cr, cr) < pc_r_mul(PC_RQ(2, 100), pc_r_mul(uu, vv));
+}
+
+static int pc__dxf_near(pc_point a, pc_point b)
+{
+    return pc_r_abs(pc_r_sub(a.x, b.x)) < PC_RQ(1, 20) && pc_r_abs(pc_r_sub(a.y, b.y)) < PC_RQ(1, 20);
+}
+
+static int pc__dxf_is_dart_point(const pc_panel *p, pc_point q)
+{
+    int j;
+    for (j = 0; j < p->n_darts; j++)
+        if (pc__dxf_near(q, p->darts[j].apex) || pc__dxf_near(q, p->darts[j].legs[0]) ||
+            pc__dxf_near(q, p->darts[j].legs[1]))
+            return 1;
+    return 0;
+}
+
+static void pc__dxf_bbox_add(pc_point q, int *any, pc_point *lo, pc_point *hi)
+{
+#ifndef PANELCUT_FIXED
+    if (q.x != q.x || q.y != q.y) return; /* NaN */
+#endif
+    if (!*any) { *lo = *hi = q; *any = 1; return; }
+    if (q.x < lo->x) lo->x = q.x;
+    if (q.y < lo->y) lo->y = q.y;
+    if (q.x > hi->x) hi->x = q.x;
+    if (q.y > hi->y) hi->y = q.y;
+}
+
+/* Image-px bounding box of a panel's curves' control points (or boundary). */
+static int pc__dxf_bbox(const pc_panel *p, pc_point *lo, pc_point *hi)
+{
+    int any = 0, i, c;
+    for (i = 0; i < p->n_segments; i++)
+        for (c = 0; c < 4; c++) pc__dxf_bbox_add(p->segments[i].p[c], &any, lo, hi);
+    if (p->n_segments == 0)
+        for (i = 0; i < p->n_boundary; i++) pc__dxf_bbox_add(p->boundary[i], &any, lo, hi);
+    return any;
+}
+
+static void pc__dxf_layer(pc__dxf *d, const char *name, int colour)
+{
+    pc__dxf_str(d, 0, "LAYER");
+    pc__dxf_str(d, 2, name);
+    pc__dxf_int(d, 70, 0);
+    pc__dxf_int(d, 62, colour);
+    pc__dxf_str(d, 6, "CONTINUOUS");
+}
+
+static void pc__dxf_block(pc__dxf *d, const pc_panel *p, int id)
+{
+    char name[32] = "PANEL-";
+    int j;
+    pc_point lo, hi;
+    name[6 + pc__fmt_scaled((int64_t)id, 0, name + 6)] = 0;
+    pc__dxf_str(d, 0, "BLOCK");
+    pc__dxf_str(d, 8, "0");
+    pc__dxf_str(d, 2, name);
+    pc__dxf_int(d, 70, 0);
+    pc__dxf_num(d, 10, 0);
+    pc__dxf_num(d, 20, 0);
+    pc__dxf_num(d, 30, 0);
+    pc__dxf_str(d, 3, name);
+    /* layer 1: the cutting line */
+    if (p->n_segments > 0 || p->n_boundary > 0) {
+        pc__dxf_str(d, 0, "POLYLINE");
+        pc__dxf_str(d, 8, "1");
+        pc__dxf_int(d, 66, 1);
+        pc__dxf_num(d, 10, 0);
+        pc__dxf_num(d, 20, 0);
+        pc__dxf_num(d, 30, 0);
+        pc__dxf_int(d, 70, 1);
+        pc__wr_outline(&d->o, p, pc__dxf_vertex, d);
+        pc__dxf_str(d, 0, "SEQEND");
+        pc__dxf_str(d, 8, "1");
+    }
+    /* layer 2: turn points (corners, dart apexes and leg ends); layer 3:
+       curve points (smooth segment joins) */
+    for (j = 0; j < p->n_segments && !d->o.failed; j++) {
+        pc_point q = p->segments[j].p[0];
+        const pc_bezier *prev = &p->segments[(j + p->n_segments - 1) % p->n_segments];
+        if (pc__dxf_is_dart_point(p, q)) continue;
+        if (p->n_segments > 1 && pc__dxf_near(prev->p[0], q) && pc__dxf_near(prev->p[1], q) &&
+            pc__dxf_near(prev->p[2], q))
+            continue; /* the previous segment is a point: its start was this join */
+        pc__dxf_point(d, pc__dxf_smooth(p->segments, p->n_segments, j) ? "3" : "2", q);
+    }
+    for (j = 0; j < p->n_darts && !d->o.failed; j++) {
+        const pc_dart *dt = &p->darts[j];
+        pc__dxf_point(d, "2", dt->apex);
+        if (!pc__dxf_near(dt->legs[0], dt->apex)) pc__dxf_point(d, "2", dt->legs[0]);
+        if (!pc__dxf_near(dt->legs[1], dt->apex) && !pc__dxf_near(dt->legs[1], dt->legs[0]))
+            pc__dxf_point(d, "2", dt->legs[1]);
+    }
+    /* layer 8: dart legs */
+    for (j = 0; j < p->n_darts && !d->o.failed; j++) {
+        int k;
+        for (k = 0; k < 2; k++) {
+            pc__dxf_str(d, 0, "LINE");
+            pc__dxf_str(d, 8, "8");
+            pc__dxf_xy(d, 10, p->darts[j].legs[k]);
+            pc__dxf_xy(d, 11, p->darts[j].apex);
+        }
+    }
+    /* layer 1: piece name and quantity, at the middle of the piece */
+    if (pc__dxf_bbox(p, &lo, &hi)) {
+        pc_real h = d->mm ? PC_RI(5) : PC_RI(10);
+        pc_point c = pc__dxf_map(d, pc_point_make(pc_r_add(lo.x, pc_r_div(pc_r_sub(hi.x, lo.x), PC_RI(2))),
+                                                  pc_r_add(lo.y, pc_r_div(pc_r_sub(hi.y, lo.y), PC_RI(2)))));
+        pc__dxf_text(d, c, h, "Piece Name: PANEL-", id);
+        c.y = pc_r_sub(c.y, pc_r_add(h, pc_r_div(h, PC_RI(2))));
+        pc__dxf_text(d, c, h, "Quantity: ", 1);
+    }
+    pc__dxf_str(d, 0, "ENDBLK");
+    pc__dxf_str(d, 8, "0");
+}
+
+PCDEF pc_status pc_write_dxf(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
+                             pc_write_fn write, void *user)
+{
+    pc__dxf d;
+    int i, any = 0;
+    pc_point lo = pc_point_make(0, 0), hi = pc_point_make(0, 0), a, b;
+    pc_status s = pc__wr_check(sheet, panels, n_panels, write);
+    if (s != PC_OK) return s;
+    pc__out_init(&d.o, write, user);
+    d.mm = sheet->px_per_mm > 0;
+    d.scale = d.mm ? sheet->px_per_mm : PC_RI(1);
+    d.top = sheet->height > 0 ? pc_r_from_int(sheet->height - 1) : 0;
+    for (i = 0; i < n_panels; i++) {
+        pc_point l, h;
+        if (!pc__dxf_bbox(&panels[i], &l, &h)) continue;
+        pc__dxf_bbox_add(l, &any, &lo, &hi);
+        pc__dxf_bbox_add(h, &any, &lo, &hi);
+    }
+    a = pc__dxf_map(&d, pc_point_make(lo.x, hi.y)); /* y flips: lowest y_dxf from highest row */
+    b = pc__dxf_map(&d, pc_point_make(hi.x, lo.y));
+    pc__dxf_str(&d, 999, d.mm ? "panelcut " PANELCUT_VERSION ": units mm, x = column / px_per_mm, "
+                                "y = (height - 1 - row) / px_per_mm"
+                              : "panelcut " PANELCUT_VERSION ": units image px (scale unknown), "
+                                "x = column, y = height - 1 - row");
+    pc__dxf_str(&d, 0, "SECTION");
+    pc__dxf_str(&d, 2, "HEADER");
+    pc__dxf_str(&d, 9, "$ACADVER");
+    pc__dxf_str(&d, 1, "AC1009");
+    pc__dxf_str(&d, 9, "$INSBASE");
+    pc__dxf_num(&d, 10, 0);
+    pc__dxf_num(&d, 20, 0);
+    pc__dxf_num(&d, 30, 0);
+    pc__dxf_str(&d, 9, "$EXTMIN");
+    pc__dxf_num(&d, 10, a.x);
+    pc__dxf_num(&d, 20, a.y);
+    pc__dxf_num(&d, 30, 0);
+    pc__dxf_str(&d, 9, "$EXTMAX");
+    pc__dxf_num(&d, 10, b.x);
+    pc__dxf_num(&d, 20, b.y);
+    pc__dxf_num(&d, 30, 0);
+    pc__dxf_str(&d, 9, "$INSUNITS");
+    pc__dxf_int(&d, 70, d.mm ? 4 : 0);
+    pc__dxf_str(&d, 0, "ENDSEC");
+    pc__dxf_str(&d, 0, "SECTION");
+    pc__dxf_str(&d, 2, "TABLES");
+    pc__dxf_str(&d, 0, "TABLE");
+    pc__dxf_str(&d, 2, "LTYPE");
+    pc__dxf_int(&d, 70, 1);
+    pc__dxf_str(&d, 0, "LTYPE");
+    pc__dxf_str(&d, 2, "CONTINUOUS");
+    pc__dxf_int(&d, 70, 0);
+    pc__dxf_str(&d, 3, "Solid line");
+    pc__dxf_int(&d, 72, 65);
+    pc__dxf_int(&d, 73, 0);
+    pc__dxf_num(&d, 40, 0);
+    pc__dxf_str(&d, 0, "ENDTAB");
+    pc__dxf_str(&d, 0, "TABLE");
+    pc__dxf_str(&d, 2, "LAYER");
+    pc__dxf_int(&d, 70, 5);
+    pc__dxf_layer(&d, "0", 7);
+    pc__dxf_layer(&d, "1", 7);
+    pc__dxf_layer(&d, "2", 1);
+    pc__dxf_layer(&d, "3", 3);
+    pc__dxf_layer(&d, "8", 5);
+    pc__dxf_str(&d, 0, "ENDTAB");
+    pc__dxf_str(&d, 0, "TABLE");
+    pc__dxf_str(&d, 2, "STYLE");
+    pc__dxf_int(&d, 70, 1);
+    pc__dxf_str(&d, 0, "STYLE");
+    pc__dxf_str(&d, 2, "STANDARD");
+    pc__dxf_int(&d, 70, 0);
+    pc__dxf_num(&d, 40, 0);
+    pc__dxf_num(&d, 41, PC_RI(1));
+    pc__dxf_num(&d, 50, 0);
+    pc__dxf_int(&d, 71, 0);
+    pc__dxf_num(&d, 42, d.mm ? PC_RI(5) : PC_RI(10));
+    pc__dxf_str(&d, 3, "txt");
+    pc__dxf_str(&d, 4, "");
+    pc__dxf_str(&d, 0, "ENDTAB");
+    pc__dxf_str(&d, 0, "ENDSEC");
+    pc__dxf_str(&d, 0, "SECTION");
+    pc__dxf_str(&d, 2, "BLOCKS");
+    for (i = 0; i < n_panels && !d.o.failed; i++) pc__dxf_block(&d, &panels[i], i);
+    pc__dxf_str(&d, 0, "ENDSEC");
+    pc__dxf_str(&d, 0, "SECTION");
+    pc__dxf_str(&d, 2, "ENTITIES");
+    for (i = 0; i < n_panels && !d.o.failed; i++) {
+        char name[32] = "PANEL-";
+        name[6 + pc__fmt_scaled((int64_t)i, 0, name + 6)] = 0;
+        pc__dxf_str(&d, 0, "INSERT");
+        pc__dxf_str(&d, 8, "0");
+        pc__dxf_str(&d, 2, name);
+        pc__dxf_num(&d, 10, 0);
+        pc__dxf_num(&d, 20, 0);
+        pc__dxf_num(&d, 30, 0);
+    }
+    pc__dxf_str(&d, 0, "ENDSEC");
+    pc__dxf_str(&d, 0, "EOF");
+    return pc__out_end(&d.o);
 }
 /* ==== WRITERS-END */
