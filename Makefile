@@ -28,7 +28,7 @@ endif
 TESTS    = $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
 TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
 TEST_DEPS = $(wildcard tests/*.h)
-EXAMPLES = $(B)/panelcut $(B)/demo_kernels
+EXAMPLES = $(B)/panelcut $(B)/demo_kernels $(B)/stages
 
 .PHONY: all lib examples test test-plain test-san test-cli demo eval bench clean check-stb
 all: lib examples
