@@ -22,10 +22,43 @@
      image view -> grey (pc_grey) -> integer kernels (pc_gaussian_*,
      pc_gradient, pc_canny_*, pc_harris, pc_hough_lines) -> rough contour
      (pc_nearest_edge, pc_trace_boundary, pc_rough_contour) -> edge map and
-     GVF over the panel's region (pc_edge_map, pc_gvf) -> snake (pc_snake) ->
-     sub-pixel refinement (pc_refine_contour) -> darts (pc_find_darts) ->
-     Bezier fit (pc_bezier_fit) -> pc_panel. Writers (pc_write_json,
-     pc_write_svg) go through a write callback.
+     GVF over the panel's region (pc_gvf) -> snake (pc_snake) -> sub-pixel
+     refinement -> notches, closed darts, corners and open darts -> Bezier
+     fit (pc_bezier_fit) -> pc_panel. Writers (pc_write_json, pc_write_svg,
+     pc_write_dxf) go through a write callback. The refinement, notch and
+     dart steps are internal for now (pc_extract_panel runs them).
+
+   Notes on the method (where panelcut departs from the paper, and why)
+     - Rough boundary. The paper traces Canny(G_sigma * |grad I|) from the
+       edge pixel nearest the click; an edge trace follows every line
+       attached to the outline (inner brackets, labels, notch rings). panelcut
+       keeps P_e and the Moore trace but traces a region: the ink stroke
+       nearest the click (line mode) or the piece (fill mode), its holes
+       filled, opened by about a line width so thin attachments drop off.
+       The trace of a region always closes; a stroke that is not closed
+       gives PC_ERR_OPEN_TRACE, one that reaches the image edge PC_ERR_BORDER.
+     - Edge map. For drawn lines f is the stroke's darkness (its ridge is
+       the line's centre, where the ground truth puts the outline); the
+       paper's |grad I|^2 puts the snake on a flank. Fill mode uses |grad I|.
+     - Refinement. After the snake each point moves along its normal to the
+       darkness centroid of the stroke (or of |dI/dn| for a step edge), from
+       the strong peak nearest it: sub-pixel and unbiased by blur.
+     - Corners. A sharp turn is snapped to the meeting point of lines fitted
+       to its two sides beyond the zone the stroke rounds, kept only when
+       ink (or the edge step) runs along both spliced sides.
+     - Darts. An open dart (a V the outline runs into) is a concave corner
+       whose sides meet at less than T1 (default 40 deg); its apex is where
+       the legs meet (straight, or as quadratics when the legs curve), its
+       leg ends the neighbouring corners. A closed dart (its mouth drawn
+       over by the outline) is found as the paper does: Hough lines of the
+       ink inside z, pairs below T1 meeting inside z with ink along both
+       legs to z; the legs are re-fitted on the ink and spliced in. The
+       outline then runs F -> mouth -> S -> apex -> F -> mouth -> S (the
+       mouth twice), as the FreeSewing ground truth draws such darts.
+     - Notches. A ring or dot centred on the outline is cut by the chord the
+       outline runs along under it (chord on ink, path > 4/3 of it).
+     - Line or fill is decided in a 41 px box at the click: a stroke fills
+       under a quarter of it, a piece's edge about half.
 
    Coordinates
      x = column, y = row, pixel centres at integer coordinates, origin at the
@@ -652,6 +685,46 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
    PC_ERR_ARG for NULL sheet/write/panels or negative counts, PC_ERR_WRITE
    when write returns 0 (nothing more is written after that). */
 PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
+                             pc_write_fn write, void *user);
+/* DXF for pattern CAD (Gerber AccuMark, Lectra, Optitex, CLO, Valentina /
+   Seamly2D): ASCII DXF R12 ($ACADVER AC1009), CR LF line ends, a 999
+   comment line first stating the units. Sections HEADER ($ACADVER,
+   $INSBASE, $EXTMIN, $EXTMAX, $INSUNITS 4 = mm or 0 = unitless), TABLES
+   (LTYPE CONTINUOUS, LAYER 0 1 2 3 8, STYLE STANDARD), BLOCKS with one
+   BLOCK per panel named "PANEL-N" (base point 0,0) and nothing else, and
+   ENTITIES with one INSERT of each block at 0,0 (scale 1, layer 0), so
+   block coordinates are sheet coordinates.
+   Units and axes: DXF is y-up. With px_per_mm = s > 0 the units are mm,
+       x_dxf = x / s,  y_dxf = (H - 1 - y) / s      (H = sheet height)
+   and without a scale they are image px, x_dxf = x, y_dxf = H - 1 - y
+   (H = 0: y_dxf = -y). The bottom-left pixel centre is the origin. The
+   flip keeps the picture, so the outline still runs clockwise as seen
+   (its signed area is negative in the y-up DXF).
+   Numbers have 4 decimals (the writers' exact formatter).
+   Layers inside each block (ASTM D6673 / AAMA-DXF, as the public
+   descriptions of the standard and Valentina's AAMA exporter agree):
+     layer  entity    contents                                   panelcut writes
+       1    POLYLINE  cutting line, closed (70 = 1)               yes
+       1    TEXT      piece name and quantity                    "Piece Name: PANEL-N",
+                                                                 "Quantity: 1" (height 5 mm / 10 px)
+       2    POINT     turn points: corners (segment joins whose  yes
+                      tangents differ by more than ~8 degrees),
+                      dart apexes and dart leg ends
+       3    POINT     curve points: smooth segment joins          yes
+       4    LINE      notches                                    no (not in pc_panel)
+       7    LINE      grain line                                 no (not known)
+       8    LINE      internal lines: dart legs (leg end -> apex) yes
+      13    POINT     drill holes                                no
+      14    POLYLINE  sew line                                   no (not known)
+   The cutting line's vertices are the JSON "outline" points exactly (the
+   curves sampled at most 0.95 px apart, every segment join a vertex, first
+   point not repeated); corners and curve points are among its vertices,
+   dart points are where the panel's darts put them (leg ends on the
+   outline are vertices when they are segment joins, as in extracted
+   panels). Same arguments, errors, chunking and
+   no-allocation rule as the other writers; NaN / infinite coordinates are
+   written 0. */
+PCDEF pc_status pc_write_dxf(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,
                              pc_write_fn write, void *user);
 
 #ifdef __cplusplus
