@@ -277,7 +277,7 @@ static int cmd_extract(int argc, char **argv)
     pc_panel *panels;
     pc_sheet_info sheet;
     progress pr;
-    enum { FMT_JSON, FMT_SVG, FMT_PNG };
+    enum { FMT_JSON, FMT_SVG, FMT_PNG, FMT_DXF };
 
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
@@ -336,7 +336,8 @@ static int cmd_extract(int argc, char **argv)
         if (!strcmp(ext, "json")) fmt = FMT_JSON;
         else if (!strcmp(ext, "svg")) fmt = FMT_SVG;
         else if (!strcmp(ext, "png")) fmt = FMT_PNG;
-        else return usage_error(cmd, "output format unknown (want .json, .svg or .png)", out);
+        else if (!strcmp(ext, "dxf")) fmt = FMT_DXF;
+        else return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
     } else out = NULL;
 
     pixels = stbi_load(image, &w, &h, &ch, 0);
@@ -414,6 +415,7 @@ static int cmd_extract(int argc, char **argv)
             if (!f) { ok = 0; why = strerror(errno); }
             else {
                 st = fmt == FMT_SVG ? pc_write_svg(&sheet, panels, n_clicks, pc_cli_file_write, f)
+                   : fmt == FMT_DXF ? pc_write_dxf(&sheet, panels, n_clicks, pc_cli_file_write, f)
                                     : pc_write_json(&sheet, panels, n_clicks, pc_cli_file_write, f);
                 if (st != PC_OK) { ok = 0; why = st == PC_ERR_WRITE && errno ? strerror(errno) : pc_status_str(st); }
                 if (out) { if (fclose(f) != 0 && ok) { ok = 0; why = strerror(errno); } }

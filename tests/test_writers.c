@@ -1,4 +1,4 @@
-/* test_writers.c - pc_write_json and pc_write_svg: panels built by hand with
+/* test_writers.c - pc_write_json, pc_write_svg and pc_write_dxf: panels built by hand with
    known Bezier segments, the output parsed back (a minimal JSON parser here,
    a minimal path-data reader for SVG) and the values compared. */
 #include "panelcut.h"
@@ -759,6 +759,385 @@ TEST(svg_write_failure_gives_err_write)
     free(s.buf);
 }
 
+/* ---- DXF: the file read back as group code / value pairs --------------- */
+typedef struct dxf_pair { int code; char *val; } dxf_pair;
+typedef struct dxf_doc { dxf_pair *p; int n; int crlf_only, bad; } dxf_doc;
+
+static void dxf_free(dxf_doc *d)
+{
+    int i;
+    for (i = 0; i < d->n; i++) free(d->p[i].val);
+    free(d->p);
+}
+
+/* Lines in pairs: a code line (an integer, spaces allowed), a value line. */
+static int dxf_parse(const char *s, dxf_doc *d)
+{
+    const char *l = s;
+    int line = 0, code = 0;
+    memset(d, 0, sizeof *d);
+    d->crlf_only = 1;
+    while (*l) {
+        const char *e = strchr(l, '\n');
+        size_t n = e ? (size_t)(e - l) : strlen(l);
+        char *v;
+        if (!e || n == 0 || l[n - 1] != '\r') d->crlf_only = 0;
+        else n--;
+        v = (char *)malloc(n + 1);
+        memcpy(v, l, n);
+        v[n] = 0;
+        if (line % 2 == 0) {
+            char *end;
+            code = (int)strtol(v, &end, 10);
+            if (end == v || *end) d->bad = 1;
+            free(v);
+        } else {
+            d->p = (dxf_pair *)realloc(d->p, sizeof(dxf_pair) * (size_t)(d->n + 1));
+            d->p[d->n].code = code;
+            d->p[d->n].val = v;
+            d->n++;
+        }
+        line++;
+        l = e ? e + 1 : l + n;
+    }
+    if (line % 2) d->bad = 1;
+    return !d->bad && d->n > 0;
+}
+
+/* An entity: from a code-0 pair to the next; layer, the 10/20 and 11/21
+   coordinates, text, 70 flags. */
+typedef struct dxf_ent {
+    const char *type, *layer, *name, *text;
+    double x, y, x1, y1;
+    int flags;
+} dxf_ent;
+
+static int dxf_entity(const dxf_doc *d, int i, dxf_ent *e)
+{
+    memset(e, 0, sizeof *e);
+    e->type = d->p[i].val;
+    e->layer = "";
+    for (i++; i < d->n && d->p[i].code != 0; i++) {
+        const char *v = d->p[i].val;
+        switch (d->p[i].code) {
+        case 8: e->layer = v; break;
+        case 2: e->name = v; break;
+        case 1: e->text = v; break;
+        case 10: e->x = atof(v); break;
+        case 20: e->y = atof(v); break;
+        case 11: e->x1 = atof(v); break;
+        case 21: e->y1 = atof(v); break;
+        case 70: e->flags = atoi(v); break;
+        default: break;
+        }
+    }
+    return i;
+}
+
+/* What one block holds. */
+typedef struct dxf_block {
+    char name[32];
+    double vx[4096], vy[4096]; int nv, n_poly, poly_closed, poly_layer_ok;
+    double px[64], py[64]; int np; char play[64];
+    double lx0[16], ly0[16], lx1[16], ly1[16]; int nl, lines_layer_ok;
+    int texts_layer_ok, has_name, has_quantity, others;
+} dxf_block;
+
+typedef struct dxf_read {
+    dxf_block b[4]; int nb;
+    char inserts[4][32]; int ni, insert_other;
+    int acadver, insunits, sections_ok, blocks_only, layers[16], n_layers, eof, comment_first;
+} dxf_read;
+
+static int dxf_read_all(const char *text, dxf_read *r, dxf_doc *d)
+{
+    int i = 0, sec = 0;
+    static const char *order[4] = { "HEADER", "TABLES", "BLOCKS", "ENTITIES" };
+    memset(r, 0, sizeof *r);
+    if (!dxf_parse(text, d)) return 0;
+    r->comment_first = d->p[0].code == 999;
+    r->sections_ok = 1;
+    r->blocks_only = 1;
+    r->insunits = -1;
+    for (i = 0; i < d->n; i++) {
+        if (d->p[i].code == 9 && !strcmp(d->p[i].val, "$ACADVER") && i + 1 < d->n)
+            r->acadver = !strcmp(d->p[i + 1].val, "AC1009");
+        if (d->p[i].code == 9 && !strcmp(d->p[i].val, "$INSUNITS") && i + 1 < d->n)
+            r->insunits = atoi(d->p[i + 1].val);
+        if (d->p[i].code == 0 && !strcmp(d->p[i].val, "SECTION")) {
+            if (i + 1 >= d->n || sec >= 4 || strcmp(d->p[i + 1].val, order[sec])) r->sections_ok = 0;
+            sec++;
+        }
+        if (d->p[i].code == 0 && !strcmp(d->p[i].val, "LAYER") && i + 1 < d->n && d->p[i + 1].code == 2 &&
+            r->n_layers < 16)
+            r->layers[r->n_layers++] = atoi(d->p[i + 1].val);
+        if (d->p[i].code == 0 && !strcmp(d->p[i].val, "EOF")) r->eof = i == d->n - 1;
+        if (d->p[i].code == 2 && !strcmp(d->p[i].val, "BLOCKS") && i > 0 && d->p[i - 1].code == 0) {
+            /* inside BLOCKS: BLOCK ... ENDBLK only */
+            int j = i + 1;
+            while (j < d->n && !(d->p[j].code == 0 && !strcmp(d->p[j].val, "ENDSEC"))) {
+                dxf_ent e;
+                dxf_block *b;
+                if (d->p[j].code != 0 || strcmp(d->p[j].val, "BLOCK") || r->nb == 4) { r->blocks_only = 0; j++; continue; }
+                b = &r->b[r->nb++];
+                memset(b, 0, sizeof *b);
+                j = dxf_entity(d, j, &e);
+                snprintf(b->name, sizeof b->name, "%s", e.name ? e.name : "");
+                b->poly_layer_ok = b->lines_layer_ok = b->texts_layer_ok = 1;
+                while (j < d->n && !(d->p[j].code == 0 && !strcmp(d->p[j].val, "ENDBLK"))) {
+                    j = dxf_entity(d, j, &e);
+                    if (!strcmp(e.type, "POLYLINE")) {
+                        b->n_poly++;
+                        b->poly_closed = (e.flags & 1) != 0;
+                        if (strcmp(e.layer, "1")) b->poly_layer_ok = 0;
+                    } else if (!strcmp(e.type, "VERTEX")) {
+                        if (b->nv < 4096) { b->vx[b->nv] = e.x; b->vy[b->nv] = e.y; b->nv++; }
+                        if (strcmp(e.layer, "1")) b->poly_layer_ok = 0;
+                    } else if (!strcmp(e.type, "SEQEND")) {
+                    } else if (!strcmp(e.type, "POINT")) {
+                        if (b->np < 64) { b->px[b->np] = e.x; b->py[b->np] = e.y; b->play[b->np] = (char)atoi(e.layer); b->np++; }
+                    } else if (!strcmp(e.type, "LINE")) {
+                        if (b->nl < 16) { b->lx0[b->nl] = e.x; b->ly0[b->nl] = e.y; b->lx1[b->nl] = e.x1; b->ly1[b->nl] = e.y1; b->nl++; }
+                        if (strcmp(e.layer, "8")) b->lines_layer_ok = 0;
+                    } else if (!strcmp(e.type, "TEXT")) {
+                        if (strcmp(e.layer, "1")) b->texts_layer_ok = 0;
+                        if (e.text && !strncmp(e.text, "Piece Name: ", 12)) b->has_name = 1;
+                        if (e.text && !strcmp(e.text, "Quantity: 1")) b->has_quantity = 1;
+                    } else b->others++;
+                }
+                if (j < d->n) j = dxf_entity(d, j, &e); /* ENDBLK */
+            }
+            i = j;
+        }
+        if (d->p[i].code == 2 && !strcmp(d->p[i].val, "ENTITIES") && i > 0 && d->p[i - 1].code == 0) {
+            int j = i + 1;
+            while (j < d->n && !(d->p[j].code == 0 && !strcmp(d->p[j].val, "ENDSEC"))) {
+                dxf_ent e;
+                j = dxf_entity(d, j, &e);
+                if (!strcmp(e.type, "INSERT") && r->ni < 4 && e.x == 0 && e.y == 0)
+                    snprintf(r->inserts[r->ni++], 32, "%s", e.name ? e.name : "");
+                else r->insert_other++;
+            }
+            i = j - 1;
+        }
+    }
+    return 1;
+}
+
+static int write_dxf(const pc_sheet_info *sh, const pc_panel *p, int n, sink *s, dxf_read *r, dxf_doc *d)
+{
+    pc_status st;
+    memset(s, 0, sizeof *s);
+    st = pc_write_dxf(sh, p, n, sink_write, s);
+    if (st != PC_OK) { NOTE("pc_write_dxf: %s", pc_status_str(st)); return 0; }
+    if (!s->buf || !dxf_read_all(s->buf, r, d)) { NOTE("output is not DXF:\n%.300s", s->buf ? s->buf : ""); dxf_free(d); return 0; }
+    return 1;
+}
+
+/* The square with two darts, and the circle. */
+static pc_dart dxf_darts[2];
+static void dxf_panels(pc_panel p[2])
+{
+    p[0] = square_panel();
+    dxf_darts[0].apex = pc_point_make(R(20), R(15.5));
+    dxf_darts[0].legs[0] = pc_point_make(R(18), R(5.75));
+    dxf_darts[0].legs[1] = pc_point_make(R(22), R(5.75));
+    dxf_darts[1].apex = pc_point_make(R(25.125), R(20));
+    dxf_darts[1].legs[0] = pc_point_make(R(30.5), R(18));
+    dxf_darts[1].legs[1] = pc_point_make(R(30.5), R(22.5));
+    p[0].darts = dxf_darts; p[0].n_darts = 2;
+    p[1] = circle_panel();
+}
+
+TEST(dxf_structure_blocks_inserts_layers)
+{
+    pc_sheet_info sh = { 200, 150, 0 };
+    pc_panel p[2];
+    sink s; dxf_read r; dxf_doc d;
+    int i;
+    sh.px_per_mm = R(2);
+    dxf_panels(p);
+    if (!write_dxf(&sh, p, 2, &s, &r, &d)) { CHECK(0, "no DXF"); free(s.buf); return; }
+    CHECK(d.crlf_only, "every line ends in CR LF");
+    CHECK(r.comment_first, "a 999 comment first");
+    CHECK(r.acadver, "$ACADVER AC1009");
+    CHECK(r.insunits == 4, "$INSUNITS 4 (mm), got %d", r.insunits);
+    CHECK(r.sections_ok, "sections HEADER TABLES BLOCKS ENTITIES in order");
+    CHECK(r.eof, "ends with EOF");
+    CHECK(r.n_layers == 5 && r.layers[0] == 0 && r.layers[1] == 1 && r.layers[2] == 2 && r.layers[3] == 3 &&
+          r.layers[4] == 8, "layer table 0 1 2 3 8 (%d layers)", r.n_layers);
+    CHECK(r.blocks_only && r.nb == 2, "BLOCKS holds exactly 2 BLOCKs (%d, only %d)", r.nb, r.blocks_only);
+    CHECK(r.ni == 2 && r.insert_other == 0, "ENTITIES holds exactly 2 INSERTs at 0,0 (%d, %d others)", r.ni, r.insert_other);
+    for (i = 0; i < r.nb && i < 2; i++) {
+        char want[32];
+        snprintf(want, sizeof want, "PANEL-%d", i);
+        CHECK(!strcmp(r.b[i].name, want) && !strcmp(r.inserts[i], want), "block/insert %d: %s %s", i, r.b[i].name, r.inserts[i]);
+        CHECK(r.b[i].n_poly == 1 && r.b[i].poly_closed && r.b[i].poly_layer_ok,
+              "block %d: one closed POLYLINE on layer 1 (%d)", i, r.b[i].n_poly);
+        CHECK(r.b[i].texts_layer_ok && r.b[i].has_name && r.b[i].has_quantity, "block %d: name/quantity TEXT on 1", i);
+        CHECK(r.b[i].others == 0, "block %d: %d unexpected entities", i, r.b[i].others);
+    }
+    dxf_free(&d); free(s.buf);
+}
+
+/* DXF mm -> image px */
+static void dxf_to_px(double X, double Y, double s, int H, double *x, double *y)
+{
+    *x = X * s;
+    *y = (H - 1) - Y * s;
+}
+
+TEST(dxf_polyline_on_curves_mm_and_json_outline)
+{
+    pc_sheet_info sh = { 200, 150, 0 };
+    pc_panel p[2];
+    sink s, sj; dxf_read r; dxf_doc d; jv doc;
+    int q, i;
+    const double S = 2.5;
+    sh.px_per_mm = R(S);
+    dxf_panels(p);
+    if (!write_dxf(&sh, p, 2, &s, &r, &d)) { CHECK(0, "no DXF"); free(s.buf); return; }
+    if (!write_json(&sh, p, 2, &sj, &doc)) { CHECK(0, "no JSON"); dxf_free(&d); free(s.buf); free(sj.buf); return; }
+    for (q = 0; q < 2 && q < r.nb; q++) {
+        const dxf_block *b = &r.b[q];
+        const jv *o = jget(jat(jget(&doc, "panels"), q), "outline");
+        double off = 0, gap = 0, vs_json = 0, area = 0;
+        CHECK(o && o->n == b->nv, "panel %d: %d vertices, JSON outline %d points", q, b->nv, o ? o->n : -1);
+        for (i = 0; i < b->nv; i++) {
+            double x, y, x2, y2, dd, jx, jy;
+            int k = (i + 1) % b->nv;
+            dxf_to_px(b->vx[i], b->vy[i], S, sh.height, &x, &y);
+            dxf_to_px(b->vx[k], b->vy[k], S, sh.height, &x2, &y2);
+            dd = curve_dist(&p[q], x, y) / S; /* mm */
+            if (dd > off) off = dd;
+            dd = hypot(x2 - x, y2 - y);
+            if (dd > gap) gap = dd;
+            area += b->vx[i] * b->vy[k] - b->vx[k] * b->vy[i];
+            if (o && i < o->n) {
+                jx = jnum(jat(jat(o, i), 0)); jy = jnum(jat(jat(o, i), 1));
+                dd = hypot(jx - x, jy - y) / S;
+                if (!(dd <= vs_json)) vs_json = dd;
+            }
+        }
+        NOTE("panel %d: %d vertices, largest distance to the curves %.5f mm, largest gap %.3f px, "
+             "largest difference from the JSON outline %.5f mm", q, b->nv, off, gap, vs_json);
+        CHECK(off <= 0.01, "panel %d: a vertex is %.5f mm off the curves", q, off);
+        CHECK(gap <= 1.0, "panel %d: vertices %.3f px apart", q, gap);
+        CHECK(vs_json <= 0.01, "panel %d: %.5f mm from the JSON outline", q, vs_json);
+        CHECK(area < 0, "panel %d: still clockwise as seen (negative area in y-up DXF; 2A = %.1f)", q, area);
+    }
+    jfree(&doc); free(sj.buf);
+    dxf_free(&d); free(s.buf);
+}
+
+static int dxf_has_point(const dxf_block *b, int layer, double X, double Y)
+{
+    int i;
+    for (i = 0; i < b->np; i++)
+        if (b->play[i] == layer && fabs(b->px[i] - X) < 0.001 && fabs(b->py[i] - Y) < 0.001) return 1;
+    return 0;
+}
+
+static int dxf_has_vertex(const dxf_block *b, double X, double Y)
+{
+    int i;
+    for (i = 0; i < b->nv; i++)
+        if (fabs(b->vx[i] - X) < 0.001 && fabs(b->vy[i] - Y) < 0.001) return 1;
+    return 0;
+}
+
+TEST(dxf_turn_curve_points_and_dart_legs)
+{
+    pc_sheet_info sh = { 200, 150, 0 };
+    pc_panel p[2];
+    sink s; dxf_read r; dxf_doc d;
+    const double S = 2;
+    int i, n2 = 0, n3 = 0, on_poly = 0;
+    sh.px_per_mm = R(S);
+    dxf_panels(p);
+    if (!write_dxf(&sh, p, 2, &s, &r, &d) || r.nb != 2) { CHECK(0, "no DXF"); free(s.buf); return; }
+    /* square: 4 corners + 2 darts x (apex + 2 legs) turn points, no curve points */
+    for (i = 0; i < r.b[0].np; i++) n2 += r.b[0].play[i] == 2, n3 += r.b[0].play[i] == 3;
+    CHECK(n2 == 10 && n3 == 0, "square: %d turn points (want 10), %d curve points (want 0)", n2, n3);
+    CHECK(dxf_has_point(&r.b[0], 2, 10.25 / S, (149 - 5.75) / S) && dxf_has_point(&r.b[0], 2, 30.5 / S, (149 - 26.0) / S),
+          "square corners on layer 2");
+    CHECK(dxf_has_point(&r.b[0], 2, 20 / S, (149 - 15.5) / S) && dxf_has_point(&r.b[0], 2, 30.5 / S, (149 - 22.5) / S),
+          "dart apex and leg end on layer 2");
+    CHECK(r.b[0].nl == 4 && r.b[0].lines_layer_ok, "4 dart legs as LINEs on layer 8 (%d)", r.b[0].nl);
+    if (r.b[0].nl == 4)
+        CHECK(fabs(r.b[0].lx0[0] - 18 / S) < 0.001 && fabs(r.b[0].ly0[0] - (149 - 5.75) / S) < 0.001 &&
+              fabs(r.b[0].lx1[0] - 20 / S) < 0.001 && fabs(r.b[0].ly1[0] - (149 - 15.5) / S) < 0.001,
+              "first leg: leg end -> apex (%.3f,%.3f)-(%.3f,%.3f)", r.b[0].lx0[0], r.b[0].ly0[0], r.b[0].lx1[0], r.b[0].ly1[0]);
+    /* circle: 4 smooth joins (the degenerate fifth segment adds none) */
+    n2 = n3 = 0;
+    for (i = 0; i < r.b[1].np; i++) {
+        n2 += r.b[1].play[i] == 2, n3 += r.b[1].play[i] == 3;
+        on_poly += dxf_has_vertex(&r.b[1], r.b[1].px[i], r.b[1].py[i]);
+    }
+    CHECK(n2 == 0 && n3 == 4, "circle: %d turn points (want 0), %d curve points (want 4)", n2, n3);
+    CHECK(on_poly == r.b[1].np, "circle: %d of %d points are polyline vertices", on_poly, r.b[1].np);
+    CHECK(dxf_has_point(&r.b[1], 3, 60 / S, (149 - 110.0) / S), "curve point at the bottom of the circle");
+    for (i = 0, on_poly = 0; i < r.b[0].np; i++) on_poly += dxf_has_vertex(&r.b[0], r.b[0].px[i], r.b[0].py[i]);
+    /* the hand-made darts' leg ends are not segment joins here: only the corners are vertices */
+    CHECK(on_poly == 4, "square: %d of %d points are vertices (want the 4 corners)", on_poly, r.b[0].np);
+    dxf_free(&d); free(s.buf);
+}
+
+TEST(dxf_px_when_scale_unknown)
+{
+    pc_sheet_info sh = { 200, 150, 0 };
+    pc_panel p[2];
+    sink s; dxf_read r; dxf_doc d;
+    double off = 0;
+    int i;
+    dxf_panels(p);
+    if (!write_dxf(&sh, p, 2, &s, &r, &d) || r.nb != 2) { CHECK(0, "no DXF"); free(s.buf); return; }
+    CHECK(r.insunits == 0, "$INSUNITS 0 (unitless), got %d", r.insunits);
+    CHECK(strstr(s.buf, "units image px") != NULL, "the comment says px");
+    for (i = 0; i < r.b[1].nv; i++) {
+        double dd = curve_dist(&p[1], r.b[1].vx[i], 149 - r.b[1].vy[i]);
+        if (dd > off) off = dd;
+    }
+    NOTE("circle in px: largest distance to the curves %.5f px", off);
+    CHECK(off <= 0.01, "vertex %.5f px off the curves", off);
+    CHECK(dxf_has_point(&r.b[0], 2, 10.25, 149 - 5.75), "corner in px, y flipped");
+    dxf_free(&d); free(s.buf);
+}
+
+TEST(dxf_empty_boundary_only_and_errors)
+{
+    pc_sheet_info sh = { 100, 100, 0 };
+    pc_panel p;
+    pc_point b[4];
+    sink s; dxf_read r; dxf_doc d;
+    pc_status st;
+    if (write_dxf(&sh, NULL, 0, &s, &r, &d)) {
+        CHECK(r.nb == 0 && r.ni == 0 && r.sections_ok && r.eof, "no panels: empty BLOCKS and ENTITIES");
+        dxf_free(&d);
+    } else CHECK(0, "no DXF for 0 panels");
+    free(s.buf);
+    memset(&p, 0, sizeof p);
+    b[0] = pc_point_make(R(10), R(10)); b[1] = pc_point_make(R(15), R(10));
+    b[2] = pc_point_make(R(15), R(13.5)); b[3] = pc_point_make(R(10), R(13.5));
+    p.boundary = b; p.n_boundary = 4;
+    if (write_dxf(&sh, &p, 1, &s, &r, &d)) {
+        CHECK(r.nb == 1 && r.b[0].n_poly == 1 && r.b[0].nv >= 17, "boundary-only panel: polyline of %d vertices",
+              r.nb ? r.b[0].nv : -1);
+        dxf_free(&d);
+    } else CHECK(0, "no DXF for a boundary-only panel");
+    free(s.buf);
+    CHECK(pc_write_dxf(NULL, &p, 1, sink_write, &s) == PC_ERR_ARG, "NULL sheet");
+    CHECK(pc_write_dxf(&sh, NULL, 1, sink_write, &s) == PC_ERR_ARG, "NULL panels");
+    CHECK(pc_write_dxf(&sh, &p, -1, sink_write, &s) == PC_ERR_ARG, "negative count");
+    CHECK(pc_write_dxf(&sh, &p, 1, NULL, &s) == PC_ERR_ARG, "NULL write");
+    memset(&s, 0, sizeof s);
+    s.fail_at = 3;
+    st = pc_write_dxf(&sh, &p, 1, sink_write, &s);
+    CHECK(st == PC_ERR_WRITE && s.calls_after_fail == 0 && s.max_chunk <= 512,
+          "%s, %d calls after the failure", pc_status_str(st), s.calls_after_fail);
+    free(s.buf);
+}
+
 int main(void)
 {
     RUN(json_schema_top_level_fields);
@@ -781,5 +1160,10 @@ int main(void)
     RUN(svg_px_paths_from_segments);
     RUN(svg_mm_when_scale_known);
     RUN(svg_write_failure_gives_err_write);
+    RUN(dxf_structure_blocks_inserts_layers);
+    RUN(dxf_polyline_on_curves_mm_and_json_outline);
+    RUN(dxf_turn_curve_points_and_dart_legs);
+    RUN(dxf_px_when_scale_unknown);
+    RUN(dxf_empty_boundary_only_and_errors);
     return TEST_SUMMARY();
 }
