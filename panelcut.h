@@ -86,7 +86,8 @@
      intermediates, 64-bit accumulators where sums can overflow). Geometry
      uses one real type, pc_real: float by default, Q16.16 fixed point in an
      int32_t when PANELCUT_FIXED is defined. Q16.16 overflow policy: pc_r_mul
-     and pc_r_div saturate to PC_REAL_MAX / PC_REAL_MIN instead of wrapping;
+     (rounded to nearest) and pc_r_div (truncated, error < 1 ulp) saturate to
+     PC_REAL_MAX / PC_REAL_MIN instead of wrapping;
      pc_r_div by zero saturates by the numerator's sign. Fixed-point range is
      about +-32767, so geometry in pixels is limited to images of PC_MAX_SIDE.
 
@@ -168,7 +169,10 @@ static inline pc_real pc_r_sat64(int64_t v)
 static inline pc_real pc_r_add(pc_real a, pc_real b) { return pc_r_sat64((int64_t)a + b); }
 static inline pc_real pc_r_sub(pc_real a, pc_real b) { return pc_r_sat64((int64_t)a - b); }
 static inline pc_real pc_r_mul(pc_real a, pc_real b)
-{ int64_t p = (int64_t)a * b; return pc_r_sat64((p + (p >= 0 ? 32768 : 32767)) / 65536); }
+{   /* rounded to nearest, halves away from zero */
+    int64_t p = (int64_t)a * b;
+    return pc_r_sat64(p >= 0 ? (p + 32768) / 65536 : -((-p + 32768) / 65536));
+}
 static inline pc_real pc_r_div(pc_real a, pc_real b)
 {
     int64_t n = (int64_t)a * 65536;
