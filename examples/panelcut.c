@@ -3,19 +3,31 @@
      panelcut extract IMAGE --at X,Y [--at X,Y ...] [--dpi N | --px-per-mm S]
                       [--edge line|fill|auto] [--err-max E] [--no-darts]
                       [--quiet] [-o OUT]
-     panelcut --help | --version | extract --help
+     panelcut resize PANELS.json (--tape X1,Y1,X2,Y2:U1,V1,U2,V2 |
+                      --pairs X,Y:U,V[;X,Y:U,V...] [--model similarity|affine|
+                      projective|warp]) [--err-max E] [--size W,H]
+                      [--px-per-mm S] [-o OUT]
+     panelcut body MESH.obj [--view front|side] --px-per-mm S -o VIEW.png
+                      [--tape-at H --fraction F [--ease E]]
+     panelcut body MESH.obj --girth-at HEIGHT_MM
+     panelcut --help | --version | COMMAND --help
 
-   One panel per click. OUT's extension picks the format: .json (default, on
-   standard output when there is no -o or OUT is "-"), .svg, or .png (the
-   scan in grey with the fitted curves, control points and darts drawn over
-   it). Exit 0 on success, 1 on bad input (a one-line message naming the
-   file, the argument or the failed stage), 2 on a usage error.
+   extract: one panel per click. OUT's extension picks the format: .json
+   (default, on standard output when there is no -o or OUT is "-"), .svg,
+   .dxf or .png (the scan in grey with the fitted curves, control points and
+   darts drawn over it). resize: reads panelcut JSON (pc_json_read.h) and
+   writes the transformed panels as .json, .svg or .dxf. body: OBJ meshes
+   (pc_obj.h). Exit 0 on success, 1 on bad input (a one-line message naming
+   the file, the argument or the failed stage), 2 on a usage error.
 
-   The tool only parses arguments, loads the image with stb_image and writes
-   files with stdio; everything else is the library. */
+   The tool only parses arguments, loads images with stb_image, meshes and
+   JSON with its own small readers, and writes files with stdio; everything
+   else is the library. */
 #define _POSIX_C_SOURCE 200809L
 #include "panelcut.h"
 #include "pc_cli_util.h"
+#include "pc_json_read.h"
+#include "pc_obj.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,7 +53,10 @@ static const char *main_help =
     "\n"
     "commands:\n"
     "  extract   one click near a panel's outline -> the panel as closed cubic\n"
-    "            Bezier curves with its darts (JSON, SVG or a PNG overlay)\n"
+    "            Bezier curves with its darts (JSON, SVG, DXF or a PNG overlay)\n"
+    "  resize    panels of a panelcut JSON moved onto another size or body by a\n"
+    "            tape, point pairs or a landmark warp (JSON, SVG or DXF)\n"
+    "  body      a body mesh's front/side view as a PNG, or its girth at a height\n"
     "\n"
     "`panelcut COMMAND --help` describes a command. Exit status: 0 success,\n"
     "1 bad input (the message names the file, argument or failed stage),\n"
@@ -62,7 +77,9 @@ static const char *extract_help =
     "  --err-max E       largest Bezier fitting error in px (default 0.5)\n"
     "  --no-darts        skip dart detection\n"
     "  -o, --output OUT  output file; its extension picks the format: .json,\n"
-    "                    .svg or .png (overlay of the curves on the scan).\n"
+    "                    .svg, .dxf (pattern CAD: AAMA/ASTM D6673 layers, mm\n"
+    "                    when the scale is known) or .png (overlay of the\n"
+    "                    curves on the scan).\n"
     "                    Default: JSON on standard output (also for OUT \"-\")\n"
     "  -q, --quiet       no progress bar (it is shown only when standard\n"
     "                    error is a terminal)\n"
@@ -73,7 +90,7 @@ static int usage_error(const char *cmd, const char *msg, const char *arg)
 {
     fprintf(stderr, "panelcut: %s%s%s%s%s\n", cmd ? cmd : "", cmd ? ": " : "", msg,
             arg ? ": " : "", arg ? arg : "");
-    fprintf(stderr, "Try 'panelcut %s--help'.\n", cmd ? "extract " : "");
+    fprintf(stderr, "Try 'panelcut %s%s--help'.\n", cmd ? cmd : "", cmd ? " " : "");
     return EXIT_USAGE;
 }
 
@@ -248,6 +265,44 @@ static int write_png(const char *path, const unsigned char *grey, int w, int h,
     return ok;
 }
 
+/* ---- JSON / SVG / DXF output ------------------------------------------------ */
+enum { FMT_JSON, FMT_SVG, FMT_PNG, FMT_DXF };
+
+/* The format from OUT's extension (OUT NULL or "-": JSON on stdout); -1
+   when unknown or (allow_png 0) PNG. */
+static int output_format(const char *out, int allow_png)
+{
+    char ext[16];
+    if (!out || !strcmp(out, "-")) return FMT_JSON;
+    pc_cli_ext(out, ext, sizeof ext);
+    if (!strcmp(ext, "json")) return FMT_JSON;
+    if (!strcmp(ext, "svg")) return FMT_SVG;
+    if (!strcmp(ext, "dxf")) return FMT_DXF;
+    if (allow_png && !strcmp(ext, "png")) return FMT_PNG;
+    return -1;
+}
+
+/* Writes the panels as JSON, SVG or DXF to out (NULL: stdout); on failure
+   removes the file and gives the one-line reason in *why. */
+static int write_panels(const char *out, int fmt, const pc_sheet_info *sheet, const pc_panel *panels,
+                        int n, const char **why)
+{
+    FILE *f;
+    pc_status st;
+    int ok = 1;
+    errno = 0;
+    f = out ? fopen(out, "wb") : stdout;
+    if (!f) { *why = strerror(errno); return 0; }
+    st = fmt == FMT_SVG ? pc_write_svg(sheet, panels, n, pc_cli_file_write, f)
+       : fmt == FMT_DXF ? pc_write_dxf(sheet, panels, n, pc_cli_file_write, f)
+                        : pc_write_json(sheet, panels, n, pc_cli_file_write, f);
+    if (st != PC_OK) { ok = 0; *why = st == PC_ERR_WRITE && errno ? strerror(errno) : pc_status_str(st); }
+    if (out) { if (fclose(f) != 0 && ok) { ok = 0; *why = strerror(errno); } }
+    else if (fflush(f) != 0 && ok) { ok = 0; *why = "write failed"; }
+    if (!ok && out) remove(out);
+    return ok;
+}
+
 /* ---- extract ---------------------------------------------------------------- */
 typedef struct click { double x, y; const char *text; } click;
 
@@ -269,7 +324,6 @@ static int cmd_extract(int argc, char **argv)
     double px_per_mm = 0, err_max = 0, v;
     pc_edge_kind edge = PC_EDGE_AUTO;
     const char *image = NULL, *out = NULL;
-    char ext[16];
     unsigned char *pixels, *grey;
     int w, h, ch;
     pc_image view;
@@ -277,7 +331,6 @@ static int cmd_extract(int argc, char **argv)
     pc_panel *panels;
     pc_sheet_info sheet;
     progress pr;
-    enum { FMT_JSON, FMT_SVG, FMT_PNG, FMT_DXF };
 
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
@@ -330,15 +383,9 @@ static int cmd_extract(int argc, char **argv)
     if (n_clicks == 0) return usage_error(cmd, "missing --at X,Y (one per panel)", NULL);
     if (dpi_given && ppm_given) return usage_error(cmd, "give --dpi or --px-per-mm, not both", NULL);
     if (out && !*out) return usage_error(cmd, "empty output name", NULL);
-    fmt = FMT_JSON;
-    if (out && strcmp(out, "-")) {
-        pc_cli_ext(out, ext, sizeof ext);
-        if (!strcmp(ext, "json")) fmt = FMT_JSON;
-        else if (!strcmp(ext, "svg")) fmt = FMT_SVG;
-        else if (!strcmp(ext, "png")) fmt = FMT_PNG;
-        else if (!strcmp(ext, "dxf")) fmt = FMT_DXF;
-        else return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
-    } else out = NULL;
+    fmt = output_format(out, 1);
+    if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
+    if (out && !strcmp(out, "-")) out = NULL;
 
     pixels = stbi_load(image, &w, &h, &ch, 0);
     if (!pixels) {
@@ -408,21 +455,7 @@ static int cmd_extract(int argc, char **argv)
         if (fmt == FMT_PNG) {
             ok = write_png(out, grey, w, h, panels, n_clicks);
             if (!ok) why = "cannot write PNG";
-        } else {
-            FILE *f;
-            errno = 0;
-            f = out ? fopen(out, "wb") : stdout;
-            if (!f) { ok = 0; why = strerror(errno); }
-            else {
-                st = fmt == FMT_SVG ? pc_write_svg(&sheet, panels, n_clicks, pc_cli_file_write, f)
-                   : fmt == FMT_DXF ? pc_write_dxf(&sheet, panels, n_clicks, pc_cli_file_write, f)
-                                    : pc_write_json(&sheet, panels, n_clicks, pc_cli_file_write, f);
-                if (st != PC_OK) { ok = 0; why = st == PC_ERR_WRITE && errno ? strerror(errno) : pc_status_str(st); }
-                if (out) { if (fclose(f) != 0 && ok) { ok = 0; why = strerror(errno); } }
-                else if (fflush(f) != 0 && ok) { ok = 0; why = "write failed"; }
-                if (!ok && out) remove(out);
-            }
-        }
+        } else ok = write_panels(out, fmt, &sheet, panels, n_clicks, &why);
         for (i = 0; i < n_clicks; i++) pc_panel_free(&panels[i]);
         free(panels);
         free(grey);
@@ -432,6 +465,403 @@ static int cmd_extract(int argc, char **argv)
         }
     }
     return 0;
+}
+
+/* ---- resize ------------------------------------------------------------------ */
+#define MAX_PAIRS 1024
+#define MAX_JSON_BYTES ((size_t)1 << 29) /* 512 MiB */
+
+/* The whole file in a malloc'd buffer; NULL with errno-style reason in *why. */
+static char *read_file(const char *path, size_t *len, const char **why)
+{
+    FILE *f;
+    char *buf = NULL, *nb;
+    size_t cap = 0, n = 0, r;
+    errno = 0;
+    f = fopen(path, "rb");
+    if (!f) { *why = strerror(errno); return NULL; }
+    for (;;) {
+        if (n == cap) {
+            cap = cap ? cap * 2 : 65536;
+            if (cap > MAX_JSON_BYTES) { *why = "file too large"; free(buf); fclose(f); return NULL; }
+            nb = (char *)realloc(buf, cap + 1);
+            if (!nb) { *why = "out of memory"; free(buf); fclose(f); return NULL; }
+            buf = nb;
+        }
+        r = fread(buf + n, 1, cap - n, f);
+        n += r;
+        if (r == 0) break;
+    }
+    if (ferror(f)) { *why = errno ? strerror(errno) : "read error"; free(buf); fclose(f); return NULL; }
+    fclose(f);
+    buf[n] = 0;
+    *len = n;
+    return buf;
+}
+
+/* "A,B,C,D" as 4 finite numbers (into v[0..3]); 0 when malformed. */
+static int parse_quad(const char *s, size_t len, double v[4])
+{
+    char buf[256];
+    const char *c;
+    int k = 0;
+    if (len == 0 || len >= sizeof buf) return 0;
+    memcpy(buf, s, len);
+    buf[len] = 0;
+    c = buf;
+    for (k = 0; k < 4; k++) {
+        const char *comma = strchr(c, ',');
+        char num[64];
+        size_t m = comma ? (size_t)(comma - c) : strlen(c);
+        if ((k < 3) != (comma != NULL) || m == 0 || m >= sizeof num) return 0;
+        memcpy(num, c, m);
+        num[m] = 0;
+        if (!pc_cli_number(num, &v[k]) || fabs(v[k]) > 1e6) return 0;
+        if (comma) c = comma + 1;
+    }
+    return 1;
+}
+
+/* "X1,Y1,X2,Y2:U1,V1,U2,V2" */
+static int parse_tape(const char *s, double a[4], double b[4])
+{
+    const char *colon = strchr(s, ':');
+    if (!colon || strchr(colon + 1, ':')) return 0;
+    return parse_quad(s, (size_t)(colon - s), a) && parse_quad(colon + 1, strlen(colon + 1), b);
+}
+
+/* "X,Y:U,V;X,Y:U,V..." into src/dst (cap pairs); the count, or -1. */
+static int parse_pairs(const char *s, pc_point *src, pc_point *dst, int cap)
+{
+    int n = 0;
+    while (*s) {
+        const char *semi = strchr(s, ';'), *colon;
+        size_t len = semi ? (size_t)(semi - s) : strlen(s);
+        char buf[256];
+        double x, y, u, v;
+        if (len == 0 || len >= sizeof buf || n == cap) return -1;
+        memcpy(buf, s, len);
+        buf[len] = 0;
+        colon = strchr(buf, ':');
+        if (!colon || strchr(colon + 1, ':')) return -1;
+        buf[colon - buf] = 0;
+        if (!pc_cli_pair(buf, &x, &y) || !pc_cli_pair(colon + 1, &u, &v)) return -1;
+        if (fabs(x) > 1e6 || fabs(y) > 1e6 || fabs(u) > 1e6 || fabs(v) > 1e6) return -1;
+        src[n] = pc_point_make(pc_cli_real(x), pc_cli_real(y));
+        dst[n] = pc_point_make(pc_cli_real(u), pc_cli_real(v));
+        n++;
+        if (!semi) break;
+        s = semi + 1;
+        if (!*s) return -1; /* trailing ';' */
+    }
+    return n;
+}
+
+static const char *resize_help =
+    "usage: panelcut resize PANELS.json (--tape X1,Y1,X2,Y2:U1,V1,U2,V2 |\n"
+    "                       --pairs X,Y:U,V[;X,Y:U,V...] [--model M]) [options]\n"
+    "\n"
+    "Moves every panel of PANELS.json (panelcut's JSON, as `extract` writes it)\n"
+    "onto another size or body. Coordinates in px as in the JSON; U,V in the\n"
+    "target image's px.\n"
+    "\n"
+    "options:\n"
+    "  --tape T          the panel's tape X1,Y1 -> X2,Y2 and the target's tape\n"
+    "                    U1,V1 -> U2,V2: rotation, one scale and translation\n"
+    "                    (the paper's section 3.1; never a reflection)\n"
+    "  --pairs P         point pairs X,Y:U,V separated by ';' (up to 1024)\n"
+    "  --model M         for --pairs: similarity (>= 2 pairs, least squares),\n"
+    "                    affine (>= 3), projective (>= 4, a photo at an angle)\n"
+    "                    or warp (>= 2 landmarks: grading; see the README).\n"
+    "                    Default: similarity for 2 pairs, affine for more\n"
+    "  --err-max E       Bezier refitting error in px for projective and warp\n"
+    "                    (default 0.5)\n"
+    "  --size W,H        the target image's size written in the output\n"
+    "                    (default: the input's)\n"
+    "  --px-per-mm S     the target image's scale (default: the input's)\n"
+    "  -o, --output OUT  .json (default, standard output for none or \"-\"),\n"
+    "                    .svg or .dxf\n"
+    "  -q, --quiet       no residual / reflection notes on standard error\n"
+    "  -h, --help        this text\n";
+
+static int cmd_resize(int argc, char **argv)
+{
+    static const char *cmd = "resize";
+    const char *in = NULL, *out = NULL, *tape = NULL, *pairs = NULL, *model = NULL, *why = NULL;
+    double err_max = 0, px_per_mm = -1, v, size_w = -1, size_h = -1;
+    int i, quiet = 0, fmt, n_pairs = 0, n_panels = 0, reflects = 0, ok;
+    static pc_point src[MAX_PAIRS], dst[MAX_PAIRS];
+    char *text;
+    size_t len;
+    char err[200];
+    pcj_sheet js;
+    pc_panel *panels, *outp;
+    pc_transform t;
+    pc_real rms = 0;
+    pc_status st = PC_OK;
+    pc_sheet_info sheet;
+    enum { M_SIM, M_AFF, M_PROJ, M_WARP } m = M_SIM;
+
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *val = NULL;
+#define NEED_VALUE(name)                                                        \
+        do { if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", name); \
+                         val = argv[++i]; } } while (0)
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(resize_help, stdout); return 0; }
+        else if (is_opt(a, "--tape", &val)) { NEED_VALUE("--tape"); tape = val; }
+        else if (is_opt(a, "--pairs", &val)) { NEED_VALUE("--pairs"); pairs = val; }
+        else if (is_opt(a, "--model", &val)) { NEED_VALUE("--model"); model = val; }
+        else if (is_opt(a, "--err-max", &val)) {
+            NEED_VALUE("--err-max");
+            if (!pc_cli_number(val, &v) || v <= 0 || v > 1000)
+                return usage_error(cmd, "--err-max wants a positive number of px, got", val);
+            err_max = v;
+        } else if (is_opt(a, "--px-per-mm", &val)) {
+            NEED_VALUE("--px-per-mm");
+            if (!pc_cli_number(val, &v) || v <= 0 || v > 10000)
+                return usage_error(cmd, "--px-per-mm wants a positive number, got", val);
+            px_per_mm = v;
+        } else if (is_opt(a, "--size", &val)) {
+            NEED_VALUE("--size");
+            if (!pc_cli_pair(val, &size_w, &size_h) || size_w < 1 || size_h < 1 || size_w > PC_MAX_SIDE ||
+                size_h > PC_MAX_SIDE || size_w != floor(size_w) || size_h != floor(size_h))
+                return usage_error(cmd, "--size wants W,H (whole px), got", val);
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
+        else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) { NEED_VALUE("-o"); out = val; }
+        else if (a[0] == '-' && a[1] != 0) return usage_error(cmd, "unknown option", a);
+        else if (in) return usage_error(cmd, "more than one PANELS.json", a);
+        else in = a;
+#undef NEED_VALUE
+    }
+    if (!in) return usage_error(cmd, "missing PANELS.json", NULL);
+    if (!tape == !pairs) return usage_error(cmd, "give --tape or --pairs (one of them)", NULL);
+    if (tape && model) return usage_error(cmd, "--model goes with --pairs, not --tape", NULL);
+    if (out && !*out) return usage_error(cmd, "empty output name", NULL);
+    fmt = output_format(out, 0);
+    if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg or .dxf)", out);
+    if (out && !strcmp(out, "-")) out = NULL;
+    if (tape) {
+        double a4[4], b4[4];
+        if (!parse_tape(tape, a4, b4))
+            return usage_error(cmd, "--tape wants X1,Y1,X2,Y2:U1,V1,U2,V2 (numbers), got", tape);
+        src[0] = pc_point_make(pc_cli_real(a4[0]), pc_cli_real(a4[1]));
+        src[1] = pc_point_make(pc_cli_real(a4[2]), pc_cli_real(a4[3]));
+        dst[0] = pc_point_make(pc_cli_real(b4[0]), pc_cli_real(b4[1]));
+        dst[1] = pc_point_make(pc_cli_real(b4[2]), pc_cli_real(b4[3]));
+        n_pairs = 2;
+    } else {
+        n_pairs = parse_pairs(pairs, src, dst, MAX_PAIRS);
+        if (n_pairs < 1) return usage_error(cmd, "--pairs wants X,Y:U,V[;X,Y:U,V...] (numbers), got", pairs);
+        if (!model) m = n_pairs <= 2 ? M_SIM : M_AFF;
+        else if (!strcmp(model, "similarity")) m = M_SIM;
+        else if (!strcmp(model, "affine")) m = M_AFF;
+        else if (!strcmp(model, "projective")) m = M_PROJ;
+        else if (!strcmp(model, "warp")) m = M_WARP;
+        else return usage_error(cmd, "--model wants similarity, affine, projective or warp, got", model);
+        {
+            static const int need[4] = { 2, 3, 4, 2 };
+            static const char *names[4] = { "similarity", "affine", "projective", "warp" };
+            if (n_pairs < need[m]) {
+                char msg[96];
+                snprintf(msg, sizeof msg, "--model %s needs at least %d pairs, got", names[m], need[m]);
+                snprintf(err, sizeof err, "%d", n_pairs);
+                return usage_error(cmd, msg, err);
+            }
+        }
+    }
+
+    /* the transform (before reading the file: a bad tape is the argument's fault) */
+    if (tape) st = pc_transform_similarity_2pt(src[0], src[1], dst[0], dst[1], &t);
+    else if (m == M_SIM) st = pc_transform_fit_similarity(src, dst, n_pairs, &t, &rms);
+    else if (m == M_AFF) st = pc_transform_fit_affine(src, dst, n_pairs, &t, &rms, &reflects);
+    else if (m == M_PROJ) st = pc_transform_fit_projective(src, dst, n_pairs, &t, &rms, &reflects);
+    if (st != PC_OK) {
+        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, tape ? "--tape" : "--pairs", pc_status_str(st));
+        return EXIT_BAD;
+    }
+    if (!quiet && !tape && m != M_WARP)
+        fprintf(stderr, "panelcut: %s: %s fit of %d pairs, rms residual %.3f px\n", cmd,
+                m == M_SIM ? "similarity" : m == M_AFF ? "affine" : "projective", n_pairs, pc_cli_double(rms));
+    if (reflects && !quiet)
+        fprintf(stderr, "panelcut: %s: note: the transform mirrors the panels (reflection)\n", cmd);
+
+    text = read_file(in, &len, &why);
+    if (!text) { fprintf(stderr, "panelcut: %s: %s: cannot read: %s\n", cmd, in, why); return EXIT_BAD; }
+    ok = pcj_read_panels(text, len, &js, &panels, &n_panels, err, sizeof err);
+    free(text);
+    if (!ok) { fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, in, err); return EXIT_BAD; }
+
+    outp = (pc_panel *)calloc((size_t)n_panels, sizeof *outp);
+    if (!outp) { pcj_free_panels(panels, n_panels); fprintf(stderr, "panelcut: %s: out of memory\n", cmd); return EXIT_BAD; }
+    for (i = 0; i < n_panels; i++) {
+        st = m == M_WARP ? pc_panel_warp(&panels[i], src, dst, n_pairs, pc_cli_real(err_max), NULL, &outp[i])
+                         : pc_panel_transform(&panels[i], &t, pc_cli_real(err_max), NULL, &outp[i]);
+        if (st != PC_OK) {
+            fprintf(stderr, "panelcut: %s: %s: panel %d: %s\n", cmd, in, i, pc_status_str(st));
+            pcj_free_panels(outp, i);
+            pcj_free_panels(panels, n_panels);
+            return EXIT_BAD;
+        }
+    }
+    pcj_free_panels(panels, n_panels);
+    sheet.width = size_w > 0 ? (int)size_w : js.width;
+    sheet.height = size_h > 0 ? (int)size_h : js.height;
+    sheet.px_per_mm = pc_cli_real(px_per_mm > 0 ? px_per_mm : js.px_per_mm);
+    ok = write_panels(out, fmt, &sheet, outp, n_panels, &why);
+    pcj_free_panels(outp, n_panels);
+    if (!ok) {
+        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
+        return EXIT_BAD;
+    }
+    return 0;
+}
+
+/* ---- body -------------------------------------------------------------------- */
+static const char *body_help =
+    "usage: panelcut body MESH.obj [--view front|side] --px-per-mm S -o VIEW.png\n"
+    "                     [--margin M] [--tape-at HEIGHT_MM --fraction F [--ease E]]\n"
+    "       panelcut body MESH.obj --girth-at HEIGHT_MM\n"
+    "\n"
+    "MESH.obj: a triangle mesh in mm (+y up, facing +z), read by examples/pc_obj.h.\n"
+    "\n"
+    "With -o: renders the body's orthographic front (or side) view, the body in\n"
+    "one grey value on white, and prints the mm-to-px mapping as JSON:\n"
+    "  {\"image\": ..., \"width\": W, \"height\": H, \"view\": ..., \"px_per_mm\": S,\n"
+    "   \"ox\": OX, \"oy\": OY}   px = OX + S * x_mm (side: z_mm), py = OY - S * y_mm\n"
+    "With --tape-at the JSON also gives \"tape\": [U1, V1, U2, V2], the target tape\n"
+    "for `resize --tape` on that view: F * girth + E mm long at that height, from\n"
+    "the centre line outwards (F = 0.25 for a quarter panel).\n"
+    "With --girth-at: prints {\"height_mm\": H, \"girth_mm\": G, \"loops\": N} (G: the\n"
+    "torso's girth as a tape measure reads it, N: loops the plane cuts).\n"
+    "\n"
+    "options:\n"
+    "  --view V          front (default) or side\n"
+    "  --px-per-mm S     the view's scale\n"
+    "  --margin M        px of paper round the body (default 10)\n"
+    "  -h, --help        this text\n";
+
+static int cmd_body(int argc, char **argv)
+{
+    static const char *cmd = "body";
+    const char *mesh = NULL, *out = NULL, *why = NULL;
+    double ppm = 0, girth_at = -1, tape_at = -1, fraction = 0, ease = 0, v, margin = 10;
+    int i, fraction_given = 0, ease_given = 0;
+    pc_body_view view = PC_VIEW_FRONT;
+    pc_obj obj;
+    pc_status st;
+    char ext[16];
+
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *val = NULL;
+#define NEED_VALUE(name)                                                        \
+        do { if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", name); \
+                         val = argv[++i]; } } while (0)
+#define NUMBER(name, lo, hi, dst)                                                \
+        do { NEED_VALUE(name); if (!pc_cli_number(val, &v) || v < (lo) || v > (hi)) \
+                 return usage_error(cmd, name " wants a number in " #lo ".." #hi ", got", val); \
+             dst = v; } while (0)
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(body_help, stdout); return 0; }
+        else if (is_opt(a, "--view", &val)) {
+            NEED_VALUE("--view");
+            if (!strcmp(val, "front")) view = PC_VIEW_FRONT;
+            else if (!strcmp(val, "side")) view = PC_VIEW_SIDE;
+            else return usage_error(cmd, "--view wants front or side, got", val);
+        } else if (is_opt(a, "--px-per-mm", &val)) {
+            NUMBER("--px-per-mm", 0.001, 100, ppm);
+        } else if (is_opt(a, "--margin", &val)) {
+            NUMBER("--margin", 0, 10000, margin);
+        } else if (is_opt(a, "--girth-at", &val)) {
+            NUMBER("--girth-at", -30000, 30000, girth_at);
+        } else if (is_opt(a, "--tape-at", &val)) {
+            NUMBER("--tape-at", -30000, 30000, tape_at);
+        } else if (is_opt(a, "--fraction", &val)) {
+            NUMBER("--fraction", 0.001, 1, fraction);
+            fraction_given = 1;
+        } else if (is_opt(a, "--ease", &val)) {
+            NUMBER("--ease", -1000, 1000, ease);
+            ease_given = 1;
+        } else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) { NEED_VALUE("-o"); out = val; }
+        else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) { /* nothing to silence */ }
+        else if (a[0] == '-' && a[1] != 0) return usage_error(cmd, "unknown option", a);
+        else if (mesh) return usage_error(cmd, "more than one MESH", a);
+        else mesh = a;
+#undef NUMBER
+#undef NEED_VALUE
+    }
+    if (!mesh) return usage_error(cmd, "missing MESH.obj", NULL);
+    if ((girth_at != -1) == (out != NULL)) return usage_error(cmd, "give -o VIEW.png or --girth-at H (one of them)", NULL);
+    if (out) {
+        if (ppm <= 0) return usage_error(cmd, "missing --px-per-mm S for the view", NULL);
+        pc_cli_ext(out, ext, sizeof ext);
+        if (strcmp(ext, "png")) return usage_error(cmd, "the view is written as .png, got", out);
+        if ((tape_at != -1) != fraction_given || (ease_given && tape_at == -1))
+            return usage_error(cmd, "--tape-at and --fraction go together (and --ease with them)", NULL);
+    } else if (tape_at != -1 || fraction_given || ease_given)
+        return usage_error(cmd, "--tape-at / --fraction / --ease go with -o VIEW.png", NULL);
+
+    errno = 0;
+    if (pc_obj_load(mesh, &obj) != 0) {
+        why = errno ? strerror(errno) : "not a triangle mesh";
+        fprintf(stderr, "panelcut: %s: %s: cannot read mesh: %s\n", cmd, mesh, why);
+        return EXIT_BAD;
+    }
+    if (obj.nv < 3 || obj.nt < 1) {
+        fprintf(stderr, "panelcut: %s: %s: cannot read mesh: no triangles\n", cmd, mesh);
+        pc_obj_free(&obj);
+        return EXIT_BAD;
+    }
+    if (girth_at != -1) {
+        pc_body_slice sl;
+        st = pc_body_girth(obj.verts, obj.nv, obj.tris, obj.nt, pc_cli_real(girth_at), NULL, &sl);
+        pc_obj_free(&obj);
+        if (st != PC_OK) {
+            fprintf(stderr, "panelcut: %s: %s: girth at %g mm: %s\n", cmd, mesh, girth_at, pc_status_str(st));
+            return EXIT_BAD;
+        }
+        printf("{\"height_mm\": %.2f, \"girth_mm\": %.2f, \"loops\": %d}\n", girth_at, pc_cli_double(sl.girth),
+               sl.n_loops);
+        return fflush(stdout) == 0 ? 0 : EXIT_BAD;
+    }
+    {
+        unsigned char *px = NULL;
+        int w, h, okw;
+        pc_body_map map;
+        pc_point sp, ep;
+        int with_tape = tape_at != -1;
+        st = pc_body_render(obj.verts, obj.nv, obj.tris, obj.nt, view, pc_cli_real(ppm), (int)margin, NULL, &px,
+                            &w, &h, &map);
+        if (st != PC_OK) {
+            pc_obj_free(&obj);
+            fprintf(stderr, "panelcut: %s: %s: render: %s\n", cmd, mesh, pc_status_str(st));
+            return EXIT_BAD;
+        }
+        if (with_tape) {
+            pc_body_slice sl;
+            st = pc_body_girth(obj.verts, obj.nv, obj.tris, obj.nt, pc_cli_real(tape_at), NULL, &sl);
+            if (st == PC_OK) st = pc_body_tape(&sl, &map, pc_cli_real(fraction), pc_cli_real(ease), &sp, &ep);
+            if (st != PC_OK) {
+                pc_free(NULL, px);
+                pc_obj_free(&obj);
+                fprintf(stderr, "panelcut: %s: %s: tape at %g mm: %s\n", cmd, mesh, tape_at, pc_status_str(st));
+                return EXIT_BAD;
+            }
+        }
+        pc_obj_free(&obj);
+        okw = stbi_write_png(out, w, h, 1, px, w);
+        pc_free(NULL, px);
+        if (!okw) {
+            fprintf(stderr, "panelcut: %s: %s: cannot write PNG\n", cmd, out);
+            return EXIT_BAD;
+        }
+        printf("{\"image\": \"%s\", \"width\": %d, \"height\": %d, \"view\": \"%s\", \"px_per_mm\": %.6f, "
+               "\"ox\": %.3f, \"oy\": %.3f", out, w, h, view == PC_VIEW_SIDE ? "side" : "front",
+               pc_cli_double(map.scale), pc_cli_double(map.ox), pc_cli_double(map.oy));
+        if (with_tape)
+            printf(", \"tape\": [%.2f, %.2f, %.2f, %.2f]", pc_cli_double(sp.x), pc_cli_double(sp.y),
+                   pc_cli_double(ep.x), pc_cli_double(ep.y));
+        printf("}\n");
+        return fflush(stdout) == 0 ? 0 : EXIT_BAD;
+    }
 }
 
 int main(int argc, char **argv)
@@ -449,5 +879,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(argv[1], "extract")) return cmd_extract(argc - 2, argv + 2);
+    if (!strcmp(argv[1], "resize")) return cmd_resize(argc - 2, argv + 2);
+    if (!strcmp(argv[1], "body")) return cmd_body(argc - 2, argv + 2);
     return usage_error(NULL, "unknown command", argv[1]);
 }
