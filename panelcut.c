@@ -1664,6 +1664,8 @@ typedef struct pc__rough {
     int paper, ink;            /* background and line (or piece/table) levels */
     pc_real line_w;            /* stroke width estimate, px */
     pc_point *pts; int n;      /* rough contour in IMAGE coordinates */
+    int lim_x, lim_y, lim_thr; /* PC_ERR_LIMIT: seed (image coords) and threshold of the
+                                  line-mode component that reached the window's edge */
 } pc__rough;
 
 static void pc__rough_free(pc__mem *m, pc__rough *r)
@@ -1946,7 +1948,11 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
                     if ((x < 5 && r->x0 == 0) || (y < 5 && r->y0 == 0) ||
                         (x >= w - 5 && r->x0 + w == W) || (y >= h - 5 && r->y0 + h == H)) { touch_img = 1; break; }
                 }
-            if (!touch_img || r->w < W || r->h < H) { st = PC_ERR_LIMIT; goto done; }
+            if (!touch_img || r->w < W || r->h < H) {
+                r->lim_x = r->x0 + best_seed % w; r->lim_y = r->y0 + best_seed / w;
+                r->lim_thr = r->kind == PC_EDGE_LINE ? thr : -1;
+                st = PC_ERR_LIMIT; goto done;
+            }
         }
         /* fill holes: everything not reachable from the window edge */
         pc__flood_outside(lab, w, h, PC__L_COMP, PC__L_BG, stack);
@@ -2045,6 +2051,97 @@ static pc_edge_kind pc__guess_edge_kind(const unsigned char *grey, int gstride, 
     return dark * 100u < total * 25u ? PC_EDGE_LINE : PC_EDGE_FILL;
 }
 
+/* The window grey at one pixel (x, y) of the image: the sigma-1 Gaussian of
+   pc__rough_window computed for one pixel, clamped at the image border (it
+   equals the window's value wherever the window's clamping is 3+ px away). */
+static int pc__gs_at(const unsigned char *g, size_t gs, int W, int H, int x, int y, const int32_t *taps)
+{
+    int k, j;
+    uint32_t acc = 0;
+    for (k = -3; k <= 3; k++) {
+        int yy = y + k < 0 ? 0 : y + k >= H ? H - 1 : y + k;
+        const unsigned char *row = g + (size_t)yy * gs;
+        uint32_t hacc = 0;
+        for (j = -3; j <= 3; j++) {
+            int xx = x + j < 0 ? 0 : x + j >= W ? W - 1 : x + j;
+            hacc += (uint32_t)taps[3 + j] * row[xx];
+        }
+        acc += (uint32_t)taps[3 + k] * ((hacc + (1u << 5)) >> 6);
+    }
+    return (int)((acc + (1u << 21)) >> 22);
+}
+
+/* Extent of the line-mode component (8-connected pixels of the smoothed grey
+   below thr) holding (sx, sy), over the whole image, by a flood that smooths
+   only the pixels it meets. PC_OK with the bounding box; *edge set when it
+   comes within 5 px of the image border. PC_ERR_LIMIT when the component is
+   larger than cap pixels (a window that holds it is then the image). */
+static pc_status pc__rough_extent(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
+                                  int sx, int sy, int thr, size_t cap, int *box, int *edge)
+{
+    size_t n = (size_t)W * H, nw = (n + 31) / 32, sp = 0, scap = 4096, cnt = 0;
+    uint32_t *seen = (uint32_t *)pc__alloc_n(m, nw, sizeof *seen);
+    int32_t *stack = (int32_t *)pc__alloc_n(m, scap, sizeof *stack);
+    int32_t taps[7];
+    pc_status st = PC_OK;
+    size_t s0;
+    *edge = 0;
+    if (!seen || !stack) { st = PC_ERR_NOMEM; goto done; }
+    if (n > (size_t)INT32_MAX) { st = PC_ERR_LIMIT; goto done; }
+    memset(seen, 0, nw * sizeof *seen);
+    pc__gauss_make_taps(256, 3, taps);
+    s0 = (size_t)sy * W + sx;
+    seen[s0 >> 5] |= 1u << (s0 & 31);
+    if (pc__gs_at(grey, (size_t)gstride, W, H, sx, sy, taps) >= thr) { st = PC_ERR_ARG; goto done; }
+    stack[sp++] = (int32_t)s0;
+    box[0] = box[2] = sx; box[1] = box[3] = sy;
+    while (sp > 0) {
+        int q = stack[--sp], x = q % W, y = q / W, d;
+        if (++cnt > cap) { st = PC_ERR_LIMIT; goto done; }
+        if (x < box[0]) box[0] = x;
+        if (x > box[2]) box[2] = x;
+        if (y < box[1]) box[1] = y;
+        if (y > box[3]) box[3] = y;
+        if (x < 5 || y < 5 || x >= W - 5 || y >= H - 5) *edge = 1;
+        for (d = 0; d < 8; d++) {
+            int nx = x + pc__dx8[d], ny = y + pc__dy8[d];
+            size_t t;
+            if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+            t = (size_t)ny * W + nx;
+            if (seen[t >> 5] & (1u << (t & 31))) continue;
+            seen[t >> 5] |= 1u << (t & 31);
+            if (pc__gs_at(grey, (size_t)gstride, W, H, nx, ny, taps) >= thr) continue;
+            if (sp == scap) { /* grow the stack */
+                int32_t *ns = (int32_t *)pc__alloc_n(m, 2 * scap, sizeof *ns);
+                if (!ns) { st = PC_ERR_NOMEM; goto done; }
+                memcpy(ns, stack, sp * sizeof *ns);
+                pc__free(m, stack);
+                stack = ns; scap *= 2;
+            }
+            stack[sp++] = (int32_t)t;
+        }
+    }
+done:
+    pc__free(m, stack);
+    pc__free(m, seen);
+    return st;
+}
+
+static void pc__rough_centred(pc__rough *r, int cx, int cy, int half, int W, int H)
+{
+    int x1, y1;
+    r->x0 = cx - half < 0 ? 0 : cx - half;
+    r->y0 = cy - half < 0 ? 0 : cy - half;
+    x1 = cx + half >= W ? W - 1 : cx + half;
+    y1 = cy + half >= H ? H - 1 : cy + half;
+    r->w = x1 - r->x0 + 1; r->h = y1 - r->y0 + 1;
+}
+
+/* The rough stage: a 641 px window around the click; when the panel's line
+   reaches its edge, the line's whole extent is measured by a flood over the
+   image (pc__rough_extent) and the window becomes that box plus a margin,
+   so one more attempt usually suffices; the window doubles around the click
+   only when that fails. */
 static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
                                 pc_point click, const pc_extract_params *p, pc__rough *r)
 {
@@ -2053,22 +2150,45 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
     int cx = pc_r_round(click.x), cy = pc_r_round(click.y);
     memset(r, 0, sizeof *r);
     for (dil = 0; dil <= 2; dil++) {
+        int est = 0;
         half = 320;
+        pc__rough_centred(r, cx, cy, half, W, H);
         for (;;) {
-            int x1, y1;
-            r->x0 = cx - half < 0 ? 0 : cx - half;
-            r->y0 = cy - half < 0 ? 0 : cy - half;
-            x1 = cx + half >= W ? W - 1 : cx + half;
-            y1 = cy + half >= H ? H - 1 : cy + half;
-            r->w = x1 - r->x0 + 1; r->h = y1 - r->y0 + 1;
+            int box[4], edge = 0, grown = 0;
             if (p->edge == PC_EDGE_AUTO) {
                 if (r->kind == PC_EDGE_AUTO)
                     r->kind = pc__guess_edge_kind(grey, gstride, W, H, click);
             } else r->kind = p->edge;
+            r->lim_thr = -1;
             st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
             if (st != PC_ERR_LIMIT) break;
             if (r->w >= W && r->h >= H) { st = PC_ERR_BORDER; break; }
-            half *= 2;
+            if (dil == 0 && r->lim_thr >= 0 && est < 3) {
+                pc_status es = pc__rough_extent(m, grey, gstride, W, H, r->lim_x, r->lim_y, r->lim_thr,
+                                                (size_t)W * H / 4, box, &edge);
+                est++;
+                if (es == PC_ERR_NOMEM) { st = es; break; }
+                if (es == PC_OK && !edge) {
+                    int mg = 64, x0 = box[0] - mg, y0 = box[1] - mg, x1 = box[2] + mg, y1 = box[3] + mg;
+                    if (x0 < 0) x0 = 0;
+                    if (y0 < 0) y0 = 0;
+                    if (x1 > W - 1) x1 = W - 1;
+                    if (y1 > H - 1) y1 = H - 1;
+                    /* the window must grow somewhere, or the estimate is no use */
+                    if (x0 < r->x0 || y0 < r->y0 || x1 > r->x0 + r->w - 1 || y1 > r->y0 + r->h - 1) {
+                        r->x0 = x0; r->y0 = y0; r->w = x1 - x0 + 1; r->h = y1 - y0 + 1;
+                        grown = 1;
+                    }
+                } else if (es == PC_OK || es == PC_ERR_LIMIT) { /* at the border, or huge: the image */
+                    r->x0 = r->y0 = 0; r->w = W; r->h = H;
+                    grown = 1;
+                }
+            }
+            if (!grown) {
+                half = (r->w > r->h ? r->w : r->h);
+                if (half < 640) half = 640;
+                pc__rough_centred(r, cx, cy, half, W, H);
+            }
         }
         if (st != PC_ERR_OPEN_TRACE) break;
     }
@@ -2734,7 +2854,7 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                panel's corner is concave (the trace rounds it outwards) */
             concave = pc__inside(q, n, x);
             dartlike = concave && cang > cdart; /* legs meet at less than T1 */
-            if (dartlike) {
+            if (dartlike || cang > PC_RQ(1, 2)) { /* a dart, or any corner sharper than 60 deg */
                 pc_real s2, c2, tanh2;
                 int lm;
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
@@ -5347,6 +5467,658 @@ PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
     return PC_OK;
 }
 /* ==== BODY-END */
+
+/* ==== SHEET-BEGIN */
+/* ==== sheet: every panel of a sheet (pc_find_panels; rules in the header)
+   Runs: the thresholded image as horizontal runs, alternately ink and paper,
+   covering every row; union-find over runs (8-connected ink, 4-connected
+   paper), the root of a set being its raster-first run. */
+
+typedef struct pc__sheet {
+    int W, H, nr, cap;
+    int32_t *x0, *x1, *par;     /* per run */
+    int32_t *row;               /* H + 1: first run of each row */
+    unsigned char *ink;         /* per run: 1 ink, 0 paper */
+    /* per component (ids in raster order of the first run) */
+    int nc;
+    int32_t *cid;               /* per run: component */
+    int32_t *first, *cx0, *cy0, *cx1, *cy1, *enc; /* enc: hole -> enclosing ink comp, ink -> parent hole */
+    int64_t *area, *filled;
+    unsigned char *border, *flag;
+} pc__sheet;
+
+#define PC__SF_SEED 1
+#define PC__SF_FRAME 2
+#define PC__SF_BOX 4
+
+static int32_t pc__uf_find(int32_t *par, int32_t i)
+{
+    while (par[i] != i) { par[i] = par[par[i]]; i = par[i]; }
+    return i;
+}
+
+static void pc__uf_union(int32_t *par, int32_t a, int32_t b)
+{
+    a = pc__uf_find(par, a); b = pc__uf_find(par, b);
+    if (a < b) par[b] = a; else if (b < a) par[a] = b;
+}
+
+static pc_status pc__sheet_grow(pc__mem *m, pc__sheet *s, int max_runs)
+{
+    int nc = s->cap ? s->cap * 2 : 1 << 16, k;
+    int32_t *nx0, *nx1;
+    unsigned char *nink;
+    if (s->cap >= max_runs) return PC_ERR_LIMIT;
+    if (nc > max_runs) nc = max_runs;
+    nx0 = (int32_t *)pc__alloc_n(m, (size_t)nc, sizeof *nx0);
+    nx1 = (int32_t *)pc__alloc_n(m, (size_t)nc, sizeof *nx1);
+    nink = (unsigned char *)pc__alloc_n(m, (size_t)nc, 1);
+    if (!nx0 || !nx1 || !nink) { pc__free(m, nink); pc__free(m, nx1); pc__free(m, nx0); return PC_ERR_NOMEM; }
+    for (k = 0; k < s->nr; k++) { nx0[k] = s->x0[k]; nx1[k] = s->x1[k]; nink[k] = s->ink[k]; }
+    pc__free(m, s->ink); pc__free(m, s->x1); pc__free(m, s->x0);
+    s->x0 = nx0; s->x1 = nx1; s->ink = nink; s->cap = nc;
+    return PC_OK;
+}
+
+static void pc__sheet_free_all(pc__mem *m, pc__sheet *s)
+{
+    pc__free(m, s->flag); pc__free(m, s->border);
+    pc__free(m, s->filled); pc__free(m, s->area);
+    pc__free(m, s->enc); pc__free(m, s->cy1); pc__free(m, s->cx1);
+    pc__free(m, s->cy0); pc__free(m, s->cx0); pc__free(m, s->first);
+    pc__free(m, s->cid); pc__free(m, s->par); pc__free(m, s->row);
+    pc__free(m, s->ink); pc__free(m, s->x1); pc__free(m, s->x0);
+    memset(s, 0, sizeof *s);
+}
+
+/* Runs of the mask (ink where g < thr, or g > thr when light = 1), labelled. */
+static pc_status pc__sheet_label(pc__mem *m, pc__sheet *s, const unsigned char *g, int thr, int light,
+                                 int max_runs)
+{
+    int W = s->W, H = s->H, x, y, c, k;
+    pc_status st;
+    s->row = (int32_t *)pc__alloc_n(m, (size_t)H + 1, sizeof *s->row);
+    if (!s->row) return PC_ERR_NOMEM;
+    for (y = 0; y < H; y++) {
+        const unsigned char *r = g + (size_t)y * W;
+        s->row[y] = s->nr;
+        x = 0;
+        while (x < W) {
+            int v = light ? r[x] > thr : r[x] < thr, e = x + 1;
+            while (e < W && (light ? r[e] > thr : r[e] < thr) == v) e++;
+            if (s->nr == s->cap && (st = pc__sheet_grow(m, s, max_runs)) != PC_OK) return st;
+            s->x0[s->nr] = x; s->x1[s->nr] = e - 1; s->ink[s->nr] = (unsigned char)v;
+            s->nr++;
+            x = e;
+        }
+    }
+    s->row[H] = s->nr;
+    s->par = (int32_t *)pc__alloc_n(m, (size_t)s->nr, sizeof *s->par);
+    s->cid = (int32_t *)pc__alloc_n(m, (size_t)s->nr, sizeof *s->cid);
+    if (!s->par || !s->cid) return PC_ERR_NOMEM;
+    for (k = 0; k < s->nr; k++) s->par[k] = k;
+    for (y = 1; y < H; y++) {
+        int p = s->row[y - 1], pe = s->row[y], j;
+        for (j = s->row[y]; j < s->row[y + 1]; j++) {
+            int q;
+            while (p < pe && s->x1[p] < s->x0[j] - 1) p++;
+            for (q = p; q < pe && s->x0[q] <= s->x1[j] + 1; q++) {
+                if (s->ink[q] != s->ink[j]) continue;
+                if (s->ink[j] ? 1 : (s->x0[q] <= s->x1[j] && s->x0[j] <= s->x1[q]))
+                    pc__uf_union(s->par, q, j);
+            }
+        }
+    }
+    /* components in raster order of their first run */
+    s->nc = 0;
+    for (k = 0; k < s->nr; k++) {
+        int32_t rt = pc__uf_find(s->par, k);
+        if (rt == k) s->cid[k] = s->nc++;
+        else s->cid[k] = s->cid[rt];
+    }
+    c = s->nc;
+    s->first = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->cx0 = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->cy0 = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->cx1 = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->cy1 = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->enc = (int32_t *)pc__alloc_n(m, (size_t)c, sizeof(int32_t));
+    s->area = (int64_t *)pc__alloc_n(m, (size_t)c, sizeof(int64_t));
+    s->filled = (int64_t *)pc__alloc_n(m, (size_t)c, sizeof(int64_t));
+    s->border = (unsigned char *)pc__alloc_n(m, (size_t)c, 1);
+    s->flag = (unsigned char *)pc__alloc_n(m, (size_t)c, 1);
+    if (!s->first || !s->cx0 || !s->cy0 || !s->cx1 || !s->cy1 || !s->enc || !s->area ||
+        !s->filled || !s->border || !s->flag) return PC_ERR_NOMEM;
+    for (k = 0; k < c; k++) {
+        s->first[k] = -1; s->cx0[k] = W; s->cy0[k] = H; s->cx1[k] = -1; s->cy1[k] = -1;
+        s->enc[k] = -1; s->area[k] = 0; s->border[k] = 0; s->flag[k] = 0;
+    }
+    for (y = 0; y < H; y++)
+        for (k = s->row[y]; k < s->row[y + 1]; k++) {
+            int32_t id = s->cid[k];
+            if (s->first[id] < 0) s->first[id] = k;
+            if (s->x0[k] < s->cx0[id]) s->cx0[id] = s->x0[k];
+            if (s->x1[k] > s->cx1[id]) s->cx1[id] = s->x1[k];
+            if (y < s->cy0[id]) s->cy0[id] = y;
+            if (y > s->cy1[id]) s->cy1[id] = y;
+            s->area[id] += s->x1[k] - s->x0[k] + 1;
+            if (y == 0 || y == H - 1 || s->x0[k] == 0 || s->x1[k] == W - 1) s->border[id] = 1;
+        }
+    /* enclosure: the run before a component's first run lies in the same row
+       (unless it starts at x = 0) and belongs to the enclosing component */
+    for (k = 0; k < c; k++) {
+        int32_t f = s->first[k];
+        if (s->x0[f] > 0) s->enc[k] = s->cid[f - 1];
+    }
+    for (k = 0; k < c; k++) {
+        s->filled[k] = s->ink[s->first[k]] ? s->area[k] : 0;
+        if (!s->ink[s->first[k]] && s->border[k]) s->enc[k] = -1; /* open paper */
+    }
+    /* accumulate filled areas upwards (children have larger ids) */
+    for (k = c - 1; k >= 0; k--) {
+        int32_t h = s->enc[k];
+        if (h < 0) continue;
+        if (s->ink[s->first[k]]) {           /* ink in paper component h */
+            if (s->enc[h] >= 0) s->filled[s->enc[h]] += s->filled[k];
+        } else s->filled[h] += s->area[k];    /* a hole of ink component h */
+    }
+    return PC_OK;
+}
+
+/* The ink component enclosing ink component c (through its parent hole), -1 at top level. */
+static int32_t pc__sheet_parent(const pc__sheet *s, int32_t c)
+{
+    int32_t h = s->enc[c];
+    return h < 0 ? -1 : s->enc[h];
+}
+
+/* ---- test box ------------------------------------------------------------ */
+
+/* Sub-pixel position (in 1/256 px along the walk) where the profile from
+   (x, y) stepping (dx, dy) first falls below level; -1 if not within len. */
+static int32_t pc__sheet_cross(const unsigned char *g, int W, int H, int x, int y, int dx, int dy,
+                               int len, int level)
+{
+    int k, prev;
+    if (x < 0 || y < 0 || x >= W || y >= H) return -1;
+    prev = g[(size_t)y * W + x];
+    if (prev < level) return -1;
+    for (k = 1; k <= len; k++) {
+        int nx = x + k * dx, ny = y + k * dy, v;
+        if (nx < 0 || ny < 0 || nx >= W || ny >= H) return -1;
+        v = g[(size_t)ny * W + nx];
+        if (v < level) return (int32_t)((k - 1) * 256 + ((prev - level) * 256 + (prev - v) / 2) / (prev - v));
+        prev = v;
+    }
+    return -1;
+}
+
+/* One side of a hole: crossings along the side (vertical side: rows t,
+   the position is x; horizontal: columns t, the position is y), walking
+   from `inner` (inside the hole) in direction dir, fitted by least squares
+   pos(t) = a + b (t - tc); a second pass drops residuals > 1 px. a is in
+   1/256 px (absolute), b in px per px. Returns the points used (0: none). */
+static int pc__sheet_side(const unsigned char *g, int W, int H, int vertical, int inner, int dir,
+                          int t0, int t1, int tc, int level, int len, int32_t *a_q8, pc_real *b)
+{
+    int pass, n = 0, t, step = (t1 - t0) / 96 + 1;
+    int64_t a = 0;
+    pc_real bb = 0;
+    for (pass = 0; pass < 2; pass++) {
+        int64_t S = 0, St = 0, Stt = 0, Sp = 0, Stp = 0, den, num;
+        for (t = t0; t <= t1; t += step) {
+            int32_t c = vertical ? pc__sheet_cross(g, W, H, inner, t, dir, 0, len, level)
+                                 : pc__sheet_cross(g, W, H, t, inner, 0, dir, len, level);
+            int64_t pos, dt = t - tc;
+            if (c < 0) continue;
+            pos = (int64_t)dir * c;
+            if (pass == 1) {
+                int64_t r = pos - (a + pc_r_round(PC__MUL(PC__MUL(bb, PC_RI((int)dt)), PC_RI(256))));
+                if (r > 256 || r < -256) continue;
+            }
+            S++; St += dt; Stt += dt * dt; Sp += pos; Stp += dt * pos;
+        }
+        if (S < 8) return 0;
+        den = S * Stt - St * St;
+        if (den <= 0) return 0;
+        num = S * Stp - St * Sp;
+#ifdef PANELCUT_FIXED
+        bb = (pc_real)(num * 256 / den);             /* Q16.16 of num / den / 256 */
+#else
+        bb = (pc_real)num / (pc_real)den / 256.0f;
+#endif
+        a = (Sp * Stt - St * Stp) / den;              /* at t = tc */
+        n = (int)S;
+    }
+    *a_q8 = (int32_t)(a + (int64_t)inner * 256);
+    *b = bb;
+    return n;
+}
+
+/* Measures the hole h of ink component c as a rectangle: sides fitted on the
+   raw grey at the mid level of the paper inside and the ink. On success
+   fills the corners (tl, tr, br, bl) and the inner sides w, h (px, measured
+   perpendicular to the sides), returns 1. */
+static int pc__sheet_rect(const pc__sheet *s, const unsigned char *g, int32_t h, int ink,
+                          pc_point corner[4], pc_real *w_px, pc_real *h_px)
+{
+    int W = s->W, H = s->H;
+    int hx0 = s->cx0[h], hx1 = s->cx1[h], hy0 = s->cy0[h], hy1 = s->cy1[h];
+    int hw = hx1 - hx0 + 1, hh = hy1 - hy0 + 1, xc = (hx0 + hx1) / 2, yc = (hy0 + hy1) / 2;
+    int64_t sum = 0; int cnt = 0, x, y, paper, level, len = 24;
+    int32_t aL, aR, aT, aB;
+    pc_real bL, bR, bT, bB, bv, bh, cv, ch;
+    if (hw < 24 || hh < 24) return 0;
+    /* paper: mean of the hole 4 px inside its sides, at the side centres */
+    for (y = yc - 4; y <= yc + 4; y++) { sum += g[(size_t)y * W + hx0 + 4] + g[(size_t)y * W + hx1 - 4]; cnt += 2; }
+    for (x = xc - 4; x <= xc + 4; x++) { sum += g[(size_t)(hy0 + 4) * W + x] + g[(size_t)(hy1 - 4) * W + x]; cnt += 2; }
+    paper = (int)(sum / cnt);
+    if (paper - ink < 24) return 0;
+    level = (paper + ink + 1) / 2;
+    if (!pc__sheet_side(g, W, H, 1, hx0 + 3, -1, hy0 + hh / 10, hy1 - hh / 10, yc, level, len, &aL, &bL) ||
+        !pc__sheet_side(g, W, H, 1, hx1 - 3, 1, hy0 + hh / 10, hy1 - hh / 10, yc, level, len, &aR, &bR) ||
+        !pc__sheet_side(g, W, H, 0, hy0 + 3, -1, hx0 + hw / 10, hx1 - hw / 10, xc, level, len, &aT, &bT) ||
+        !pc__sheet_side(g, W, H, 0, hy1 - 3, 1, hx0 + hw / 10, hx1 - hw / 10, xc, level, len, &aB, &bB))
+        return 0;
+    /* the walks start 3 px inside; a crossing at the start itself means
+       the walk began on ink (not a clean box) */
+    bv = PC__DIV(bL + bR, PC_RI(2));                   /* dx/dy of the vertical sides */
+    bh = PC__DIV(bT + bB, PC_RI(2));                   /* dy/dx of the horizontal sides */
+    cv = pc_r_sqrt(PC_RI(1) + PC__MUL(bv, bv));
+    ch = pc_r_sqrt(PC_RI(1) + PC__MUL(bh, bh));
+    *w_px = PC__DIV(PC_RQ(aR - aL, 256), cv);
+    *h_px = PC__DIV(PC_RQ(aB - aT, 256), ch);
+    {   /* corners: x = xs + bv (y - yc) on a vertical side, y = ys + bh (x - xc) */
+        pc_real xl = PC_RQ(aL, 256), xr = PC_RQ(aR, 256), yt = PC_RQ(aT, 256), yb = PC_RQ(aB, 256);
+        pc_real X0 = PC_RI(xc), Y0 = PC_RI(yc);
+        int i;
+        for (i = 0; i < 4; i++) {
+            pc_real xs = (i == 0 || i == 3) ? xl : xr, ys = i < 2 ? yt : yb;
+            pc_real bx = (i == 0 || i == 3) ? bL : bR, by = i < 2 ? bT : bB;
+            /* x = xs + bx (y - Y0), y = ys + by (x - X0): one substitution
+               (|bx by| is tiny for a box) */
+            pc_real yy = ys + PC__MUL(by, xs - X0);
+            pc_real xx = xs + PC__MUL(bx, yy - Y0);
+            yy = ys + PC__MUL(by, xx - X0);
+            corner[i].x = xx; corner[i].y = yy;
+        }
+    }
+    return *w_px > PC_RI(16) && *h_px > PC_RI(16);
+}
+
+/* ---- seeds and clicks ---------------------------------------------------- */
+
+/* Click candidates on the outline of seed component c (line sheets: ink
+   component; fill sheets: the piece, a paper-kind component). k-th try:
+   rows at 50, 40, 60, 30, 70 % of the height, left side then right side. */
+static int pc__sheet_click(const pc__sheet *s, int32_t c, int fill, int k, int max_run, pc_point *click)
+{
+    static const int pct[5] = {50, 40, 60, 30, 70};
+    int y, side = k % 2, j, best = -1;
+    if (k < 0 || k >= 10) return 0;
+    y = s->cy0[c] + (s->cy1[c] - s->cy0[c]) * pct[k / 2] / 100;
+    if (fill) {
+        for (j = s->row[y]; j < s->row[y + 1]; j++)
+            if (s->cid[j] == c) { if (best < 0 || side) best = j; if (!side) break; }
+        if (best < 0) return 0;
+        click->x = PC_RI(side ? s->x1[best] : s->x0[best]);
+        click->y = PC_RI(y);
+        return 1;
+    }
+    /* interior runs of c: paper runs whose component is a hole of c */
+    for (j = s->row[y]; j < s->row[y + 1]; j++) {
+        int32_t h = s->cid[j];
+        if (s->ink[j] || s->enc[h] != c) continue;
+        if (best < 0 || side) best = j;
+        if (!side) break;
+    }
+    if (best < 0) return 0;
+    j = side ? best + 1 : best - 1;             /* the ink run next to it */
+    if (j < s->row[y] || j >= s->row[y + 1] || !s->ink[j] || s->cid[j] != c) return 0;
+    if (s->x1[j] - s->x0[j] + 1 > max_run) return 0;   /* a blob (text), not a stroke */
+    click->x = PC_RQ(s->x0[j] + s->x1[j], 2);
+    click->y = PC_RI(y);
+    return 1;
+}
+
+typedef struct pc__seed { int32_t c; int x0, y0, x1, y1; } pc__seed;
+
+/* Reading order: rows opened by the topmost remaining seed, taking every
+   seed whose top lies above its vertical middle; left to right in a row. */
+static void pc__sheet_order(pc__seed *sd, int n)
+{
+    int i, j, done = 0;
+    for (i = 1; i < n; i++) {                         /* by top edge, then left */
+        pc__seed t = sd[i];
+        for (j = i - 1; j >= 0 && (sd[j].y0 > t.y0 || (sd[j].y0 == t.y0 && sd[j].x0 > t.x0)); j--) sd[j + 1] = sd[j];
+        sd[j + 1] = t;
+    }
+    while (done < n) {
+        int mid = sd[done].y0 + (sd[done].y1 - sd[done].y0) / 2, e = done + 1;
+        while (e < n && sd[e].y0 <= mid) e++;
+        for (i = done + 1; i < e; i++) {              /* the row by left edge */
+            pc__seed t = sd[i];
+            for (j = i - 1; j >= done && sd[j].x0 > t.x0; j--) sd[j + 1] = sd[j];
+            sd[j + 1] = t;
+        }
+        done = e;
+    }
+}
+
+static int pc__sheet_otsu_levels(const uint32_t *hist, uint32_t total, int *lo, int *hi)
+{
+    int t = pc__otsu(hist, total), i;
+    uint32_t a = 0, ta = 0, b = 0, tb = 0;
+    *lo = *hi = t;
+    for (i = 0; i < 256; i++) { if (i <= t) ta += hist[i]; else tb += hist[i]; }
+    for (i = 0; i <= t; i++) { a += hist[i]; if (a * 2 >= ta) { *lo = i; break; } }
+    for (i = t + 1; i < 256; i++) { b += hist[i]; if (b * 2 >= tb) { *hi = i; break; } }
+    return t;
+}
+
+PCDEF void pc_sheet_free(pc_panel *panels, int n_panels, pc_sheet_result *info)
+{
+    int i;
+    pc_allocator a;
+    if (!info) return;
+    a = pc__allocator(&info->alloc);
+    for (i = 0; panels && i < n_panels; i++) pc_panel_free(&panels[i]);
+    if (panels) a.free(a.user, panels);
+    if (info->boxes) a.free(a.user, info->boxes);
+    info->boxes = NULL;
+}
+
+PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *params, const pc_allocator *al,
+                               pc_panel **panels_out, int *n_out, pc_sheet_result *info)
+{
+    pc_sheet_params p;
+    pc__mem m;
+    pc__sheet s;
+    pc_status st;
+    unsigned char *greybuf = NULL, *sm = NULL;
+    const unsigned char *grey;
+    int W, H, i, k, thr, fill, paper, ink, nseed = 0, npan = 0, max_run;
+    uint32_t hist[256];
+    pc__seed *sd = NULL;
+    int32_t *bighole = NULL;
+    pc_panel *pans = NULL;
+    pc_sheet_box *boxes = NULL;
+    pc_real scale, tbw, tbh, min_side, min_area;
+    int64_t min_side_px, min_area_px;
+
+    if (!panels_out || !n_out || !info) return PC_ERR_ARG;
+    *panels_out = NULL; *n_out = 0;
+    memset(info, 0, sizeof *info);
+    memset(&s, 0, sizeof s);
+    st = pc_image_check(img);
+    if (st != PC_OK) return st;
+    memset(&p, 0, sizeof p);
+    if (params) p = *params;
+    if (p.extract.px_per_mm < 0 || p.extract.px_per_mm > PC_RI(1000)) return PC_ERR_RANGE;
+    if (p.test_box_w_mm < 0 || p.test_box_h_mm < 0 || p.min_side_mm < 0 || p.min_area_mm2 < 0 ||
+        p.max_panels < 0 || p.max_runs < 0) return PC_ERR_RANGE;
+    if (p.extract.edge < PC_EDGE_AUTO || p.extract.edge > PC_EDGE_FILL) return PC_ERR_RANGE;
+#ifndef PANELCUT_FIXED
+    if (p.extract.px_per_mm != p.extract.px_per_mm || p.test_box_w_mm != p.test_box_w_mm ||
+        p.test_box_h_mm != p.test_box_h_mm || p.min_side_mm != p.min_side_mm ||
+        p.min_area_mm2 != p.min_area_mm2) return PC_ERR_RANGE;
+#endif
+    tbw = p.test_box_w_mm > 0 ? p.test_box_w_mm : PC_RI(100);
+    tbh = p.test_box_h_mm > 0 ? p.test_box_h_mm : PC_RI(50);
+    if ((p.test_box_w_mm > 0) != (p.test_box_h_mm > 0)) return PC_ERR_RANGE;
+    min_side = p.min_side_mm > 0 ? p.min_side_mm : PC_RI(12);
+    min_area = p.min_area_mm2 > 0 ? p.min_area_mm2 : PC_RI(1500);
+    if (!p.max_panels) p.max_panels = 256;
+    if (!p.max_runs) p.max_runs = 1 << 23;
+    W = img->width; H = img->height;
+    m = pc__mem_make(al, p.extract.max_memory);
+    info->alloc = m.a;
+    s.W = W; s.H = H;
+
+    if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, 0, 1))
+        return PC_ERR_CANCELLED;
+    if (img->channels == 1 && img->stride == W) grey = img->data;
+    else {
+        greybuf = (unsigned char *)pc__alloc_n(&m, (size_t)W, (size_t)H);
+        if (!greybuf) { st = PC_ERR_NOMEM; goto fail; }
+        st = pc_grey(img, greybuf, W);
+        if (st != PC_OK) goto fail;
+        grey = greybuf;
+    }
+    sm = (unsigned char *)pc__alloc_n(&m, (size_t)W, (size_t)H);
+    if (!sm) { st = PC_ERR_NOMEM; goto fail; }
+    { pc_allocator ma = pc__mem_view(&m);
+      st = pc_gaussian_u8(grey, W, H, W, sm, W, PC_RI(1), &ma); }
+    if (st != PC_OK) goto fail;
+
+    /* levels and mode */
+    memset(hist, 0, sizeof hist);
+    for (k = 0; k < W * H; k++) hist[sm[k]]++;   /* W * H < 2^30 by PC_MAX_SIDE */
+    {
+        uint32_t acc = 0, n = (uint32_t)W * (uint32_t)H, dark = 0;
+        int med = 255, p02 = 0, lo, hi, t;
+        for (i = 0; i < 256; i++) { acc += hist[i]; if (acc * 2 >= n) { med = i; break; } }
+        acc = 0;
+        for (i = 0; i < 256; i++) { acc += hist[i]; if ((uint64_t)acc * 1000 >= (uint64_t)n * 2) { p02 = i; break; } }
+        t = pc__sheet_otsu_levels(hist, n, &lo, &hi);
+        for (i = 0; i <= t; i++) dark += hist[i];
+        fill = p.extract.edge == PC_EDGE_FILL ? 1 : p.extract.edge == PC_EDGE_LINE ? 0 :
+               (uint64_t)dark * 100 > (uint64_t)n * 20 && hi - lo >= 16;
+        if (fill) { paper = hi; ink = lo; }
+        else { paper = med; ink = p02; }
+        if (paper - ink < (fill ? 16 : 24)) { st = PC_ERR_FLAT; goto fail; }
+        thr = (paper + ink + 1) / 2;
+    }
+    info->edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
+    info->paper = paper; info->ink = ink; info->threshold = thr;
+
+    /* dark runs (ink, or the table and the print of a fill sheet) */
+    st = pc__sheet_label(&m, &s, sm, thr, 0, p.max_runs);
+    if (st != PC_OK) goto fail;
+    info->runs = s.nr; info->components = s.nc;
+    /* fill: a piece's filled area takes in the print nested in it */
+    if (fill) {
+        for (k = 0; k < s.nc; k++) if (!s.ink[s.first[k]]) s.filled[k] = s.area[k];
+        for (k = s.nc - 1; k >= 0; k--)
+            if (s.ink[s.first[k]] && s.enc[k] >= 0 && s.enc[s.enc[k]] >= 0) s.filled[s.enc[k]] += s.filled[k];
+    }
+    if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, 0, 1))
+        { st = PC_ERR_CANCELLED; goto fail; }
+
+    bighole = (int32_t *)pc__alloc_n(&m, (size_t)s.nc, sizeof *bighole);
+    if (!bighole) { st = PC_ERR_NOMEM; goto fail; }
+    for (k = 0; k < s.nc; k++) bighole[k] = -1;
+    for (k = 0; k < s.nc; k++)
+        if (!s.ink[s.first[k]] && s.enc[k] >= 0) {
+            int32_t c = s.enc[k];
+            if (bighole[c] < 0 || s.area[k] > s.area[bighole[c]]) bighole[c] = k;
+        }
+
+    /* test box: a ring of ink round a rectangular paper hole of the aspect */
+    {
+        pc_real best_err = PC_RI(1);
+        pc_real want = PC__DIV(tbw, tbh);
+        for (k = 0; k < s.nc; k++) {
+            int32_t h = bighole[k];
+            int64_t bw, bh;
+            pc_point cr[4];
+            pc_real wpx, hpx, asp, err;
+            if (!s.ink[s.first[k]] || h < 0) continue;
+            bw = s.cx1[h] - s.cx0[h] + 1; bh = s.cy1[h] - s.cy0[h] + 1;
+            if (bw < 24 || bh < 24 || s.area[h] * 10 < bw * bh * 7) continue;      /* rectangular */
+            if (s.area[k] * 5 > s.area[h]) continue;                               /* a thin ring */
+            asp = PC_RQ(bw, bh);
+            err = PC__DIV(asp - want, want);
+            if (pc_r_abs(err) > PC_RQ(1, 10)) continue;
+            if (!pc__sheet_rect(&s, grey, h, ink, cr, &wpx, &hpx)) continue;
+            asp = PC__DIV(wpx, hpx);
+            err = pc_r_abs(PC__DIV(asp - want, want));
+            if (err > PC_RQ(15, 1000)) continue;
+            if (p.extract.px_per_mm > 0) {
+                pc_real e = PC__DIV(wpx, PC__MUL(tbw, p.extract.px_per_mm)) - PC_RI(1);
+                if (pc_r_abs(e) > PC_RQ(5, 100)) continue;
+            }
+            if (err < best_err) {
+                best_err = err;
+                info->test_box_found = 1;
+                for (i = 0; i < 4; i++) info->test_box[i] = cr[i];
+                info->test_box_w_px = wpx; info->test_box_h_px = hpx;
+                info->test_box_px_per_mm = PC__DIV(PC__DIV(wpx, tbw) + PC__DIV(hpx, tbh), PC_RI(2));
+                for (i = 0; i < s.nc; i++) s.flag[i] &= (unsigned char)~PC__SF_BOX;
+                s.flag[k] |= PC__SF_BOX;
+            }
+        }
+    }
+    if (p.extract.px_per_mm > 0) { scale = p.extract.px_per_mm; info->scale_source = PC_SCALE_CALLER; }
+    else if (info->test_box_found) { scale = info->test_box_px_per_mm; info->scale_source = PC_SCALE_TEST_BOX; }
+    else { scale = 0; info->scale_source = PC_SCALE_NONE; }
+    info->px_per_mm = scale;
+    {   /* sizes in px (2 px/mm when the scale is unknown) */
+        pc_real sc = scale > 0 ? scale : PC_RI(2);
+        min_side_px = pc_r_round(PC__MUL(min_side, sc));
+        int64_t s8 = pc_r_round(PC__MUL(sc, PC_RI(16)));          /* px/mm in 1/16 */
+        min_area_px = (int64_t)pc_r_round(min_area) * s8 * s8 / 256;
+        if (min_side_px < 8) min_side_px = 8;
+        if (min_area_px < 200) min_area_px = 200;
+        max_run = pc_r_round(PC__MUL(sc, PC_RI(3))) + 6;   /* a stroke is < 3 mm wide */
+    }
+
+    /* seeds */
+    sd = (pc__seed *)pc__alloc_n(&m, (size_t)p.max_panels + 1, sizeof *sd);
+    if (!sd) { st = PC_ERR_NOMEM; goto fail; }
+    for (k = 0; k < s.nc; k++) {
+        int is_ink = s.ink[s.first[k]];
+        int64_t bw = s.cx1[k] - s.cx0[k] + 1, bh = s.cy1[k] - s.cy0[k] + 1;
+        if (fill) {
+            if (is_ink || s.enc[k] < 0) continue;                 /* a light region off the border */
+        } else {
+            if (!is_ink || s.filled[k] - s.area[k] < s.area[k] * 3 / 2) continue;   /* closed */
+            if (s.flag[k] & PC__SF_BOX) continue;
+        }
+        info->closed++;
+        if (bw < min_side_px || bh < min_side_px || s.filled[k] < min_area_px) { info->rejected_small++; continue; }
+        if (!fill && bw * 10 >= (int64_t)W * 9 && bh * 10 >= (int64_t)H * 9) { s.flag[k] |= PC__SF_FRAME; continue; }
+        s.flag[k] |= PC__SF_SEED;
+    }
+    /* nesting: drop a seed inside another seed (frames are transparent) */
+    for (k = 0; k < s.nc; k++) {
+        int32_t q;
+        int depth = 0;
+        if (!(s.flag[k] & PC__SF_SEED)) continue;
+        q = fill ? s.enc[k] : pc__sheet_parent(&s, k);
+        while (q >= 0 && depth < 4096) {
+            if (fill) {   /* the ink comp enclosing a piece; then the piece holding it */
+                int32_t h = s.enc[q];
+                if (h >= 0 && (s.flag[h] & PC__SF_SEED)) break;
+                q = h >= 0 ? s.enc[h] : -1;
+            } else {
+                if (s.flag[q] & PC__SF_SEED) break;
+                q = pc__sheet_parent(&s, q);
+            }
+            depth++;
+        }
+        if (q >= 0 && depth < 4096) { s.flag[k] &= (unsigned char)~PC__SF_SEED; info->rejected_nested++; continue; }
+        if (nseed >= p.max_panels) { st = PC_ERR_LIMIT; goto fail; }
+        sd[nseed].c = k;
+        sd[nseed].x0 = s.cx0[k]; sd[nseed].y0 = s.cy0[k]; sd[nseed].x1 = s.cx1[k]; sd[nseed].y1 = s.cy1[k];
+        nseed++;
+    }
+    info->seeds = nseed;
+    pc__sheet_order(sd, nseed);
+
+    /* extraction */
+    if (nseed) {
+        pans = (pc_panel *)pc__alloc_out(&m, (size_t)nseed, sizeof *pans);
+        boxes = (pc_sheet_box *)pc__alloc_out(&m, (size_t)nseed, sizeof *boxes);
+        if (!pans || !boxes) { st = PC_ERR_NOMEM; goto fail; }
+        memset(pans, 0, (size_t)nseed * sizeof *pans);
+        memset(boxes, 0, (size_t)nseed * sizeof *boxes);
+    }
+    for (i = 0; i < nseed; i++) {
+        pc__seed *q = &sd[i];
+        pc_extract_params ep = p.extract;
+        pc_status last = PC_ERR_NO_EDGE;
+        int tries, got = 0;
+        pc_sheet_box *bx = &boxes[npan];
+        if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, i, nseed))
+            { st = PC_ERR_CANCELLED; goto fail; }
+        ep.px_per_mm = scale;
+        ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
+        for (tries = 0; tries < 10 && !got; tries++) {
+            pc_point ck;
+            pc_panel pn;
+            int j;
+            pc_real bx0, by0, bx1, by1;
+            if (!pc__sheet_click(&s, q->c, fill, tries, max_run, &ck)) continue;
+            bx->click = ck;
+            if (p.seeds_only) {
+                bx->x0 = PC_RI(q->x0); bx->y0 = PC_RI(q->y0); bx->x1 = PC_RI(q->x1); bx->y1 = PC_RI(q->y1);
+                memset(&pn, 0, sizeof pn);
+                pn.click = ck; pn.alloc = m.a;
+                pans[npan] = pn;
+                got = 1;
+                break;
+            }
+            last = pc_extract_panel(img, ck, &ep, al, &pn);
+            if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { st = last; goto fail; }
+            if (last != PC_OK) continue;
+            bx0 = bx1 = pn.boundary[0].x; by0 = by1 = pn.boundary[0].y;
+            for (j = 1; j < pn.n_boundary; j++) {
+                if (pn.boundary[j].x < bx0) bx0 = pn.boundary[j].x;
+                if (pn.boundary[j].x > bx1) bx1 = pn.boundary[j].x;
+                if (pn.boundary[j].y < by0) by0 = pn.boundary[j].y;
+                if (pn.boundary[j].y > by1) by1 = pn.boundary[j].y;
+            }
+            /* the same panel as the seed: inside its box, covering half its sides */
+            if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 > PC_RI(q->x1 + 4) ||
+                by1 > PC_RI(q->y1 + 4) || (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) ||
+                (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
+                pc_panel_free(&pn);
+                last = PC_ERR_OPEN_TRACE;
+                continue;
+            }
+            bx->x0 = bx0; bx->y0 = by0; bx->x1 = bx1; bx->y1 = by1;
+            pans[npan] = pn;
+            got = 1;
+        }
+        if (!got) { info->failed++; memset(bx, 0, sizeof *bx); continue; }
+        bx->id = npan + 1;
+        bx->seed_x0 = q->x0; bx->seed_y0 = q->y0; bx->seed_x1 = q->x1; bx->seed_y1 = q->y1;
+        bx->status = PC_OK;
+        npan++;
+    }
+    if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, nseed, nseed))
+        { st = PC_ERR_CANCELLED; goto fail; }
+    pc__free(&m, sd);
+    pc__free(&m, bighole);
+    pc__sheet_free_all(&m, &s);
+    pc__free(&m, sm);
+    pc__free(&m, greybuf);
+    if (!npan) {
+        if (pans) m.a.free(m.a.user, pans);
+        if (boxes) m.a.free(m.a.user, boxes);
+        pans = NULL; boxes = NULL;
+    }
+    info->boxes = boxes;
+    *panels_out = pans; *n_out = npan;
+    return PC_OK;
+fail:
+    for (i = 0; pans && i < npan; i++) pc_panel_free(&pans[i]);
+    if (pans) m.a.free(m.a.user, pans);
+    if (boxes) m.a.free(m.a.user, boxes);
+    pc__free(&m, sd);
+    pc__free(&m, bighole);
+    pc__sheet_free_all(&m, &s);
+    pc__free(&m, sm);
+    pc__free(&m, greybuf);
+    {
+        pc_allocator keep = info->alloc;
+        memset(info, 0, sizeof *info);
+        info->alloc = keep;
+    }
+    return st;
+}
+/* ==== SHEET-END */
 
 /* ==== WRITERS-BEGIN */
 /* ==== writers: pc_write_json, pc_write_svg, pc_write_dxf
