@@ -667,6 +667,108 @@ PCDEF pc_status pc_body_girth(const pc_real *verts, int nv, const int32_t *tris,
 PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
                              pc_real fraction, pc_real ease_mm, pc_point *sp, pc_point *ep);
 
+/* ==== Whole sheet */
+/* ===========================================================================
+   Whole sheet: every panel of a sheet without a click (issue 9)
+   ======================================================================== */
+/* pc_find_panels seeds every panel itself, then extracts each with
+   pc_extract_panel at a click on the seed's outline (same pipeline and
+   accuracy as a user's click).
+   Seeding (line sheets: dark lines on paper). The grey image, smoothed by a
+   Gaussian of sigma 1, is thresholded at the mid level between the paper
+   (median) and the ink (0.2 % darkest); ink runs are labelled 8-connected and
+   paper runs 4-connected. A paper component that does not reach the image
+   border is a hole of the ink component just left of its first pixel; an
+   ink component inside a hole is nested in that hole's component.
+   An ink component is a panel seed when
+     closed:   its holes and what is nested in them cover >= 1.5 times its
+               own ink (an outline encloses much; text, arrows, crop marks,
+               legend line samples, a filled logo do not);
+     large:    its filled box has both sides >= min_side_mm (12 mm) and its
+               filled area >= min_area_mm2 (1500 mm^2; the smallest panel of
+               patterns-dev is 21 x 110 mm, 3283 mm^2); without a scale the
+               sizes are taken at 2 px/mm (the lowest resolution of the
+               data), so only smaller marks pass unnoticed;
+     on top:   not nested in another seed (an inner closed line - pocket
+               placement, fish-eye dart, a label box - belongs to the panel
+               it is drawn in). A component spanning >= 90 % of both image
+               sides with nothing but other seeds inside is the sheet's
+               border: it is not a panel and what it encloses counts as top
+               level;
+     not the test box (below).
+   Fill sheets (cut pieces on a table; extract.edge = PC_EDGE_FILL, or
+   decided: more than 20 % of the image darker than the Otsu level of a
+   light-on-dark picture): the pieces are the light components that do not
+   reach the image border, with the same size rule.
+   Click: the centre of the ink run just left (or right) of the seed's
+   leftmost (rightmost) interior pixel on a row at 50, 40, 60, 30, 70 % of
+   its height (on the outline, not on a label running past it); a result is
+   kept when its boundary's box lies within the seed's box (+4 px) and
+   covers >= 50 % of each of its sides, else the next click is tried.
+   Reading order: the topmost remaining panel (top edge) opens a row, which
+   takes every remaining panel whose top edge lies above that panel's
+   vertical middle; a row is read left to right (by left edge).
+   Scale (px/mm): the caller's extract.px_per_mm, else the printed test box:
+   a closed ink ring around a paper hole whose fitted sides (sub-pixel edge
+   crossings at the mid level of paper and ink, a least-squares line per
+   side, outliers > 1 px dropped) form a rectangle with the aspect ratio of
+   test_box_w_mm x test_box_h_mm (default 100 x 50 mm, the inner white box
+   of FreeSewing's black 4 x 2 inch box; a 50 mm square: 50 x 50) within
+   1.5 %; px/mm = the mean of (inner width / w_mm) and (inner height /
+   h_mm). With the caller's scale the box is still measured (and must be
+   within 5 % of the expected size). The box is never a panel.
+   Work: two passes over the image plus the runs (capped by max_runs), then
+   one extraction per seed (capped by max_panels). Progress: extract.progress
+   gets the extraction's own stages and PC_STAGE_SHEET (done = panels
+   extracted, total = seeds) between panels; non-zero cancels
+   (PC_ERR_CANCELLED, every output freed). */
+typedef struct pc_sheet_params {
+    pc_extract_params extract;  /* for each panel; px_per_mm > 0 = the caller's scale */
+    pc_real test_box_w_mm, test_box_h_mm; /* inner box; 0 = 100 x 50 */
+    pc_real min_side_mm;        /* 0 = 12 */
+    pc_real min_area_mm2;       /* 0 = 1500 */
+    int max_panels;             /* 0 = 256; more seeds: PC_ERR_LIMIT */
+    int max_runs;               /* 0 = 1 << 23 (about 140 MB); more: PC_ERR_LIMIT */
+    int seeds_only;             /* 1: no extraction (boxes and seeds only) */
+} pc_sheet_params;
+
+/* Per panel, parallel to the panels array (index = id - 1). */
+typedef struct pc_sheet_box {
+    int id;                     /* 1-based, reading order */
+    pc_real x0, y0, x1, y1;     /* bounding box of the extracted boundary, px
+                                   (seeds_only: of the seed's ink) */
+    pc_point click;             /* where the panel was extracted from */
+    int seed_x0, seed_y0, seed_x1, seed_y1; /* the seed component's box, px */
+    pc_status status;           /* of its extraction (PC_OK when listed) */
+} pc_sheet_box;
+
+typedef enum pc_scale_source { PC_SCALE_NONE = 0, PC_SCALE_CALLER, PC_SCALE_TEST_BOX } pc_scale_source;
+
+typedef struct pc_sheet_result {
+    pc_real px_per_mm;          /* used for the panels; 0 = unknown */
+    pc_scale_source scale_source;
+    int test_box_found;
+    pc_point test_box[4];       /* inner box corners (tl, tr, br, bl), px */
+    pc_real test_box_w_px, test_box_h_px; /* its measured sides */
+    pc_real test_box_px_per_mm; /* from the box (0 when not found) */
+    pc_edge_kind edge;
+    int paper, ink, threshold;  /* grey levels */
+    int runs, components, closed, seeds, failed; /* seeds that no click extracted */
+    int rejected_small, rejected_nested;
+    pc_sheet_box *boxes;        /* n_panels entries; pc_sheet_free */
+    pc_allocator alloc;
+} pc_sheet_result;
+
+/* Every panel of the sheet in reading order: *panels (n_panels, each a
+   pc_panel as pc_extract_panel makes it) and info->boxes are allocated with
+   a; free both with pc_sheet_free. info may not be NULL. Errors: those of
+   pc_image_check, PC_ERR_RANGE bad parameters, PC_ERR_FLAT no contrast,
+   PC_ERR_LIMIT a cap hit, PC_ERR_NOMEM, PC_ERR_CANCELLED. A seed that no
+   click extracts is counted in info->failed and left out. */
+PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *p, const pc_allocator *a,
+                               pc_panel **panels, int *n_panels, pc_sheet_result *info);
+PCDEF void pc_sheet_free(pc_panel *panels, int n_panels, pc_sheet_result *info);
+
 /* ===========================================================================
    Writers (through a write callback)
    ======================================================================== */
