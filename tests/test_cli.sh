@@ -1,6 +1,9 @@
 #!/bin/sh
 # test_cli.sh - end-to-end tests of the panelcut tool: exit codes and messages
-# of every error path, and each output format written from the demo sheet.
+# of every error path, and each output format written from the demo sheet and
+# read back: JSON by the tool's own reader (`resize` with an identity tape),
+# SVG by rsvg-convert, DXF by ezdxf (tests/test_dxf.py) and LibreCAD's
+# dxf2pdf, each when installed (skipped with a note otherwise).
 # Prints "ok NAME" / "FAIL NAME" and "RESULT passed failed" like the C tests
 # (tests/run.sh sums it). The binary: $PANELCUT_BIN, default build/panelcut.
 BIN=${PANELCUT_BIN:-build/panelcut}
@@ -62,6 +65,8 @@ run bad_dpi                 2 '--dpi' -- extract "$SHEET" --at "$C1" --dpi -3
 run bad_edge                2 '--edge' -- extract "$SHEET" --at "$C1" --edge round
 run bad_err_max             2 '--err-max' -- extract "$SHEET" --at "$C1" --err-max 0
 run unknown_format          2 'output format' -- extract "$SHEET" --at "$C1" -o "$TMP/x.doc"
+run help_lists_commands     0 '' -- --help
+check help_names_resize_body sh -c "grep -q resize '$TMP/out' && grep -q body '$TMP/out'"
 run missing_file            1 'nope.png: cannot read image' -- extract "$TMP/nope.png" --at "$C1"
 printf 'this is not an image\n' >"$TMP/bad.png"
 run unreadable_image        1 'bad.png: cannot read image' -- extract "$TMP/bad.png" --at "$C1"
@@ -96,6 +101,128 @@ run png_file                0 '' -- extract "$SHEET" --at "$C1" --at "$C3" -o "$
 check png_magic             test "$(head -c 4 "$TMP/a.png" | od -An -c | tr -d ' ')" = '211PNG'
 run no_darts_option         0 '' -- extract "$SHEET" --at "$C1" --no-darts --edge line --err-max 0.75 --dpi 50.8
 check no_darts_empty        grep -q '"darts": \[\]' "$TMP/out"
+
+# ---- DXF ------------------------------------------------------------------
+run dxf_file                0 '' -- extract "$SHEET" --at "$C1" --at "$C2" --at "$C3" --px-per-mm 2 -q -o "$TMP/a.dxf"
+run dxf_json_same_panels    0 '' -- extract "$SHEET" --at "$C1" --at "$C2" --at "$C3" --px-per-mm 2 -q -o "$TMP/a3.json"
+check dxf_is_r12            grep -q AC1009 "$TMP/a.dxf"
+check dxf_three_blocks      test "$(grep -c '^PANEL-[0-9]*.$' "$TMP/a.dxf")" -eq 9   # BLOCK 2 + 3, INSERT 2
+check dxf_ends_eof          sh -c "tail -c 5 '$TMP/a.dxf' | grep -q EOF"
+run dxf_px_file             0 '' -- extract "$SHEET" --at "$C2" -q -o "$TMP/px.dxf"
+run dxf_px_json             0 '' -- extract "$SHEET" --at "$C2" -q -o "$TMP/px.json"
+PY=
+for p in python3 /usr/bin/python3; do
+  if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import ezdxf' >/dev/null 2>&1; then PY=$p; break; fi
+done
+# py_check NAME DXF JSON: tests/test_dxf.py's lines, its counts added to ours
+py_check() {
+  "$PY" tests/test_dxf.py "$2" "$3" >"$TMP/py.out" 2>&1
+  sed "s/^\(ok  \|FAIL\) /\1 $1:/" "$TMP/py.out" | grep -v '^RESULT '
+  res=$(grep '^RESULT ' "$TMP/py.out" | tail -1)
+  if [ -z "$res" ]; then echo "FAIL $1: tests/test_dxf.py did not report"; failed=$((failed + 1)); return; fi
+  passed=$((passed + $(echo "$res" | cut -d' ' -f2))); failed=$((failed + $(echo "$res" | cut -d' ' -f3)))
+}
+if [ -n "$PY" ]; then
+  py_check ezdxf_mm "$TMP/a.dxf" "$TMP/a3.json"
+  py_check ezdxf_px "$TMP/px.dxf" "$TMP/px.json"
+else
+  echo "    ezdxf not installed (Debian python3-ezdxf): DXF not read back"
+fi
+if command -v librecad >/dev/null 2>&1 && command -v timeout >/dev/null 2>&1; then
+  # LibreCAD hangs on some broken files: a time limit; a drawing-free DXF
+  # gives a ~1 kB PDF, the demo's panels tens of kB
+  printf '  0\r\nSECTION\r\n  2\r\nENTITIES\r\n  0\r\nENDSEC\r\n  0\r\nEOF\r\n' >"$TMP/empty.dxf"
+  (cd "$TMP" && QT_QPA_PLATFORM=offscreen timeout 60 librecad dxf2pdf -o empty.pdf empty.dxf >/dev/null 2>&1;
+   QT_QPA_PLATFORM=offscreen timeout 60 librecad dxf2pdf -o a.pdf a.dxf >/dev/null 2>&1)
+  check librecad_dxf2pdf    test "$(head -c 4 "$TMP/a.pdf" 2>/dev/null)" = '%PDF'
+  check librecad_draws_panels test "$(wc -c <"$TMP/a.pdf" 2>/dev/null || echo 0)" -gt $((4 * $(wc -c <"$TMP/empty.pdf" 2>/dev/null || echo 100000)))
+else
+  echo "    librecad not installed (Debian librecad): dxf2pdf not tried"
+fi
+
+# ---- resize: JSON read back by the tool's own reader ------------------------
+ID=0,0,100,0:0,0,100,0
+run resize_identity         0 '' -- resize "$TMP/a3.json" --tape "$ID" -o "$TMP/r1.json"
+check resize_keeps_segments sh -c "grep '\"segments\"' '$TMP/a3.json' >'$TMP/s0'; grep '\"segments\"' '$TMP/r1.json' >'$TMP/s1'; cmp -s '$TMP/s0' '$TMP/s1'"
+check resize_keeps_darts    sh -c "grep '\"darts\"' '$TMP/a3.json' >'$TMP/d0'; grep '\"darts\"' '$TMP/r1.json' >'$TMP/d1'; cmp -s '$TMP/d0' '$TMP/d1'"
+check resize_keeps_image    grep -q '"width": 942, "height": 584, "px_per_mm": 2.000000' "$TMP/r1.json"
+run resize_identity_again   0 '' -- resize "$TMP/r1.json" --tape "$ID" -o "$TMP/r2.json"
+check resize_round_trip_stable cmp -s "$TMP/r1.json" "$TMP/r2.json"
+# outline within 0.01 px of the original outline (same count)
+check resize_outline_close  awk -v A="$TMP/a3.json" -v B="$TMP/r1.json" 'BEGIN {
+  while ((getline l <A) > 0) if (l ~ /"outline"/) { gsub(/[^-0-9.]+/, " ", l); a = a l }
+  while ((getline l <B) > 0) if (l ~ /"outline"/) { gsub(/[^-0-9.]+/, " ", l); b = b l }
+  na = split(a, x, " "); nb = split(b, y, " "); if (na != nb || na < 100) exit 1
+  for (i = 1; i <= na; i++) { d = x[i] - y[i]; if (d > 0.011 || d < -0.011) exit 1 } exit 0 }'
+run resize_stdout           0 '' -- resize "$TMP/a3.json" --tape "$ID"
+check resize_stdout_json    grep -q '"panelcut": "0.1.0"' "$TMP/out"
+# a tape twice as long at (10, 20): control points x' = 10 + 2x, y' = 20 + 2y
+run resize_scale_tape       0 '' -- resize "$TMP/a.json" --tape 0,0,100,0:10,20,210,20 --size 2000,1200 --px-per-mm 4 -o "$TMP/s2.json"
+check resize_scaled_coords  awk -v A="$TMP/a.json" -v B="$TMP/s2.json" 'BEGIN {
+  while ((getline l <A) > 0) if (l ~ /"segments"/) { gsub(/[^-0-9.]+/, " ", l); a = a l }
+  while ((getline l <B) > 0) if (l ~ /"segments"/) { gsub(/[^-0-9.]+/, " ", l); b = b l }
+  na = split(a, x, " "); nb = split(b, y, " "); if (na != nb || na < 8) exit 1
+  for (i = 1; i <= na; i++) { w = (i % 2 ? 10 : 20) + 2 * x[i]; d = w - y[i]; if (d > 0.03 || d < -0.03) exit 1 } exit 0 }'
+check resize_target_image   grep -q '"width": 2000, "height": 1200, "px_per_mm": 4.000000' "$TMP/s2.json"
+run resize_pairs_affine     0 'rms residual' -- resize "$TMP/a.json" --pairs "0,0:5,5;100,0:205,5;0,100:5,105" -o "$TMP/af.json"
+run resize_pairs_projective 0 '' -- resize "$TMP/a.json" --pairs "0,0:0,0;900,0:900,10;900,580:890,570;0,580:0,580" --model projective -q -o "$TMP/pr.dxf"
+run resize_warp             0 '' -- resize "$TMP/a3.json" --pairs "40,440:42,441;390,70:391,72;690,270:688,272" --model warp -q -o "$TMP/wp.svg"
+check resize_warp_svg       test "$(grep -c '<path id="panel-[0-9]*" ' "$TMP/wp.svg")" -eq 3
+run resize_reflection_noted 0 'reflection' -- resize "$TMP/a.json" --pairs "0,0:0,0;100,0:-100,0;0,100:0,100" -o "$TMP/mir.json"
+if command -v rsvg-convert >/dev/null 2>&1; then
+  check resize_svg_renders  rsvg-convert -o "$TMP/wp.svg.png" "$TMP/wp.svg"
+fi
+if [ -n "$PY" ]; then
+  run resize_dxf            0 '' -- resize "$TMP/a3.json" --tape "$ID" -o "$TMP/r1.dxf"
+  py_check ezdxf_resized "$TMP/r1.dxf" "$TMP/r1.json"
+fi
+# resize's error paths
+run resize_help             0 '' -- resize --help
+check resize_help_lists_tape grep -q -- '--tape' "$TMP/out"
+run resize_missing_input    2 'missing PANELS.json' -- resize --tape "$ID"
+run resize_no_transform     2 'give --tape or --pairs' -- resize "$TMP/a.json"
+run resize_tape_and_pairs   2 'give --tape or --pairs' -- resize "$TMP/a.json" --tape "$ID" --pairs 0,0:0,0
+run resize_bad_tape         2 '--tape wants' -- resize "$TMP/a.json" --tape 0,0,1:1,1,2,2
+run resize_bad_tape_text    2 '--tape wants' -- resize "$TMP/a.json" --tape 0,0,1,x:0,0,1,0
+run resize_zero_tape        1 '--tape: degenerate' -- resize "$TMP/a.json" --tape 5,5,5,5:0,0,1,0
+run resize_bad_pairs        2 '--pairs wants' -- resize "$TMP/a.json" --pairs "0,0:1,1;"
+run resize_bad_model        2 '--model wants' -- resize "$TMP/a.json" --pairs "0,0:0,0;1,0:1,0;0,1:0,1" --model spline
+run resize_too_few_pairs    2 'needs at least 4 pairs' -- resize "$TMP/a.json" --pairs "0,0:0,0;1,0:1,0;0,1:0,1" --model projective
+run resize_collinear_pairs  1 '--pairs: ' -- resize "$TMP/a.json" --pairs "0,0:0,0;1,0:1,0;2,0:2,0" --model affine
+run resize_png_refused      2 'output format' -- resize "$TMP/a.json" --tape "$ID" -o "$TMP/x.png"
+run resize_missing_file     1 'nope.json: cannot read' -- resize "$TMP/nope.json" --tape "$ID"
+run resize_image_not_json   1 'not panelcut JSON: line' -- resize "$SHEET" --tape "$ID"
+printf '{"panelcut": "0.1.0", "image": {"width": 10, "height": 10}, "panels": [{"segments": [[1, 2, 3]]}]}' >"$TMP/w1.json"
+run resize_wrong_json       1 'panels\[0\].segments\[0\]: want 8 numbers' -- resize "$TMP/w1.json" --tape "$ID"
+printf '{"image": {"width": 10, "height": 10}, "panels": []}' >"$TMP/w2.json"
+run resize_json_not_panelcut 1 'no "panelcut" version' -- resize "$TMP/w2.json" --tape "$ID"
+printf '{"panelcut": "0.1.0", "image": {"width": 10, "height": 10, "px_per_mm": null}, "panels": [' >"$TMP/w3.json"
+run resize_truncated_json   1 'unexpected end of input' -- resize "$TMP/w3.json" --tape "$ID"
+head -c 4000 "$TMP/a.json" >"$TMP/w4.json"
+run resize_cut_json         1 'not panelcut JSON' -- resize "$TMP/w4.json" --tape "$ID"
+awk 'BEGIN { for (i = 0; i < 5000; i++) printf "["; print "" }' >"$TMP/w5.json"
+run resize_deep_json        1 'nested too deeply' -- resize "$TMP/w5.json" --tape "$ID"
+printf '{"panelcut": "0.1.0", "image": {"width": 10, "height": 10}, "panels": [{"segments": [[0,0,1,0,2,0,3,0],[9,9,1,1,1,1,0,0]]}]}' >"$TMP/w6.json"
+run resize_open_chain       1 'does not end where segment 1 starts' -- resize "$TMP/w6.json" --tape "$ID"
+printf '{"panelcut": "0.1.0", "image": {"width": 10, "height": 10}, "panels": [{"segments": [[0,0,1,0,2,0,1e300,0]]}]}' >"$TMP/w7.json"
+run resize_huge_number      1 'want 8 numbers within' -- resize "$TMP/w7.json" --tape "$ID"
+
+# ---- body ------------------------------------------------------------------
+BODY=fixtures/bodies/female_young_avg.obj
+if [ -f "$BODY" ]; then
+  run body_help             0 '' -- body --help
+  run body_front_png        0 '' -- body "$BODY" --px-per-mm 0.5 -o "$TMP/front.png" --tape-at 1000 --fraction 0.25 --ease 10
+  check body_png_magic      test "$(head -c 4 "$TMP/front.png" | od -An -c | tr -d ' ')" = '211PNG'
+  check body_mapping_json   grep -q '"view": "front", "px_per_mm": 0.500000, "ox": [0-9.-]*, "oy": [0-9.-]*, "tape": \[' "$TMP/out"
+  run body_girth            0 '' -- body "$BODY" --girth-at 1000
+  check body_girth_json     grep -q '^{"height_mm": 1000.00, "girth_mm": [0-9.]*, "loops": [0-9]*}$' "$TMP/out"
+  run body_girth_above_head 1 'girth at 5000 mm' -- body "$BODY" --girth-at 5000
+  run body_not_a_mesh       1 'cannot read mesh' -- body README.md --girth-at 1000
+  run body_missing_mesh     1 'nope.obj: cannot read mesh' -- body "$TMP/nope.obj" --girth-at 1000
+  run body_both_modes       2 'one of them' -- body "$BODY" --girth-at 1000 -o "$TMP/f.png" --px-per-mm 1
+  run body_no_scale         2 'missing --px-per-mm' -- body "$BODY" -o "$TMP/f.png"
+  run body_bad_view         2 '--view wants' -- body "$BODY" --view top --px-per-mm 1 -o "$TMP/f.png"
+fi
 
 echo "RESULT $passed $failed"
 [ "$failed" -eq 0 ]
