@@ -30,7 +30,7 @@ TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
 TEST_DEPS = $(wildcard tests/*.h)
 EXAMPLES = $(B)/panelcut $(B)/demo_kernels $(B)/stages
 
-.PHONY: all lib examples test test-plain test-san test-cli demo eval bench clean check-stb
+.PHONY: all lib examples test test-plain test-san test-cli demo demo-kernels eval bench clean check-stb
 all: lib examples
 lib: $(B)/libpanelcut.a
 
@@ -74,7 +74,17 @@ test-plain: check-stb $(TESTS) $(CLI_BIN)
 test-cli: check-stb $(B)/panelcut
 	@PANELCUT_BIN=$(B)/panelcut sh tests/run.sh tests/test_cli.sh
 
-demo: check-stb $(B)/demo_kernels
+# `make demo`: the panels of the bundled demo sheet (its clicks are the
+# "click" fields of fixtures/demo-sheet.json) as build/demo.{json,svg,dxf,png}.
+DEMO_AT = $(shell grep -o '"click":\[[^]]*\]' fixtures/demo-sheet.json | sed 's/.*\[\(.*\)\]/--at \1/')
+demo: check-stb $(B)/panelcut
+	@mkdir -p build
+	@for f in json svg dxf png; do \
+	  echo "$(B)/panelcut extract fixtures/demo-sheet.png --px-per-mm 2 $(DEMO_AT) -q -o build/demo.$$f"; \
+	  $(B)/panelcut extract fixtures/demo-sheet.png --px-per-mm 2 $(DEMO_AT) -q -o build/demo.$$f || exit 1; \
+	done
+
+demo-kernels: check-stb $(B)/demo_kernels
 	$(B)/demo_kernels fixtures/demo-sheet.png build/demo-kernels.png
 
 bench: check-stb
