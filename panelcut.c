@@ -1699,24 +1699,50 @@ static int pc__otsu(const uint32_t *hist, uint32_t total)
 }
 
 /* 8-connected flood of mask value `from` pixels from seed, writing `to`.
-   Returns the count; *touch set when the region reaches the window edge. */
+   Returns the count; *touch set when the region reaches the window edge.
+   Scanline form: a run is filled when found and its start index pushed;
+   popped, its extent is the run of `to` there (to-pixels beside it are of
+   the same component), and the rows above and below are scanned one pixel
+   beyond it. At most one push per run, so stack (w*h entries) suffices. */
 static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned char from,
                          unsigned char to, int32_t *stack, int *touch)
 {
     size_t cnt = 0;
-    int sp = 0;
+    int sp = 0, xl, xr;
+    unsigned char *row;
     if (lab[seed] != from) return 0;
-    lab[seed] = to;
-    stack[sp++] = seed;
+    {   /* fill the seed's run */
+        int y = seed / w, x = seed - y * w;
+        row = lab + (size_t)y * w;
+        for (xl = x; xl > 0 && row[xl - 1] == from; xl--) {}
+        for (xr = x; xr < w - 1 && row[xr + 1] == from; xr++) {}
+        memset(row + xl, to, (size_t)(xr - xl + 1));
+        cnt += (size_t)(xr - xl + 1);
+        stack[sp++] = y * w + xl;
+    }
     while (sp > 0) {
-        int p = stack[--sp], x = p % w, y = p / w, d;
-        cnt++;
-        if (x < 5 || y < 5 || x >= w - 5 || y >= h - 5) *touch = 1; /* closing erodes the edge */
-        for (d = 0; d < 8; d++) {
-            int nx = x + pc__dx8[d], ny = y + pc__dy8[d], q;
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            q = ny * w + nx;
-            if (lab[q] == from) { lab[q] = to; stack[sp++] = q; }
+        int p = stack[--sp], y = p / w, x = p - y * w, dy;
+        row = lab + (size_t)y * w;
+        for (xl = x; xl > 0 && row[xl - 1] == to; xl--) {}
+        for (xr = x; xr < w - 1 && row[xr + 1] == to; xr++) {}
+        if (xl < 5 || y < 5 || xr >= w - 5 || y >= h - 5) *touch = 1; /* closing erodes the edge */
+        for (dy = -1; dy <= 1; dy += 2) {
+            int ny = y + dy, a, b, i;
+            unsigned char *nr;
+            if (ny < 0 || ny >= h) continue;
+            nr = lab + (size_t)ny * w;
+            a = xl > 0 ? xl - 1 : 0;
+            b = xr < w - 1 ? xr + 1 : w - 1;
+            for (i = a; i <= b; i++) {
+                int l, e;
+                if (nr[i] != from) continue;
+                for (l = i; l > 0 && nr[l - 1] == from; l--) {}
+                for (e = i; e < w - 1 && nr[e + 1] == from; e++) {}
+                memset(nr + l, to, (size_t)(e - l + 1));
+                cnt += (size_t)(e - l + 1);
+                stack[sp++] = ny * w + l;
+                i = e;
+            }
         }
     }
     return cnt;
@@ -2042,6 +2068,7 @@ static pc_edge_kind pc__guess_edge_kind(const unsigned char *grey, int gstride, 
             if (v < lo) lo = v;
             if (v > hi) hi = v;
         }
+    if (hi - lo < 48) return PC_EDGE_LINE; /* blank paper: line mode reports no edge */
     t = (lo + hi) / 2;
     for (y = y0; y <= y1; y++)
         for (x = x0; x <= x1; x++) {
@@ -2296,6 +2323,215 @@ done:
     return st;
 }
 
+/* ---- GVF on a band around the rough contour --------------------------------
+   The snake only samples the field near where it starts, so the extraction
+   runs GVF on the pixels within d px (Chebyshev) of the rough contour rather
+   than over the whole region: the band's rows are spans packed one after
+   another, each with a ghost cell either side (Neumann borders, as pc_gvf's
+   at the region's edge), and the up/down neighbours of each run of a span
+   are found once (segments), so an iteration is a plain stencil loop. */
+typedef struct pc__band {
+    int w, h;                  /* region */
+    int32_t *row0;             /* h + 1: first span of each row */
+    int32_t *sx;               /* 2 per span: x begin, x end (exclusive) */
+    int32_t *soff;             /* per span: data index of its first pixel */
+    int32_t *seg;              /* 4 per segment: length, centre, up, down (data indices) */
+    int nspan, nseg;
+    size_t nd;                 /* data cells, ghosts included */
+} pc__band;
+
+static void pc__band_free(pc__mem *m, pc__band *b)
+{
+    pc__free(m, b->seg); pc__free(m, b->soff); pc__free(m, b->sx); pc__free(m, b->row0);
+    memset(b, 0, sizeof *b);
+}
+
+/* Data index of pixel (x, y), or -1 outside the band. */
+static int32_t pc__band_at(const pc__band *b, int x, int y)
+{
+    int s;
+    if (x < 0 || y < 0 || x >= b->w || y >= b->h) return -1;
+    for (s = b->row0[y]; s < b->row0[y + 1]; s++)
+        if (x >= b->sx[2 * s] && x < b->sx[2 * s + 1]) return b->soff[s] + (x - b->sx[2 * s]);
+    return -1;
+}
+
+/* The band of mask (rw x rh, non-zero = in). */
+static pc_status pc__band_make(pc__mem *m, const unsigned char *mask, int w, int h, pc__band *b)
+{
+    int x, y, ns = 0, pass;
+    size_t nd = 0;
+    memset(b, 0, sizeof *b);
+    b->w = w; b->h = h;
+    for (y = 0; y < h; y++) {
+        const unsigned char *r = mask + (size_t)y * w;
+        for (x = 0; x < w; x++) if (r[x] && (x == 0 || !r[x - 1])) ns++;
+    }
+    if (ns == 0) return PC_ERR_DEGENERATE;
+    b->row0 = (int32_t *)pc__alloc_n(m, (size_t)h + 1, sizeof *b->row0);
+    b->sx = (int32_t *)pc__alloc_n(m, 2 * (size_t)ns, sizeof *b->sx);
+    b->soff = (int32_t *)pc__alloc_n(m, (size_t)ns, sizeof *b->soff);
+    if (!b->row0 || !b->sx || !b->soff) return PC_ERR_NOMEM;
+    ns = 0;
+    for (y = 0; y < h; y++) {
+        const unsigned char *r = mask + (size_t)y * w;
+        b->row0[y] = ns;
+        for (x = 0; x < w; x++) {
+            int e;
+            if (!r[x]) continue;
+            for (e = x; e < w && r[e]; e++) {}
+            b->sx[2 * ns] = x; b->sx[2 * ns + 1] = e;
+            b->soff[ns] = (int32_t)(nd + 1);
+            nd += (size_t)(e - x) + 2;
+            if (nd > (size_t)INT32_MAX / 2) return PC_ERR_SIZE;
+            ns++;
+            x = e;
+        }
+    }
+    b->row0[h] = ns;
+    b->nspan = ns; b->nd = nd;
+    /* segments: runs of a span over which the up and down neighbours are each
+       inside one span of the next row, or outside the band (then the centre) */
+    for (pass = 0; pass < 2; pass++) {
+        int ng = 0, s;
+        for (y = 0; y < h; y++)
+            for (s = b->row0[y]; s < b->row0[y + 1]; s++) {
+                int xa = b->sx[2 * s], xb = b->sx[2 * s + 1];
+                int su = y > 0 ? b->row0[y - 1] : 0, eu = y > 0 ? b->row0[y] : 0;
+                int sd = y < h - 1 ? b->row0[y + 1] : 0, ed = y < h - 1 ? b->row0[y + 2] : 0;
+                x = xa;
+                while (x < xb) {
+                    int e = xb, k;
+                    int32_t c = b->soff[s] + (x - xa), up = c, dn = c;
+                    for (k = su; k < eu; k++) {
+                        int ua = b->sx[2 * k], ub = b->sx[2 * k + 1];
+                        if (ub <= x) continue;
+                        if (ua <= x) { up = b->soff[k] + (x - ua); if (ub < e) e = ub; }
+                        else if (ua < e) e = ua;
+                        break;
+                    }
+                    for (k = sd; k < ed; k++) {
+                        int da = b->sx[2 * k], db = b->sx[2 * k + 1];
+                        if (db <= x) continue;
+                        if (da <= x) { dn = b->soff[k] + (x - da); if (db < e) e = db; }
+                        else if (da < e) e = da;
+                        break;
+                    }
+                    if (pass) {
+                        int32_t *g = b->seg + 4 * (size_t)ng;
+                        g[0] = e - x; g[1] = c; g[2] = up; g[3] = dn;
+                    }
+                    ng++;
+                    x = e;
+                }
+            }
+        if (!pass) {
+            b->seg = (int32_t *)pc__alloc_n(m, 4 * (size_t)ng, sizeof *b->seg);
+            if (!b->seg) return PC_ERR_NOMEM;
+        }
+        b->nseg = ng;
+    }
+    return PC_OK;
+}
+
+/* Ghost cells take their span's end values (Neumann). */
+static void pc__band_ghosts(const pc__band *b, pc_real *a)
+{
+    int s;
+    for (s = 0; s < b->nspan; s++) {
+        int32_t o = b->soff[s], n = b->sx[2 * s + 1] - b->sx[2 * s];
+        a[o - 1] = a[o];
+        a[o + n] = a[o + n - 1];
+    }
+}
+
+/* Bilinear sample of a band field (zero outside the band, clamped to the
+   region as pc__sample_r). */
+static pc_real pc__band_sample(const pc__band *b, const pc_real *f, pc_real x, pc_real y)
+{
+    int ix = pc_r_floor(x), iy = pc_r_floor(y), ix1, iy1;
+    pc_real fx = x - PC_RI(ix), fy = y - PC_RI(iy), a, c, v00, v01, v10, v11;
+    int32_t k;
+    if (ix < 0) { ix = 0; fx = 0; }
+    if (iy < 0) { iy = 0; fy = 0; }
+    if (ix >= b->w - 1) { ix = b->w - 1; fx = 0; }
+    if (iy >= b->h - 1) { iy = b->h - 1; fy = 0; }
+    ix1 = ix + 1 < b->w ? ix + 1 : ix;
+    iy1 = iy + 1 < b->h ? iy + 1 : iy;
+    k = pc__band_at(b, ix, iy); v00 = k >= 0 ? f[k] : 0;
+    k = pc__band_at(b, ix1, iy); v01 = k >= 0 ? f[k] : 0;
+    k = pc__band_at(b, ix, iy1); v10 = k >= 0 ? f[k] : 0;
+    k = pc__band_at(b, ix1, iy1); v11 = k >= 0 ? f[k] : 0;
+    a = v00 + PC__MUL(fx, v01 - v00);
+    c = v10 + PC__MUL(fx, v11 - v10);
+    return a + PC__MUL(fy, c - a);
+}
+
+/* pc_gvf on the band: f (band layout, ghosts free) in; u, v (band layout)
+   out. Same update and borders as pc_gvf, the band's edge a border. */
+static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_real mu, int iterations,
+                              pc_real *u, pc_real *v, const pc_extract_params *p)
+{
+    size_t nd = bd->nd;
+    pc_real *b, *c1, *c2, *un, *vn, *u0 = u, *v0 = v;
+    int it, g;
+    pc_status st = PC_OK;
+    b = (pc_real *)pc__alloc_n(m, nd, sizeof *b);
+    c1 = (pc_real *)pc__alloc_n(m, nd, sizeof *c1);
+    c2 = (pc_real *)pc__alloc_n(m, nd, sizeof *c2);
+    un = (pc_real *)pc__alloc_n(m, nd, sizeof *un);
+    vn = (pc_real *)pc__alloc_n(m, nd, sizeof *vn);
+    if (!b || !c1 || !c2 || !un || !vn) { st = PC_ERR_NOMEM; goto done; }
+    pc__band_ghosts(bd, f);
+    for (g = 0; g < bd->nseg; g++) {
+        const int32_t *sg = bd->seg + 4 * (size_t)g;
+        int n = sg[0], i;
+        const pc_real *fc = f + sg[1], *fu = f + sg[2], *fd = f + sg[3];
+        for (i = 0; i < n; i++) {
+            pc_real fx = (fc[i + 1] - fc[i - 1]) / 2, fy = (fd[i] - fu[i]) / 2;
+            pc_real bb = PC__MUL(fx, fx) + PC__MUL(fy, fy);
+            size_t k = (size_t)sg[1] + i;
+            b[k] = bb; c1[k] = PC__MUL(bb, fx); c2[k] = PC__MUL(bb, fy);
+            u[k] = fx; v[k] = fy;
+        }
+    }
+    for (it = 0; it < iterations; it++) {
+        pc_real *t;
+        pc__band_ghosts(bd, u);
+        pc__band_ghosts(bd, v);
+        for (g = 0; g < bd->nseg; g++) {
+            const int32_t *sg = bd->seg + 4 * (size_t)g;
+            int n = sg[0], i;
+            const pc_real *ur = u + sg[1], *uu = u + sg[2], *ud = u + sg[3];
+            const pc_real *vr = v + sg[1], *vu = v + sg[2], *vd = v + sg[3];
+            const pc_real *br = b + sg[1], *c1r = c1 + sg[1], *c2r = c2 + sg[1];
+            pc_real *uo = un + sg[1], *vo = vn + sg[1];
+            for (i = 0; i < n; i++) {
+                pc_real lu = ur[i - 1] + ur[i + 1] + uu[i] + ud[i] - 4 * ur[i];
+                pc_real lv = vr[i - 1] + vr[i + 1] + vu[i] + vd[i] - 4 * vr[i];
+                uo[i] = ur[i] - PC__MUL(br[i], ur[i]) + PC__MUL(mu, lu) + c1r[i];
+                vo[i] = vr[i] - PC__MUL(br[i], vr[i]) + PC__MUL(mu, lv) + c2r[i];
+            }
+        }
+        t = un; un = u; u = t; t = vn; vn = v; v = t;
+        if (p->progress && (it & 7) == 7 && p->progress(p->progress_user, PC_STAGE_GVF, it + 1, iterations)) {
+            st = PC_ERR_CANCELLED; break;
+        }
+    }
+    if (u != u0) {
+        memcpy(u0, u, nd * sizeof *u);
+        memcpy(v0, v, nd * sizeof *v);
+        un = u; vn = v;
+    }
+done:
+    pc__free(m, vn);
+    pc__free(m, un);
+    pc__free(m, c2);
+    pc__free(m, c1);
+    pc__free(m, b);
+    return st;
+}
+
 /* ==== snake: eq. (9), semi-implicit =====================================
    (A + gamma I) x_{t+1} = gamma x_t + kappa v(x_t), A the cyclic
    pentadiagonal matrix of alpha c'' - beta c'''' (Kass, Witkin, Terzopoulos).
@@ -2407,7 +2643,7 @@ static void pc__snake_defaults(pc_snake_params *s)
 
 static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, const pc_real *v,
                                int w, int h, int ox, int oy, const pc_snake_params *sp,
-                               int *iterations_used, pc_real *last_motion)
+                               int *iterations_used, pc_real *last_motion, const pc__band *band)
 {
     pc_snake_params s;
     pc__mem m = *mp;
@@ -2440,8 +2676,10 @@ static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, con
         }
         for (i = 0; i < n; i++) {
             pc_real fx = c->pts[i].x - PC_RI(ox), fy = c->pts[i].y - PC_RI(oy);
-            bx[i] = PC__MUL(s.gamma, c->pts[i].x) + PC__MUL(s.kappa, pc__sample_r(u, w, h, fx, fy));
-            by[i] = PC__MUL(s.gamma, c->pts[i].y) + PC__MUL(s.kappa, pc__sample_r(v, w, h, fx, fy));
+            pc_real su = band ? pc__band_sample(band, u, fx, fy) : pc__sample_r(u, w, h, fx, fy);
+            pc_real sv = band ? pc__band_sample(band, v, fx, fy) : pc__sample_r(v, w, h, fx, fy);
+            bx[i] = PC__MUL(s.gamma, c->pts[i].x) + PC__MUL(s.kappa, su);
+            by[i] = PC__MUL(s.gamma, c->pts[i].y) + PC__MUL(s.kappa, sv);
         }
         pc__penta_solve(&P, bx);
         pc__penta_solve(&P, by);
@@ -2477,7 +2715,7 @@ PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int 
     pc__mem m;
     if (!c) return PC_ERR_ARG;
     m = pc__mem_make(&c->alloc, 0);
-    return pc__snake_run(&m, c, u, v, w, h, ox, oy, sp, iterations_used, last_motion);
+    return pc__snake_run(&m, c, u, v, w, h, ox, oy, sp, iterations_used, last_motion, NULL);
 }
 
 /* ==== refine: sub-pixel boundary (beyond the paper) =====================
@@ -4034,18 +4272,19 @@ PCDEF void pc_panel_free(pc_panel *panel)
     panel->n_segments = panel->n_darts = panel->n_boundary = 0;
 }
 
-/* Edge map f over the region (Sec. 2: f normalised to [0, 1]). Line mode:
-   the stroke's darkness, whose ridge is the line's centre (the paper's
-   |grad I|^2 would put the snake on a flank). Fill mode: |grad I|. */
+/* Edge map f over the region (Sec. 2: f normalised to [0, 1]), written on
+   the band bd (its layout). Line mode: the stroke's darkness, whose ridge is
+   the line's centre (the paper's |grad I|^2 would put the snake on a flank).
+   Fill mode: |grad I|, normalised over the whole region. */
 static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
-                              pc_real *f)
+                              const pc__band *bd, pc_real *f)
 {
     size_t n = (size_t)rw * rh, k;
     unsigned char *b = (unsigned char *)pc__alloc(m, n);
     uint16_t *mag = NULL;
     const unsigned char *src = r->gs + (size_t)(ry - r->y0) * r->w + (rx - r->x0);
     pc_status st;
-    int x, y;
+    int x, y, s;
     if (!b) return PC_ERR_NOMEM;
     {
         pc_real sig = PC__DIV(r->line_w, PC_RI(2));
@@ -4057,9 +4296,12 @@ static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, in
     if (r->kind == PC_EDGE_LINE) {
         pc_real span = PC_RI(r->paper - r->ink);
         for (y = 0; y < rh; y++)
-            for (x = 0; x < rw; x++) {
-                pc_real d = PC__DIV(PC_RI(r->paper - b[(size_t)y * rw + x]), span);
-                f[(size_t)y * rw + x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
+            for (s = bd->row0[y]; s < bd->row0[y + 1]; s++) {
+                pc_real *fo = f + bd->soff[s] - bd->sx[2 * s];
+                for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) {
+                    pc_real d = PC__DIV(PC_RI(r->paper - b[(size_t)y * rw + x]), span);
+                    fo[x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
+                }
             }
     } else {
         uint16_t mx = 1;
@@ -4070,14 +4312,41 @@ static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, in
             uint16_t lim = (uint16_t)((r->paper - r->ink) * 4);
             for (k = 0; k < n; k++) if (mag[k] > mx) mx = mag[k];
             if (lim > 0 && lim < mx) mx = lim;
-            for (k = 0; k < n; k++) {
-                pc_real d = PC_RQ(mag[k], 1) / mx;
-                f[k] = d > PC_RI(1) ? PC_RI(1) : d;
-            }
+            for (y = 0; y < rh; y++)
+                for (s = bd->row0[y]; s < bd->row0[y + 1]; s++) {
+                    pc_real *fo = f + bd->soff[s] - bd->sx[2 * s];
+                    for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) {
+                        pc_real d = PC_RQ(mag[(size_t)y * rw + x], 1) / mx;
+                        fo[x] = d > PC_RI(1) ? PC_RI(1) : d;
+                    }
+                }
         }
         pc__free(m, mag);
     }
     pc__free(m, b);
+    return st;
+}
+
+/* The band the GVF runs on: region pixels within d px (Chebyshev) of the
+   rough contour. */
+static pc_status pc__contour_band(pc__mem *m, const pc_point *pts, int n, int rx, int ry, int rw, int rh,
+                                  int d, pc__band *bd)
+{
+    unsigned char *mask = (unsigned char *)pc__alloc_n(m, (size_t)rw, (size_t)rh);
+    int step = d / 4 > 1 ? d / 4 : 1, rr = d + (3 * step + 1) / 2, i;
+    pc_status st;
+    memset(bd, 0, sizeof *bd);
+    if (!mask) return PC_ERR_NOMEM;
+    memset(mask, 0, (size_t)rw * rh);
+    for (i = 0; n > 0; i = i + step < n - 1 ? i + step : n - 1) { /* every step-th point, and the last */
+        int px = pc_r_round(pts[i].x) - rx, py = pc_r_round(pts[i].y) - ry, y;
+        int x0 = px - rr < 0 ? 0 : px - rr, x1 = px + rr >= rw ? rw - 1 : px + rr;
+        int y0 = py - rr < 0 ? 0 : py - rr, y1 = py + rr >= rh ? rh - 1 : py + rr;
+        for (y = y0; y <= y1 && x0 <= x1; y++) memset(mask + (size_t)y * rw + x0, 1, (size_t)(x1 - x0 + 1));
+        if (i == n - 1) break;
+    }
+    st = pc__band_make(m, mask, rw, rh, bd);
+    pc__free(m, mask);
     return st;
 }
 
@@ -4125,9 +4394,11 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     pc_point *tmp = NULL;
     pc__cornerset cs;
     pc__img im;
+    pc__band band;
 
     if (!out) return PC_ERR_ARG;
     memset(out, 0, sizeof *out);
+    memset(&band, 0, sizeof band);
     memset(&r, 0, sizeof r);
     memset(&cs, 0, sizeof cs);
     memset(&c, 0, sizeof c);
@@ -4162,6 +4433,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     out->diag.rough_points = r.n;
 
     /* Stage 2: GVF over the panel's region only */
+    if ((st = pc__progress(&p, PC_STAGE_GVF, 0, 1)) != PC_OK) goto fail;
     {
         pc_real minx = r.pts[0].x, maxx = minx, miny = r.pts[0].y, maxy = miny;
         for (i = 1; i < r.n; i++) {
@@ -4179,15 +4451,16 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
         if (ry + rh > r.y0 + r.h) rh = r.y0 + r.h - ry;
     }
     out->diag.region_x = rx; out->diag.region_y = ry; out->diag.region_w = rw; out->diag.region_h = rh;
-    f = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *f);
-    u = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *u);
-    v = (pc_real *)pc__alloc_n(&m, (size_t)rw * rh, sizeof *v);
+    st = pc__contour_band(&m, r.pts, r.n, rx, ry, rw, rh, margin, &band);
+    if (st != PC_OK) goto fail;
+    f = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *f);
+    u = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *u);
+    v = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *v);
     if (!f || !u || !v) { st = PC_ERR_NOMEM; goto fail; }
-    st = pc__edge_map(&m, &r, rx, ry, rw, rh, f);
+    st = pc__edge_map(&m, &r, rx, ry, rw, rh, &band, f);
     if (st != PC_OK) goto fail;
     if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
-    { pc_allocator ma = pc__mem_view(&m);
-      st = pc_gvf(f, rw, rh, p.gvf_mu, p.gvf_iterations, u, v, &ma, p.progress, p.progress_user); }
+    st = pc__gvf_band(&m, &band, f, p.gvf_mu, p.gvf_iterations, u, v, &p);
     if (st != PC_OK) goto fail;
     out->diag.gvf_iterations = p.gvf_iterations;
     pc__free(&m, f); f = NULL;
@@ -4201,11 +4474,12 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
         sp.alpha = p.snake_alpha; sp.beta = p.snake_beta; sp.gamma = p.snake_gamma;
         sp.iterations = p.snake_iterations; sp.tolerance = p.snake_tolerance;
         st = pc__snake_run(&m, &c, u, v, rw, rh, rx, ry, &sp, &out->diag.snake_iterations,
-                           &out->diag.snake_motion);
+                           &out->diag.snake_motion, &band);
         if (st != PC_OK) goto fail;
     }
     pc__free(&m, v); v = NULL;
     pc__free(&m, u); u = NULL;
+    pc__band_free(&m, &band);
 
     /* Stage 4: sub-pixel refinement */
     if ((st = pc__progress(&p, PC_STAGE_REFINE, 0, 1)) != PC_OK) goto fail;
@@ -4280,6 +4554,7 @@ fail:
     pc__free(&m, v);
     pc__free(&m, u);
     pc__free(&m, f);
+    pc__band_free(&m, &band);
     pc__rough_free(&m, &r);
     pc__free(&m, greybuf);
     pc_panel_free(out);
@@ -5997,9 +6272,23 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
         }
         info->closed++;
         if (bw < min_side_px || bh < min_side_px || s.filled[k] < min_area_px) { info->rejected_small++; continue; }
-        if (!fill && bw * 10 >= (int64_t)W * 9 && bh * 10 >= (int64_t)H * 9) { s.flag[k] |= PC__SF_FRAME; continue; }
+        if (!fill && bw * 10 >= (int64_t)W * 9 && bh * 10 >= (int64_t)H * 9 && s.filled[k] * 10 >= bw * bh * 9)
+            s.flag[k] |= PC__SF_FRAME;   /* a border, if it holds another seed */
         s.flag[k] |= PC__SF_SEED;
     }
+    /* a frame that encloses another seed is the sheet's border, not a panel */
+    for (k = 0; k < s.nc && !fill; k++) {
+        int32_t q = pc__sheet_parent(&s, k);
+        int depth = 0;
+        if (!(s.flag[k] & PC__SF_SEED) || (s.flag[k] & PC__SF_FRAME)) continue;
+        while (q >= 0 && depth++ < 4096) {
+            if (s.flag[q] & PC__SF_FRAME) { s.flag[q] &= (unsigned char)~PC__SF_SEED; break; }
+            q = pc__sheet_parent(&s, q);
+        }
+    }
+    for (k = 0; k < s.nc; k++)
+        if ((s.flag[k] & PC__SF_FRAME) && !(s.flag[k] & PC__SF_SEED)) continue;
+        else s.flag[k] &= (unsigned char)~PC__SF_FRAME;
     /* nesting: drop a seed inside another seed (frames are transparent) */
     for (k = 0; k < s.nc; k++) {
         int32_t q;
