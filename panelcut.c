@@ -1561,7 +1561,14 @@ PCDEF void pc_contour_free(pc_contour *c)
 
 static pc_real pc__hypot(pc_real dx, pc_real dy)
 {
-    return pc_r_sqrt(PC__MUL(dx, dx) + PC__MUL(dy, dy));
+#ifdef PANELCUT_FIXED
+    /* Q32 sum of squares in 64 bits: dx^2 overflows Q16.16 past 181 px */
+    uint64_t s = (uint64_t)((int64_t)dx * dx) + (uint64_t)((int64_t)dy * dy);
+    uint32_t r = pc__isqrt64(s);
+    return r > (uint32_t)INT32_MAX ? PC_REAL_MAX : (pc_real)r;
+#else
+    return pc_r_sqrt(dx * dx + dy * dy);
+#endif
 }
 
 /* Bilinear sample of a u8 plane at (x, y), clamped to the plane. */
@@ -2164,11 +2171,15 @@ static void pc__rough_centred(pc__rough *r, int cx, int cy, int half, int W, int
     r->w = x1 - r->x0 + 1; r->h = y1 - r->y0 + 1;
 }
 
-/* The rough stage: a 641 px window around the click; when the panel's line
-   reaches its edge, the line's whole extent is measured by a flood over the
-   image (pc__rough_extent) and the window becomes that box plus a margin,
-   so one more attempt usually suffices; the window doubles around the click
-   only when that fails. */
+/* The rough stage: windows of 641, 1281, 2561, ... px centred on the click,
+   until the panel's line no longer reaches the window's edge. When it does,
+   the line's whole extent is measured by a flood over the image
+   (pc__rough_extent, at the window's threshold) and the loop jumps to the
+   first window that holds it, skipping the attempts that would fail. (A
+   window fitted tightly to the extent would be cheaper still, but the
+   window's median sets the paper level and so the threshold, and the stroke
+   width estimate is sensitive to that threshold: measured, one dart of the
+   dev set is lost.) */
 static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
                                 pc_point click, const pc_extract_params *p, pc__rough *r)
 {
@@ -2179,9 +2190,9 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
     for (dil = 0; dil <= 2; dil++) {
         int est = 0;
         half = 320;
-        pc__rough_centred(r, cx, cy, half, W, H);
         for (;;) {
-            int box[4], edge = 0, grown = 0;
+            int box[4], edge = 0, next = 2 * half;
+            pc__rough_centred(r, cx, cy, half, W, H);
             if (p->edge == PC_EDGE_AUTO) {
                 if (r->kind == PC_EDGE_AUTO)
                     r->kind = pc__guess_edge_kind(grey, gstride, W, H, click);
@@ -2190,32 +2201,27 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
             st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
             if (st != PC_ERR_LIMIT) break;
             if (r->w >= W && r->h >= H) { st = PC_ERR_BORDER; break; }
-            if (dil == 0 && r->lim_thr >= 0 && est < 3) {
+            if (dil == 0 && r->lim_thr >= 0 && est < 4) {
                 pc_status es = pc__rough_extent(m, grey, gstride, W, H, r->lim_x, r->lim_y, r->lim_thr,
                                                 (size_t)W * H / 4, box, &edge);
                 est++;
                 if (es == PC_ERR_NOMEM) { st = es; break; }
                 if (es == PC_OK && !edge) {
-                    int mg = 64, x0 = box[0] - mg, y0 = box[1] - mg, x1 = box[2] + mg, y1 = box[3] + mg;
-                    if (x0 < 0) x0 = 0;
-                    if (y0 < 0) y0 = 0;
-                    if (x1 > W - 1) x1 = W - 1;
-                    if (y1 > H - 1) y1 = H - 1;
-                    /* the window must grow somewhere, or the estimate is no use */
-                    if (x0 < r->x0 || y0 < r->y0 || x1 > r->x0 + r->w - 1 || y1 > r->y0 + r->h - 1) {
-                        r->x0 = x0; r->y0 = y0; r->w = x1 - x0 + 1; r->h = y1 - y0 + 1;
-                        grown = 1;
-                    }
+                    /* the first doubling whose window keeps the line 5 px from its edges
+                       (edges at the image border are safe: the line is 5+ px from it) */
+                    while (next < 4 * PC_MAX_SIDE &&
+                           !((cx - next <= 0 || box[0] - (cx - next) >= 5) &&
+                             (cy - next <= 0 || box[1] - (cy - next) >= 5) &&
+                             (cx + next >= W - 1 || (cx + next) - box[2] >= 5) &&
+                             (cy + next >= H - 1 || (cy + next) - box[3] >= 5)))
+                        next *= 2;
                 } else if (es == PC_OK || es == PC_ERR_LIMIT) { /* at the border, or huge: the image */
-                    r->x0 = r->y0 = 0; r->w = W; r->h = H;
-                    grown = 1;
+                    while (next < 4 * PC_MAX_SIDE && !(cx - next <= 0 && cy - next <= 0 &&
+                                                       cx + next >= W - 1 && cy + next >= H - 1))
+                        next *= 2;
                 }
             }
-            if (!grown) {
-                half = (r->w > r->h ? r->w : r->h);
-                if (half < 640) half = 640;
-                pc__rough_centred(r, cx, cy, half, W, H);
-            }
+            half = next;
         }
         if (st != PC_ERR_OPEN_TRACE) break;
     }
@@ -2835,12 +2841,24 @@ static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_
         sx += dx; sy += dy; cnt++;
     }
     if (cnt < 3) return 0;
-    mx = PC__DIV(sx, PC_RI(cnt)); my = PC__DIV(sy, PC_RI(cnt));
+    mx = sx / cnt; my = sy / cnt;
+#ifdef PANELCUT_FIXED
+    {   /* second moments as Q32 sums in 64 bits, then means (Q16) */
+        int64_t axx = 0, ayy = 0, axy = 0;
+        for (k = a; k <= b; k++) {
+            pc_point q = p[((k % n) + n) % n];
+            int64_t dx = q.x - o.x - mx, dy = q.y - o.y - my;
+            axx += dx * dx; ayy += dy * dy; axy += dx * dy;
+        }
+        sxx = pc_r_sat64(axx / cnt / 65536); syy = pc_r_sat64(ayy / cnt / 65536); sxy = pc_r_sat64(axy / cnt / 65536);
+    }
+#else
     for (k = a; k <= b; k++) {
         pc_point q = p[((k % n) + n) % n];
         pc_real dx = q.x - o.x - mx, dy = q.y - o.y - my;
-        sxx += PC__MUL(dx, dx); syy += PC__MUL(dy, dy); sxy += PC__MUL(dx, dy);
+        sxx += dx * dx; syy += dy * dy; sxy += dx * dy;
     }
+#endif
     {   /* principal direction of the 2x2 scatter matrix */
         pc_real tr = sxx - syy, disc = pc__hypot(tr, 2 * sxy);
         pc_real ex = sxy * 2, ey = disc - tr; /* eigenvector for the largest eigenvalue */
