@@ -148,12 +148,29 @@ check resize_keeps_darts    sh -c "grep '\"darts\"' '$TMP/a3.json' >'$TMP/d0'; g
 check resize_keeps_image    grep -q '"width": 942, "height": 584, "px_per_mm": 2.000000' "$TMP/r1.json"
 run resize_identity_again   0 '' -- resize "$TMP/r1.json" --tape "$ID" -o "$TMP/r2.json"
 check resize_round_trip_stable cmp -s "$TMP/r1.json" "$TMP/r2.json"
-# outline within 0.01 px of the original outline (same count)
-check resize_outline_close  awk -v A="$TMP/a3.json" -v B="$TMP/r1.json" 'BEGIN {
-  while ((getline l <A) > 0) if (l ~ /"outline"/) { gsub(/[^-0-9.]+/, " ", l); a = a l }
-  while ((getline l <B) > 0) if (l ~ /"outline"/) { gsub(/[^-0-9.]+/, " ", l); b = b l }
-  na = split(a, x, " "); nb = split(b, y, " "); if (na != nb || na < 100) exit 1
-  for (i = 1; i <= na; i++) { d = x[i] - y[i]; if (d > 0.011 || d < -0.011) exit 1 } exit 0 }'
+# the outline (resampled from the written, rounded segments) within 0.02 px
+# (0.01 mm at 2 px/mm; both files round to 0.01 px)
+# of the original outline's polyline: every point against the chords near
+# the same place
+check resize_outline_close  awk -v A="$TMP/a3.json" -v B="$TMP/r1.json" '
+function load(f, X, Y, N,   l, k, n, t, m) {
+  k = 0
+  while ((getline l <f) > 0) if (l ~ /"outline"/) {
+    k++; gsub(/[^-0-9.]+/, " ", l); n = split(l, t, " "); N[k] = n / 2
+    for (m = 1; m <= n / 2; m++) { X[k, m] = t[2 * m - 1]; Y[k, m] = t[2 * m] } }
+  return k }
+BEGIN {
+  ka = load(A, ax, ay, na); kb = load(B, bx, by, nb); if (ka != kb || ka < 1) exit 1
+  for (k = 1; k <= ka; k++) { if (na[k] < 10) exit 1
+    for (i = 1; i <= nb[k]; i++) { c = int(i * na[k] / nb[k]); best = 1e9
+      for (j = c - 8; j <= c + 8; j++) {
+        p = (j % na[k] + na[k]) % na[k] + 1; q = p % na[k] + 1
+        dx = ax[k, q] - ax[k, p]; dy = ay[k, q] - ay[k, p]; l2 = dx * dx + dy * dy; t = 0
+        if (l2 > 0) { t = ((bx[k, i] - ax[k, p]) * dx + (by[k, i] - ay[k, p]) * dy) / l2; t = t < 0 ? 0 : t > 1 ? 1 : t }
+        ex = ax[k, p] + t * dx - bx[k, i]; ey = ay[k, p] + t * dy - by[k, i]; d = ex * ex + ey * ey
+        if (d < best) best = d }
+      if (best > 0.02 * 0.02) exit 1 } }
+  exit 0 }'
 run resize_stdout           0 '' -- resize "$TMP/a3.json" --tape "$ID"
 check resize_stdout_json    grep -q '"panelcut": "0.1.0"' "$TMP/out"
 # a tape twice as long at (10, 20): control points x' = 10 + 2x, y' = 20 + 2y
