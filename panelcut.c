@@ -2636,6 +2636,22 @@ static void pc__penta_solve(const pc__penta *P, pc_real *b)
     }
 }
 
+/* (A x)_i for the snake's internal-force matrix A (alpha c'' - beta c''''),
+   on coordinate 0 (x) or 1 (y), from differences so that large coordinates
+   cancel before any rounding. */
+static pc_real pc__penta_apply_x(const pc_point *p, int n, int i, pc_real alpha, pc_real beta, int coord)
+{
+    pc_real xm2, xm1, x0, xp1, xp2, d2, d4;
+    x0 = coord ? p[i].y : p[i].x;
+    xm1 = (coord ? p[(i - 1 + n) % n].y : p[(i - 1 + n) % n].x) - x0;
+    xm2 = (coord ? p[(i - 2 + n) % n].y : p[(i - 2 + n) % n].x) - x0;
+    xp1 = (coord ? p[(i + 1) % n].y : p[(i + 1) % n].x) - x0;
+    xp2 = (coord ? p[(i + 2) % n].y : p[(i + 2) % n].x) - x0;
+    d2 = xm1 + xp1;                        /* x[i-1] - 2x[i] + x[i+1] */
+    d4 = xm2 - 4 * xm1 - 4 * xp1 + xp2;    /* x[i-2] - 4x[i-1] + 6x[i] - 4x[i+1] + x[i+2] */
+    return PC__MUL(beta, d4) - PC__MUL(alpha, d2);
+}
+
 static void pc__snake_defaults(pc_snake_params *s)
 {
     if (s->alpha <= 0) s->alpha = PC_RQ(5, 100);
@@ -2684,18 +2700,21 @@ static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, con
             pc_real fx = c->pts[i].x - PC_RI(ox), fy = c->pts[i].y - PC_RI(oy);
             pc_real su = band ? pc__band_sample(band, u, fx, fy) : pc__sample_r(u, w, h, fx, fy);
             pc_real sv = band ? pc__band_sample(band, v, fx, fy) : pc__sample_r(v, w, h, fx, fy);
-            bx[i] = PC__MUL(s.gamma, c->pts[i].x) + PC__MUL(s.kappa, su);
-            by[i] = PC__MUL(s.gamma, c->pts[i].y) + PC__MUL(s.kappa, sv);
+            /* solved for the step d = x' - x: (A + gamma I) d = kappa v - A x.
+               Same x' as the textbook form, but rounding acts on the small
+               step, not on coordinates of thousands of px (Q16.16 drifted). */
+            bx[i] = PC__MUL(s.kappa, su) - pc__penta_apply_x(c->pts, n, i, s.alpha, s.beta, 0);
+            by[i] = PC__MUL(s.kappa, sv) - pc__penta_apply_x(c->pts, n, i, s.alpha, s.beta, 1);
         }
         pc__penta_solve(&P, bx);
         pc__penta_solve(&P, by);
         motion = 0;
         for (i = 0; i < n; i++) {
-            pc_real dx = pc_r_abs(bx[i] - c->pts[i].x), dy = pc_r_abs(by[i] - c->pts[i].y);
+            pc_real dx = pc_r_abs(bx[i]), dy = pc_r_abs(by[i]);
             pc_real d = dx > dy ? dx : dy;
             if (d > motion) motion = d;
-            c->pts[i].x = bx[i];
-            c->pts[i].y = by[i];
+            c->pts[i].x += bx[i];
+            c->pts[i].y += by[i];
         }
         if (motion < s.tolerance) { it++; break; }
         if ((it % 5) == 4) {
