@@ -20,11 +20,6 @@ SANFLAGS = -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 LDLIBS  = -lm
 
 TEST_SRC = $(wildcard tests/test_*.c)
-ifeq ($(FIXED),1)
-# The extraction's geometry is not yet overflow-safe in Q16.16 (issue 6):
-# its accuracy tests run in the float build only.
-TEST_SRC := $(filter-out tests/test_extract.c,$(TEST_SRC))
-endif
 TESTS    = $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
 TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
 TEST_DEPS = $(wildcard tests/*.h)
@@ -112,3 +107,70 @@ $(B)/eval: tests/eval.c tests/pct_eval.h tests/pct_json.h $(B)/libpanelcut.a
 
 eval: check-stb $(B)/eval
 	$(B)/eval $(EVAL_ARGS)
+
+# ---- reliability (issue 7): threads, tsan, valgrind, determinism, fuzzing --
+# tests/test_threads.c needs -pthread (plain, sanitizer and valgrind builds).
+$(B)/tests/test_threads $(B)/tests-san/test_threads $(B)/tests-vg/test_threads: LDLIBS += -pthread
+
+# `make tsan`: tests/test_threads.c under ThreadSanitizer (clang if present).
+TSAN_CC ?= $(shell command -v clang >/dev/null 2>&1 && echo clang || echo $(CC))
+.PHONY: tsan valgrind determinism fuzz fuzz-smoke
+tsan: check-stb
+	@mkdir -p $(B)/tests-tsan
+	$(TSAN_CC) -std=c99 -Wall -Wextra $(DEFS) -O1 -g -fsanitize=thread -I. -isystem $(STB_INCLUDE) \
+	  tests/test_threads.c panelcut.c -lm -pthread -o $(B)/tests-tsan/test_threads
+	@TSAN_OPTIONS="halt_on_error=1 exitcode=66" sh tests/run.sh $(B)/tests-tsan/test_threads
+
+# `make valgrind`: every test program (-O1 -g, no -march) under memcheck;
+# any error or definite/indirect leak fails (tests/valgrind.sh).
+TESTS_VG = $(patsubst tests/%.c,$(B)/tests-vg/%,$(TEST_SRC))
+$(B)/tests-vg/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(B)/tests-vg
+	$(CC) -std=c99 -Wall -Wextra $(DEFS) -O1 -g -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
+valgrind: check-stb $(TESTS_VG)
+	@sh tests/valgrind.sh $(TESTS_VG)
+
+# `make determinism`: the JSON of tests/determinism.c from -O0 and -O2 builds
+# (and clang -O2 when present) must be byte-identical. -ffp-contract=off in
+# every build: a fused multiply-add (allowed by default in GNU C on FMA
+# targets, e.g. -march=native) rounds differently and moves outlines by ulps.
+DET_CC2 ?= $(shell command -v clang >/dev/null 2>&1 && echo clang)
+DETFLAGS = -std=c99 -ffp-contract=off $(DEFS) -I. -isystem $(STB_INCLUDE)
+determinism: check-stb
+	@mkdir -p $(B)/det
+	$(CC) $(DETFLAGS) -O0 tests/determinism.c panelcut.c -lm -o $(B)/det/det-O0
+	$(CC) $(DETFLAGS) -O2 tests/determinism.c panelcut.c -lm -o $(B)/det/det-O2
+	$(B)/det/det-O0 > $(B)/det/O0.txt
+	$(B)/det/det-O2 > $(B)/det/O2.txt
+	cmp $(B)/det/O0.txt $(B)/det/O2.txt
+	@if [ -n "$(DET_CC2)" ]; then \
+	  $(DET_CC2) $(DETFLAGS) -O2 tests/determinism.c panelcut.c -lm -o $(B)/det/det-cc2 && \
+	  $(B)/det/det-cc2 > $(B)/det/cc2.txt && cmp $(B)/det/O0.txt $(B)/det/cc2.txt && \
+	  echo "determinism: $(CC) -O0, $(CC) -O2 and $(DET_CC2) -O2 give identical JSON"; \
+	else echo "determinism: $(CC) -O0 and -O2 give identical JSON"; fi
+
+# `make fuzz`: libFuzzer harnesses tests/fuzz/fuzz_*.c (clang; on Debian the
+# runtime is in libclang-rt-14-dev). `make fuzz-smoke`: each for FUZZ_SECONDS
+# from its seed corpus tests/fuzz/corpus/<name>/ (new units go to
+# $(B)/fuzz/work-<name>); a crash leaves crash-* in $(B)/fuzz and fails.
+FUZZ_CC ?= clang
+FUZZ_SECONDS ?= 15
+FUZZFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+  -fsanitize-ignorelist=tests/fuzz/ubsan-ignore.txt $(DEFS) -I. -isystem $(STB_INCLUDE)
+FUZZERS = extract decode json obj
+FUZZ_BINS = $(patsubst %,$(B)/fuzz/fuzz_%,$(FUZZERS))
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h panelcut.c panelcut.h $(TEST_DEPS) $(wildcard examples/*.h)
+	@mkdir -p $(B)/fuzz
+	$(FUZZ_CC) $(FUZZFLAGS) $< panelcut.c -lm -o $@
+fuzz: check-stb $(FUZZ_BINS)
+fuzz-smoke: fuzz
+	@rm -f $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-*
+	@set -e; for f in $(FUZZERS); do \
+	  mkdir -p $(B)/fuzz/work-$$f; \
+	  echo "== fuzz_$$f for $(FUZZ_SECONDS) s"; \
+	  ( cd $(B)/fuzz && ./fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 \
+	      -print_final_stats=1 work-$$f $(CURDIR)/tests/fuzz/corpus/$$f 2>&1 | \
+	      grep -E '^(stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY)|crash-|timeout-|leak-' ) || true; \
+	  if ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* >/dev/null 2>&1; then \
+	    echo "fuzz-smoke: fuzz_$$f found a crash/leak/timeout: $$(ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* 2>/dev/null)"; exit 1; fi; \
+	done; echo "fuzz-smoke: $(FUZZERS): no crash"

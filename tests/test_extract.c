@@ -11,6 +11,12 @@
 
 typedef struct ex_result { pct_score s; int status; int n_darts; } ex_result;
 
+#ifdef PANELCUT_FIXED
+#define R2D(r) ((double)(r) / 65536.0)
+#else
+#define R2D(r) ((double)(r))
+#endif
+
 static unsigned char *load_grey(const char *json, int *w, int *h)
 {
     char png[512];
@@ -171,7 +177,7 @@ TEST(bad_input_gives_named_statuses)
     CHECK(pc_extract_panel(&img, pc_point_make(PC_RI(22), PC_RI(100)), NULL, NULL, &pn) == PC_OK, "square panel");
     if (pn.n_segments) {
         NOTE("drawn square 154x154 (centre line 21.5..177.5): area %.1f, perimeter %.1f, %d segments",
-             (double)pn.area, (double)pn.perimeter, pn.n_segments);
+             R2D(pn.area), R2D(pn.perimeter), pn.n_segments);
         pc_panel_free(&pn);
     }
     /* a panel cut off by the image border */
@@ -238,7 +244,7 @@ TEST(snake_in_a_radial_field_settles_on_the_target_circle)
     if (c.pts) {
         CHECK(pc_snake(&c, u, v, w, h, 0, 0, NULL, &it, &motion) == PC_OK, "snake");
         for (i = 0; i < c.n; i++) {
-            double dx = c.pts[i].x - 100.0, dy = c.pts[i].y - 100.0, e = fabs(sqrt(dx * dx + dy * dy) - 60);
+            double dx = R2D(c.pts[i].x) - 100.0, dy = R2D(c.pts[i].y) - 100.0, e = fabs(sqrt(dx * dx + dy * dy) - 60);
             if (e > worst) worst = e;
         }
         NOTE("%d points after %d iterations: worst radius error %.3f px", c.n, it, worst);
