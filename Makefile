@@ -174,3 +174,123 @@ fuzz-smoke: fuzz
 	  if ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* >/dev/null 2>&1; then \
 	    echo "fuzz-smoke: fuzz_$$f found a crash/leak/timeout: $$(ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* 2>/dev/null)"; exit 1; fi; \
 	done; echo "fuzz-smoke: $(FUZZERS): no crash"
+
+# ---- fixed point on ARM (issue 6; tests/fixed_*.{sh,awk,c}) ----------------
+# `make check-fixed`: panelcut.c with PANELCUT_FIXED (1) for armel (soft-float
+# ARM, -O2 and -O0): no soft-float helper or libm symbol; (2) for a Cortex-M0
+# (-Os): the same check, code/data size, largest frame, no VLA (-Wvla) or
+# dynamic frame, no recursion, deepest stack of each public call; (3) the test
+# suite of `make test FIXED=1` (same TEST_SRC) built for armel and run under
+# qemu-arm. `make fixed-agree`: fixed vs float outlines on every fixture
+# sheet. `make fixed-determinism`: the fixed build's JSON on x86-64 and under
+# qemu-arm, byte for byte. Packages: gcc-arm-linux-gnueabi
+# libc6-dev-armel-cross gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user.
+ARM_CC   ?= arm-linux-gnueabi-gcc
+ARM_NM   ?= arm-linux-gnueabi-nm
+ARM_SYSROOT ?= /usr/arm-linux-gnueabi
+M0_CC    ?= arm-none-eabi-gcc
+M0_NM    ?= arm-none-eabi-nm
+M0_SIZE  ?= arm-none-eabi-size
+QEMU_ARM ?= qemu-arm
+QEMU_RUN  = $(QEMU_ARM) -L $(ARM_SYSROOT)
+M0_FLAGS  = -mcpu=cortex-m0 -mthumb -Os -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su
+# arm-none-eabi's short enums and -Os give warnings the host build does not
+# (type-limits on enum range checks, maybe-uninitialized): shown, not fatal;
+# a VLA is an error.
+M0_WARN   = $(filter-out -Werror,$(WARN)) -Wvla -Werror=vla
+FX        = build/fixed
+ARM_TESTS = $(patsubst tests/%.c,$(FX)/armel/tests/%,$(TEST_SRC))
+AGREE_SHEETS ?= $(wildcard fixtures/gen-*.json) $(filter-out %/resize.json,$(wildcard fixtures/patterns-dev/*.json))
+DETERMINISM_SHEETS ?= fixtures/gen-line-block.json fixtures/gen-fill-mat.json
+
+.PHONY: check-fixed check-fixed-tools check-fixed-armel check-fixed-m0 check-fixed-source test-armel fixed-agree fixed-determinism
+
+check-fixed-tools:
+	@for t in $(ARM_CC) $(ARM_NM) $(M0_CC) $(M0_NM) $(M0_SIZE) $(QEMU_ARM); do command -v $$t >/dev/null 2>&1 || \
+	 { echo "check-fixed: $$t not found: apt-get install gcc-arm-linux-gnueabi libc6-dev-armel-cross gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user"; exit 1; }; done
+
+check-fixed: check-fixed-tools
+	@echo "== check-fixed 0/3: no floating type, literal or math call in the preprocessed PANELCUT_FIXED panelcut.c"
+	@$(MAKE) --no-print-directory check-fixed-source
+	@echo "== check-fixed 1/3: armel (soft-float ARM) symbols"
+	@$(MAKE) --no-print-directory check-fixed-armel
+	@echo "== check-fixed 2/3: Cortex-M0"
+	@$(MAKE) --no-print-directory check-fixed-m0
+	@echo "== check-fixed 3/3: the FIXED=1 test suite on armel under $(QEMU_ARM)"
+	@$(MAKE) --no-print-directory FIXED=1 test-armel
+
+check-fixed-source:
+	@mkdir -p $(FX)
+	@$(CC) -std=c99 -DPANELCUT_FIXED -E panelcut.c > $(FX)/panelcut.i
+	@awk -f tests/fixed_source.awk $(FX)/panelcut.i
+
+$(FX)/armel/panelcut.o: panelcut.c panelcut.h
+	@mkdir -p $(FX)/armel
+	$(ARM_CC) $(WARN) -DPANELCUT_FIXED -O2 -c panelcut.c -o $@
+$(FX)/armel/panelcut-O0.o: panelcut.c panelcut.h
+	@mkdir -p $(FX)/armel
+	$(ARM_CC) $(WARN) -DPANELCUT_FIXED -O0 -c panelcut.c -o $@
+
+check-fixed-armel: $(FX)/armel/panelcut.o $(FX)/armel/panelcut-O0.o
+	@sh tests/fixed_symbols.sh $(ARM_NM) $(FX)/armel/panelcut.o $(ARM_SYSROOT)/lib/libm.so.6 $(ARM_SYSROOT)/lib/libm.a
+	@sh tests/fixed_symbols.sh $(ARM_NM) $(FX)/armel/panelcut-O0.o $(ARM_SYSROOT)/lib/libm.so.6 $(ARM_SYSROOT)/lib/libm.a
+
+$(FX)/m0/panelcut.o: panelcut.c panelcut.h
+	@mkdir -p $(FX)/m0
+	$(M0_CC) $(M0_WARN) -DPANELCUT_FIXED $(M0_FLAGS) -c panelcut.c -o $@
+
+check-fixed-m0: $(FX)/m0/panelcut.o
+	@sh tests/fixed_symbols.sh $(M0_NM) $(FX)/m0/panelcut.o $$($(M0_CC) -mcpu=cortex-m0 -mthumb -print-file-name=libm.a)
+	@$(M0_SIZE) $(FX)/m0/panelcut.o
+	@echo "largest stack frames ($(FX)/m0/panelcut.su):"; sort -t'	' -k2,2n $(FX)/m0/panelcut.su | tail -5 | sed 's/^/  /'
+	@if grep -v '	static$$' $(FX)/m0/panelcut.su; then echo "FAIL frames above are dynamic or bounded (VLA/alloca)"; exit 1; fi
+	@echo "ok   every frame is static (no VLA or alloca; -Wvla -Werror)"
+	@awk -v roots="$$($(M0_NM) -g --defined-only $(FX)/m0/panelcut.o | awk '$$2 == "T" {print $$3}' | tr '\n' ' ')" \
+	  -f tests/fixed_stack.awk $(FX)/m0/panelcut.ci > $(FX)/m0/stack.txt; rc=$$?; \
+	  grep -v '^stack ' $(FX)/m0/stack.txt; sort -k2,2n $(FX)/m0/stack.txt | grep '^stack ' | tail -3 | sed 's/^/  /'; \
+	  echo "  (every public call: $(FX)/m0/stack.txt)"; exit $$rc
+
+$(FX)/armel/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(FX)/armel/tests
+	$(ARM_CC) $(APPFLAGS) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
+
+# Each armel test runs through a two-line wrapper (qemu-arm -L SYSROOT BIN),
+# so tests/run.sh counts it like any other.
+test-armel: check-stb $(ARM_TESTS)
+	@test "$(FIXED)" = 1 || { echo "test-armel: use make FIXED=1 test-armel (or make check-fixed)"; exit 1; }
+	@mkdir -p $(FX)/armel/run
+	@for t in $(ARM_TESTS); do w=$(FX)/armel/run/$${t##*/}; \
+	  printf '#!/bin/sh\nexec %s %s "$$@"\n' '$(QEMU_RUN)' "$$t" > $$w; chmod +x $$w; done
+	@sh tests/run.sh $(patsubst $(FX)/armel/tests/%,$(FX)/armel/run/%,$(ARM_TESTS))
+
+# ---- fixed vs float agreement, and determinism across x86-64 / armel -------
+build/agree/tool-float: tests/fixed_agree_tool.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p build/agree
+	$(CC) $(APPFLAGS) -UPANELCUT_FIXED $< panelcut.c $(LDLIBS) -o $@
+build/agree/tool-fixed: tests/fixed_agree_tool.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p build/agree
+	$(CC) $(APPFLAGS) -DPANELCUT_FIXED $< panelcut.c $(LDLIBS) -o $@
+build/agree/tool-fixed-armel: tests/fixed_agree_tool.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p build/agree
+	$(ARM_CC) $(APPFLAGS) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
+build/agree/cmp: tests/fixed_agree_cmp.c tests/pct_eval.h tests/pct_json.h
+	@mkdir -p build/agree
+	$(CC) $(APPFLAGS) $< $(LDLIBS) -o $@
+
+fixed-agree: check-stb build/agree/tool-float build/agree/tool-fixed build/agree/cmp
+	build/agree/tool-float --quiet -o build/agree/float.txt $(AGREE_SHEETS)
+	build/agree/tool-fixed --quiet -o build/agree/fixed.txt $(AGREE_SHEETS)
+	build/agree/cmp build/agree/float.txt build/agree/fixed.txt
+
+fixed-determinism: check-stb check-fixed-tools build/agree/tool-fixed build/agree/tool-fixed-armel
+	@rm -rf build/agree/json-x86 build/agree/json-armel; mkdir -p build/agree/json-x86 build/agree/json-armel
+	build/agree/tool-fixed --quiet --json build/agree/json-x86 -o build/agree/det-x86.txt $(DETERMINISM_SHEETS)
+	$(QEMU_RUN) build/agree/tool-fixed-armel --quiet --json build/agree/json-armel -o build/agree/det-armel.txt $(DETERMINISM_SHEETS)
+	@rc=0; for s in $(DETERMINISM_SHEETS); do n=$$(basename $$s .json); \
+	  if cmp build/agree/json-x86/$$n.json build/agree/json-armel/$$n.json; then \
+	    echo "ok   $$n.json identical on x86-64 and armel ($$(wc -c < build/agree/json-x86/$$n.json) bytes, $$(grep -o '"segments"' build/agree/json-x86/$$n.json | wc -l) panels)"; \
+	  else echo "FAIL $$n.json differs between x86-64 and armel"; rc=1; fi; done; \
+	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-x86.txt > build/agree/det-x86.cmp; \
+	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-armel.txt > build/agree/det-armel.cmp; \
+	  if cmp build/agree/det-x86.cmp build/agree/det-armel.cmp; then echo "ok   the sampled outlines (0.5 px) are identical too"; \
+	  else echo "FAIL the sampled outlines differ between x86-64 and armel"; rc=1; fi; exit $$rc
