@@ -3022,6 +3022,8 @@ static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc
     q->a = PC__DIV(m[0][3], m[0][0]);
     q->b = PC__DIV(m[1][3], m[1][1]);
     q->c = PC__DIV(m[2][3], m[2][2]);
+    /* an ill-conditioned fit (a near-degenerate side) is no use */
+    if (pc_r_abs(q->a) > PC_RI(1000) || pc_r_abs(q->b) > PC_RI(1000) || pc_r_abs(q->c) > PC_RI(1000)) return 0;
     return 1;
 }
 
@@ -3041,22 +3043,28 @@ static int pc__quad_meet(const pc__quad *qa, const pc__quad *qb, pc_point *x)
     pc_real tb = PC__MUL(x->x - qb->o.x, qb->d.x) + PC__MUL(x->y - qb->o.y, qb->d.y);
     pc_real h = PC_RQ(1, 4);
     int it;
+    if (pc_r_abs(ta) > PC_RI(4000) || pc_r_abs(tb) > PC_RI(4000)) return 0;
     for (it = 0; it < 8; it++) {
         pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
         pc_point pa2 = pc__quad_at(qa, ta + h), pb2 = pc__quad_at(qb, tb + h);
-        pc_real fx = pa.x - pb.x, fy = pa.y - pb.y;
-        pc_real j11 = PC__DIV(pa2.x - pa.x, h), j12 = -PC__DIV(pb2.x - pb.x, h);
-        pc_real j21 = PC__DIV(pa2.y - pa.y, h), j22 = -PC__DIV(pb2.y - pb.y, h);
-        pc_real det = PC__MUL(j11, j22) - PC__MUL(j12, j21), da, db;
+        /* saturating differences: a wild step must not overflow Q16.16 */
+        pc_real fx = pc_r_sub(pa.x, pb.x), fy = pc_r_sub(pa.y, pb.y);
+        pc_real j11 = PC__DIV(pc_r_sub(pa2.x, pa.x), h), j12 = -PC__DIV(pc_r_sub(pb2.x, pb.x), h);
+        pc_real j21 = PC__DIV(pc_r_sub(pa2.y, pa.y), h), j22 = -PC__DIV(pc_r_sub(pb2.y, pb.y), h);
+        pc_real det = pc_r_sub(PC__MUL(j11, j22), PC__MUL(j12, j21)), da, db;
         if (pc_r_abs(det) < PC_RQ(1, 10000)) return 0;
-        da = PC__DIV(PC__MUL(j22, fx) - PC__MUL(j12, fy), det);
-        db = PC__DIV(PC__MUL(j11, fy) - PC__MUL(j21, fx), det);
+        da = PC__DIV(pc_r_sub(PC__MUL(j22, fx), PC__MUL(j12, fy)), det);
+        db = PC__DIV(pc_r_sub(PC__MUL(j11, fy), PC__MUL(j21, fx)), det);
+        /* a diverging step (nearly parallel sides) gives up before the
+           parameters leave any sane range (and Q16.16's) */
+        if (pc_r_abs(da) > PC_RI(1000) || pc_r_abs(db) > PC_RI(1000)) return 0;
         ta -= da; tb -= db;
+        if (pc_r_abs(ta) > PC_RI(4000) || pc_r_abs(tb) > PC_RI(4000)) return 0;
         if (pc_r_abs(da) + pc_r_abs(db) < PC_RQ(1, 1000)) break;
     }
     {
         pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
-        if (pc__hypot(pa.x - pb.x, pa.y - pb.y) > PC_RQ(1, 2)) return 0;
+        if (pc__hypot(pc_r_sub(pa.x, pb.x), pc_r_sub(pa.y, pb.y)) > PC_RQ(1, 2)) return 0;
         x->x = (pa.x + pb.x) / 2; x->y = (pa.y + pb.y) / 2;
     }
     return 1;
@@ -3424,6 +3432,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
             px = PC__DIV(PC__MUL(lines[i].rho, sj) - PC__MUL(lines[j].rho, si_), den);
             py = PC__DIV(PC__MUL(lines[j].rho, ci_) - PC__MUL(lines[i].rho, cj), den);
+            /* the apex must lie inside z, so inside its box (also keeps Q16.16 in range) */
+            if (px < 0 || py < 0 || px > PC_RI(bw) || py > PC_RI(bh)) continue;
             apex.x = px + PC_RI(bx0); apex.y = py + PC_RI(by0);
             if (!pc__inside(z, n, apex)) continue;
             di.x = -si_; di.y = ci_; dj.x = -sj; dj.y = cj;
