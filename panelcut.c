@@ -2191,7 +2191,7 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
         int est = 0;
         half = 320;
         for (;;) {
-            int box[4], edge = 0, next = 2 * half;
+            int box[4] = {0, 0, 0, 0}, edge = 0, next = 2 * half;
             pc__rough_centred(r, cx, cy, half, W, H);
             if (p->edge == PC_EDGE_AUTO) {
                 if (r->kind == PC_EDGE_AUTO)
