@@ -57,6 +57,7 @@ static const char *main_help =
     "  resize    panels of a panelcut JSON moved onto another size or body by a\n"
     "            tape, point pairs or a landmark warp (JSON, SVG or DXF)\n"
     "  body      a body mesh's front/side view as a PNG, or its girth at a height\n"
+    "  auto      every panel of a whole sheet, no clicks (scale from a test box)\n"
     "\n"
     "`panelcut COMMAND --help` describes a command. Exit status: 0 success,\n"
     "1 bad input (the message names the file, argument or failed stage),\n"
@@ -463,6 +464,108 @@ static int cmd_extract(int argc, char **argv)
             fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
             return EXIT_BAD;
         }
+    }
+    return 0;
+}
+
+/* ---- auto: every panel of a sheet, no clicks (pc_find_panels) ---------------- */
+static const char *auto_help =
+    "usage: panelcut auto IMAGE [--dpi N | --px-per-mm S] [--edge line|fill|auto]\n"
+    "                     [--test-box W,H] [-q] [-o OUT]\n"
+    "\n"
+    "Finds every panel of a whole sheet (text, legends, arrows, the test box and\n"
+    "small marks left out), in reading order. The scale is the one given, else\n"
+    "the printed test box's (inner box W x H mm, default 100,50).\n"
+    "OUT: .json (default: standard output), .svg, .dxf or .png.\n";
+
+static int cmd_auto(int argc, char **argv)
+{
+    static const char *cmd = "auto";
+    const char *image = NULL, *out = NULL;
+    double px_per_mm = 0, v, bw = 0, bh = 0;
+    pc_edge_kind edge = PC_EDGE_AUTO;
+    int i, w, h, ch, fmt, n = 0, quiet = 0, ok;
+    unsigned char *pixels, *grey;
+    pc_image view;
+    pc_sheet_params sp;
+    pc_sheet_result info;
+    pc_panel *panels = NULL;
+    pc_sheet_info sheet;
+    pc_status st;
+    const char *why = NULL;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *val = NULL;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(auto_help, stdout); return 0; }
+        if (is_opt(a, "--dpi", &val) || is_opt(a, "--px-per-mm", &val)) {
+            int dpi = !strncmp(a, "--dpi", 5);
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
+            if (!pc_cli_number(val, &v) || v <= 0 || v > 100000) return usage_error(cmd, "wants a positive number, got", val);
+            px_per_mm = dpi ? v / 25.4 : v;
+        } else if (is_opt(a, "--edge", &val)) {
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
+            if (!strcmp(val, "line")) edge = PC_EDGE_LINE;
+            else if (!strcmp(val, "fill")) edge = PC_EDGE_FILL;
+            else if (!strcmp(val, "auto")) edge = PC_EDGE_AUTO;
+            else return usage_error(cmd, "--edge wants line, fill or auto, got", val);
+        } else if (is_opt(a, "--test-box", &val)) {
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
+            if (!pc_cli_pair(val, &bw, &bh) || bw <= 0 || bh <= 0 || bw > 10000 || bh > 10000)
+                return usage_error(cmd, "--test-box wants W,H in mm, got", val);
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
+        else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) {
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", "-o"); val = argv[++i]; }
+            out = val;
+        } else if (a[0] == '-' && a[1] != 0) return usage_error(cmd, "unknown option", a);
+        else if (image) return usage_error(cmd, "more than one IMAGE", a);
+        else image = a;
+    }
+    (void)quiet;
+    if (!image) return usage_error(cmd, "missing IMAGE", NULL);
+    if (out && !*out) return usage_error(cmd, "empty output name", NULL);
+    fmt = output_format(out, 1);
+    if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
+    if (out && !strcmp(out, "-")) out = NULL;
+    pixels = stbi_load(image, &w, &h, &ch, 0);
+    if (!pixels) {
+        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, stbi_failure_reason());
+        return EXIT_BAD;
+    }
+    view.width = w; view.height = h; view.stride = w * ch; view.channels = ch; view.data = pixels;
+    st = pc_image_check(&view);
+    grey = st == PC_OK ? (unsigned char *)malloc((size_t)w * (size_t)h) : NULL;
+    if (st == PC_OK && !grey) st = PC_ERR_NOMEM;
+    if (st == PC_OK) st = pc_grey(&view, grey, w);
+    stbi_image_free(pixels);
+    if (st != PC_OK) {
+        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, image, pc_status_str(st));
+        free(grey);
+        return EXIT_BAD;
+    }
+    view.stride = w; view.channels = 1; view.data = grey;
+    memset(&sp, 0, sizeof sp);
+    sp.extract.edge = edge;
+    sp.extract.px_per_mm = pc_cli_real(px_per_mm);
+    sp.test_box_w_mm = pc_cli_real(bw);
+    sp.test_box_h_mm = pc_cli_real(bh);
+    memset(&info, 0, sizeof info);
+    st = pc_find_panels(&view, &sp, NULL, &panels, &n, &info);
+    if (st != PC_OK) {
+        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, image, pc_status_str(st));
+        free(grey);
+        return EXIT_BAD;
+    }
+    if (!quiet)
+        fprintf(stderr, "panelcut: %s: %d panels%s%s\n", cmd, n,
+                info.scale_source == PC_SCALE_TEST_BOX ? ", scale from the test box" : "",
+                info.failed ? " (some seeds not extracted)" : "");
+    sheet.width = w; sheet.height = h; sheet.px_per_mm = info.px_per_mm;
+    if (fmt == FMT_PNG) { ok = write_png(out, grey, w, h, panels, n); if (!ok) why = "cannot write PNG"; }
+    else ok = write_panels(out, fmt, &sheet, panels, n, &why);
+    pc_sheet_free(panels, n, &info);
+    free(grey);
+    if (!ok) {
+        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
+        return EXIT_BAD;
     }
     return 0;
 }
@@ -881,5 +984,6 @@ int main(int argc, char **argv)
     if (!strcmp(argv[1], "extract")) return cmd_extract(argc - 2, argv + 2);
     if (!strcmp(argv[1], "resize")) return cmd_resize(argc - 2, argv + 2);
     if (!strcmp(argv[1], "body")) return cmd_body(argc - 2, argv + 2);
+    if (!strcmp(argv[1], "auto")) return cmd_auto(argc - 2, argv + 2);
     return usage_error(NULL, "unknown command", argv[1]);
 }

@@ -241,5 +241,11 @@ if [ -f "$BODY" ]; then
   run body_bad_view         2 '--view wants' -- body "$BODY" --view top --px-per-mm 1 -o "$TMP/f.png"
 fi
 
+# auto: every panel of a sheet (gen-multi: 4 panels, no test box)
+run auto_gen_multi          0 '' -- auto fixtures/gen-multi.png -q -o "$TMP/auto.json"
+check auto_finds_4_panels   test "$(grep -o '"id": [0-9]*' "$TMP/auto.json" | wc -l)" -eq 4
+run auto_missing_image      2 'missing IMAGE' -- auto
+run auto_bad_test_box       2 '--test-box' -- auto fixtures/gen-multi.png --test-box 0,5
+
 echo "RESULT $passed $failed"
 [ "$failed" -eq 0 ]
