@@ -110,7 +110,7 @@ static void extract_case(const char *name, const pc_image *img, pc_point click, 
     g_calls++;
     if (getenv("PCT_VERBOSE"))
         printf("    %s at (%.1f, %.1f) edge %d gvf %d snake %d: %s, %.2f s, %d rough points, region %dx%d\n", name,
-               (double)click.x, (double)click.y, (int)p->edge, p->gvf_iterations, p->snake_iterations,
+               (double)click.x / (double)PC_REAL_ONE, (double)click.y / (double)PC_REAL_ONE, (int)p->edge, p->gvf_iterations, p->snake_iterations,
                pc_status_str(s), dt, pn.diag.rough_points, pn.diag.region_w, pn.diag.region_h);
     CHECK(status_known(s), "%s: status %d", name, (int)s);
     if (status_known(s)) st_hist[s]++;
@@ -166,6 +166,9 @@ static void extract_all(const adv_img *im, int extreme)
             if (x > im->w - 1) x = im->w - 1;
             if (y > im->h - 1) y = im->h - 1;
         }
+        /* under sanitizers / valgrind: three of the seven positions */
+        if (pct_quick() && ((k >= 3 && k <= 6) || k == 11)) continue;
+        if (pct_quick() && (size_t)im->w * im->h > 30000 && k != 0 && k != 7 && k != 8) continue;
         memset(&p, 0, sizeof p);
         if (k == 7) p.edge = PC_EDGE_LINE;
         if (k == 8) p.edge = PC_EDGE_FILL;

@@ -93,10 +93,12 @@ TEST(extraction_fails_cleanly_at_every_allocation_small_panel)
     c.img.width = w; c.img.height = h; c.img.stride = w; c.img.channels = 1; c.img.data = g;
     c.click = click;
     sweep_extract(&c, 0);
-    sweep_extract(&c, 1);
-    c.name = "small panel (RGB)";
-    c.img.stride = 3 * w; c.img.channels = 3; c.img.data = rgb;
-    sweep_extract(&c, 0);
+    if (!pct_quick()) {   /* the plain build only: ~40% of the sweep's time under ASan */
+        sweep_extract(&c, 1);
+        c.name = "small panel (RGB)";
+        c.img.stride = 3 * w; c.img.channels = 3; c.img.data = rgb;
+        sweep_extract(&c, 0);
+    }
     c.name = "small panel (no darts)";
     c.img.stride = w; c.img.channels = 1; c.img.data = g;
     c.p.no_darts = 1;
