@@ -317,6 +317,41 @@ static int is_opt(const char *a, const char *name, const char **inline_val)
     return 0;
 }
 
+/* Loads IMAGE with stb_image and converts it to 8-bit grey; NULL (and a
+   one-line message naming the command and the file) on failure. */
+static unsigned char *load_grey(const char *cmd, const char *image, int *w, int *h)
+{
+    int ch;
+    pc_image view;
+    pc_status st;
+    unsigned char *grey, *pixels = stbi_load(image, w, h, &ch, 0);
+    if (!pixels) {
+        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, stbi_failure_reason());
+        return NULL;
+    }
+    view.width = *w; view.height = *h; view.stride = *w * ch; view.channels = ch; view.data = pixels;
+    st = pc_image_check(&view);
+    if (st != PC_OK) {
+        fprintf(stderr, "panelcut: %s: %s: image %dx%d: %s\n", cmd, image, *w, *h, pc_status_str(st));
+        stbi_image_free(pixels);
+        return NULL;
+    }
+    grey = (unsigned char *)malloc((size_t)*w * (size_t)*h);
+    if (!grey) {
+        fprintf(stderr, "panelcut: %s: %s: out of memory for a %dx%d image\n", cmd, image, *w, *h);
+        stbi_image_free(pixels);
+        return NULL;
+    }
+    st = pc_grey(&view, grey, *w);
+    stbi_image_free(pixels);
+    if (st != PC_OK) {
+        fprintf(stderr, "panelcut: %s: %s: grey conversion: %s\n", cmd, image, pc_status_str(st));
+        free(grey);
+        return NULL;
+    }
+    return grey;
+}
+
 static int cmd_extract(int argc, char **argv)
 {
     static const char *cmd = "extract";
@@ -325,8 +360,8 @@ static int cmd_extract(int argc, char **argv)
     double px_per_mm = 0, err_max = 0, v;
     pc_edge_kind edge = PC_EDGE_AUTO;
     const char *image = NULL, *out = NULL;
-    unsigned char *pixels, *grey;
-    int w, h, ch;
+    unsigned char *grey;
+    int w, h;
     pc_image view;
     pc_status st;
     pc_panel *panels;
@@ -388,31 +423,9 @@ static int cmd_extract(int argc, char **argv)
     if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
     if (out && !strcmp(out, "-")) out = NULL;
 
-    pixels = stbi_load(image, &w, &h, &ch, 0);
-    if (!pixels) {
-        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, stbi_failure_reason());
-        return EXIT_BAD;
-    }
-    view.width = w; view.height = h; view.stride = w * ch; view.channels = ch; view.data = pixels;
-    st = pc_image_check(&view);
-    if (st != PC_OK) {
-        fprintf(stderr, "panelcut: %s: %s: image %dx%d: %s\n", cmd, image, w, h, pc_status_str(st));
-        stbi_image_free(pixels);
-        return EXIT_BAD;
-    }
-    grey = (unsigned char *)malloc((size_t)w * (size_t)h);
-    if (!grey) {
-        fprintf(stderr, "panelcut: %s: %s: out of memory for a %dx%d image\n", cmd, image, w, h);
-        stbi_image_free(pixels);
-        return EXIT_BAD;
-    }
-    st = pc_grey(&view, grey, w);
-    stbi_image_free(pixels);
-    if (st != PC_OK) {
-        fprintf(stderr, "panelcut: %s: %s: grey conversion: %s\n", cmd, image, pc_status_str(st));
-        free(grey);
-        return EXIT_BAD;
-    }
+    grey = load_grey(cmd, image, &w, &h);
+    if (!grey) return EXIT_BAD;
+    view.width = w; view.height = h;
     view.stride = w; view.channels = 1; view.data = grey;
 
     panels = (pc_panel *)calloc((size_t)n_clicks, sizeof *panels);
@@ -484,8 +497,8 @@ static int cmd_auto(int argc, char **argv)
     const char *image = NULL, *out = NULL;
     double px_per_mm = 0, v, bw = 0, bh = 0;
     pc_edge_kind edge = PC_EDGE_AUTO;
-    int i, w, h, ch, fmt, n = 0, quiet = 0, ok;
-    unsigned char *pixels, *grey;
+    int i, w, h, fmt, n = 0, quiet = 0, ok;
+    unsigned char *grey;
     pc_image view;
     pc_sheet_params sp;
     pc_sheet_result info;
@@ -525,22 +538,9 @@ static int cmd_auto(int argc, char **argv)
     fmt = output_format(out, 1);
     if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
     if (out && !strcmp(out, "-")) out = NULL;
-    pixels = stbi_load(image, &w, &h, &ch, 0);
-    if (!pixels) {
-        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, stbi_failure_reason());
-        return EXIT_BAD;
-    }
-    view.width = w; view.height = h; view.stride = w * ch; view.channels = ch; view.data = pixels;
-    st = pc_image_check(&view);
-    grey = st == PC_OK ? (unsigned char *)malloc((size_t)w * (size_t)h) : NULL;
-    if (st == PC_OK && !grey) st = PC_ERR_NOMEM;
-    if (st == PC_OK) st = pc_grey(&view, grey, w);
-    stbi_image_free(pixels);
-    if (st != PC_OK) {
-        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, image, pc_status_str(st));
-        free(grey);
-        return EXIT_BAD;
-    }
+    grey = load_grey(cmd, image, &w, &h);
+    if (!grey) return EXIT_BAD;
+    view.width = w; view.height = h;
     view.stride = w; view.channels = 1; view.data = grey;
     memset(&sp, 0, sizeof sp);
     sp.extract.edge = edge;
