@@ -201,7 +201,7 @@ M0_WARN   = $(filter-out -Werror,$(WARN)) -Wvla -Werror=vla
 FX        = build/fixed
 ARM_TESTS = $(patsubst tests/%.c,$(FX)/armel/tests/%,$(TEST_SRC))
 AGREE_SHEETS ?= $(wildcard fixtures/gen-*.json) $(filter-out %/resize.json,$(wildcard fixtures/patterns-dev/*.json))
-DETERMINISM_SHEETS ?= fixtures/gen-line-block.json fixtures/gen-fill-mat.json
+DETERMINISM_SHEETS ?= fixtures/gen-line-block.json fixtures/gen-fill-mat.json fixtures/gen-multi.json
 
 .PHONY: check-fixed check-fixed-tools check-fixed-armel check-fixed-m0 check-fixed-source test-armel fixed-agree fixed-determinism
 
@@ -209,15 +209,18 @@ check-fixed-tools:
 	@for t in $(ARM_CC) $(ARM_NM) $(M0_CC) $(M0_NM) $(M0_SIZE) $(QEMU_ARM); do command -v $$t >/dev/null 2>&1 || \
 	 { echo "check-fixed: $$t not found: apt-get install gcc-arm-linux-gnueabi libc6-dev-armel-cross gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user"; exit 1; }; done
 
+# Every step runs; the target fails at the end if any did.
 check-fixed: check-fixed-tools
-	@echo "== check-fixed 0/3: no floating type, literal or math call in the preprocessed PANELCUT_FIXED panelcut.c"
-	@$(MAKE) --no-print-directory check-fixed-source
-	@echo "== check-fixed 1/3: armel (soft-float ARM) symbols"
-	@$(MAKE) --no-print-directory check-fixed-armel
-	@echo "== check-fixed 2/3: Cortex-M0"
-	@$(MAKE) --no-print-directory check-fixed-m0
-	@echo "== check-fixed 3/3: the FIXED=1 test suite on armel under $(QEMU_ARM)"
-	@$(MAKE) --no-print-directory FIXED=1 test-armel
+	@rc=0; \
+	echo "== check-fixed 0/3: no floating type, literal or math call in the preprocessed PANELCUT_FIXED panelcut.c"; \
+	$(MAKE) --no-print-directory check-fixed-source || rc=1; \
+	echo "== check-fixed 1/3: armel (soft-float ARM) symbols"; \
+	$(MAKE) --no-print-directory check-fixed-armel || rc=1; \
+	echo "== check-fixed 2/3: Cortex-M0"; \
+	$(MAKE) --no-print-directory check-fixed-m0 || rc=1; \
+	echo "== check-fixed 3/3: the FIXED=1 test suite on armel under $(QEMU_ARM)"; \
+	$(MAKE) --no-print-directory FIXED=1 test-armel || rc=1; \
+	if [ $$rc -eq 0 ]; then echo "check-fixed: ok"; else echo "check-fixed: FAILED (see above)"; fi; exit $$rc
 
 check-fixed-source:
 	@mkdir -p $(FX)
@@ -252,7 +255,7 @@ check-fixed-m0: $(FX)/m0/panelcut.o
 
 $(FX)/armel/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(FX)/armel/tests
-	$(ARM_CC) $(APPFLAGS) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
+	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
 
 # Each armel test runs through a two-line wrapper (qemu-arm -L SYSROOT BIN),
 # so tests/run.sh counts it like any other.

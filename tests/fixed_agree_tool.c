@@ -36,7 +36,7 @@ static double from_real(pc_real v) { return (double)v; }
 #endif
 
 static int file_write(void *user, const void *data, size_t n)
-{ return fwrite(data, 1, n, (FILE *)user) == n ? 0 : -1; }
+{ return fwrite(data, 1, n, (FILE *)user) == n; } /* non-zero = success */
 
 static const char *base_name(const char *p) { const char *s = strrchr(p, '/'); return s ? s + 1 : p; }
 
