@@ -291,7 +291,7 @@ fixed-determinism: check-stb check-fixed-tools build/agree/tool-fixed build/agre
 	$(QEMU_RUN) build/agree/tool-fixed-armel --quiet --json build/agree/json-armel -o build/agree/det-armel.txt $(DETERMINISM_SHEETS)
 	@rc=0; for s in $(DETERMINISM_SHEETS); do n=$$(basename $$s .json); \
 	  if cmp build/agree/json-x86/$$n.json build/agree/json-armel/$$n.json; then \
-	    echo "ok   $$n.json identical on x86-64 and armel ($$(wc -c < build/agree/json-x86/$$n.json) bytes, $$(grep -o '"segments"' build/agree/json-x86/$$n.json | wc -l) panels)"; \
+	    echo "ok   $$n.json identical on x86-64 and armel ($$(wc -c < build/agree/json-x86/$$n.json) bytes, $$(grep -o '"id"' build/agree/json-x86/$$n.json | wc -l) panels)"; \
 	  else echo "FAIL $$n.json differs between x86-64 and armel"; rc=1; fi; done; \
 	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-x86.txt > build/agree/det-x86.cmp; \
 	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-armel.txt > build/agree/det-armel.cmp; \
