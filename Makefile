@@ -293,7 +293,7 @@ fixed-determinism: check-stb check-fixed-tools build/agree/tool-fixed build/agre
 	  if cmp build/agree/json-x86/$$n.json build/agree/json-armel/$$n.json; then \
 	    echo "ok   $$n.json identical on x86-64 and armel ($$(wc -c < build/agree/json-x86/$$n.json) bytes, $$(grep -o '"id"' build/agree/json-x86/$$n.json | wc -l) panels)"; \
 	  else echo "FAIL $$n.json differs between x86-64 and armel"; rc=1; fi; done; \
-	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-x86.txt > build/agree/det-x86.cmp; \
-	  sed '/^panel /s/ [^ ]*$$//' build/agree/det-armel.txt > build/agree/det-armel.cmp; \
+	  sed '/^panel /s/ [^ ]* [^ ]*$$//' build/agree/det-x86.txt > build/agree/det-x86.cmp; \
+	  sed '/^panel /s/ [^ ]* [^ ]*$$//' build/agree/det-armel.txt > build/agree/det-armel.cmp; \
 	  if cmp build/agree/det-x86.cmp build/agree/det-armel.cmp; then echo "ok   the sampled outlines (0.5 px) are identical too"; \
 	  else echo "FAIL the sampled outlines differ between x86-64 and armel"; rc=1; fi; exit $$rc

@@ -23,7 +23,7 @@
 typedef struct Block {
     char sheet[128], name[128], status[64];
     int n, nd;
-    double truth, ms;
+    double truth, ms, peak;
     pct_pt *p, *d;
 } Block;
 
@@ -41,8 +41,8 @@ static int block_read(FILE *f, Block *b)
         if (!strncmp(line, "build ", 6)) continue;
         return -1;
     }
-    if (sscanf(line, "panel %127s %127s %63s %d %d %lf %lf", b->sheet, b->name, b->status, &b->n, &b->nd, &b->truth, &b->ms) != 7
-        || b->n < 0 || b->nd < 0) return -1;
+    if (sscanf(line, "panel %127s %127s %63s %d %d %lf %lf %lf", b->sheet, b->name, b->status, &b->n, &b->nd, &b->truth, &b->ms,
+               &b->peak) < 7 || b->n < 0 || b->nd < 0) return -1;
     b->p = (pct_pt *)malloc(((size_t)b->n + 1) * sizeof *b->p);
     b->d = (pct_pt *)malloc(((size_t)b->nd + 1) * sizeof *b->d);
     if (!b->p || !b->d) return -1;
@@ -60,6 +60,8 @@ int main(int argc, char **argv)
     FILE *A, *B;
     int i, panels = 0, both_ok = 0, agree = 0, fail = 0, st_diff = 0, dart_diff = 0, over_mean = 0, over_max = 0;
     int truth_n = 0;
+    double peak_max = 0, peak_sum = 0;
+    char peak_at[260] = "-";
     double sum_mean = 0, worst_mean = 0, worst_max = 0, sum_truth_a = 0, sum_truth_b = 0, ms_a = 0, ms_b = 0;
     char worst_mean_at[260] = "-", worst_max_at[260] = "-";
     for (i = 1; i < argc; i++) {
@@ -88,6 +90,8 @@ int main(int argc, char **argv)
         }
         panels++;
         ms_a += a.ms; ms_b += b.ms;
+        peak_sum += b.peak;
+        if (b.peak > peak_max) { peak_max = b.peak; snprintf(peak_at, sizeof peak_at, "%s %s", b.sheet, b.name); }
         ok_a = !strcmp(a.status, "ok") && a.n > 0; ok_b = !strcmp(b.status, "ok") && b.n > 0;
         if (strcmp(a.status, b.status)) { st_diff++; bad = 1; }
         if (ok_a && ok_b) {
@@ -131,6 +135,9 @@ int main(int argc, char **argv)
         printf("  mean_t2p against the truth (panels both builds extracted): float %.4f px, fixed %.4f px\n",
                sum_truth_a / truth_n, sum_truth_b / truth_n);
     printf("  extraction time: float %.1f s, fixed %.1f s (ratio %.2f)\n", ms_a / 1000, ms_b / 1000, ms_a > 0 ? ms_b / ms_a : 0);
+    if (panels)
+        printf("  fixed build's peak heap per extraction: mean %.1f MB, largest %.1f MB (%s)\n",
+               peak_sum / panels / 1048576.0, peak_max / 1048576.0, peak_at);
     printf("fixed-agree: %d panels, %d agree, %d fail\n", panels, agree, fail);
     return fail ? 1 : 0;
 }

@@ -4,20 +4,22 @@
    (the sheet's px_per_mm, edge kind AUTO, as tests/eval.c does) and writes
 
      outlines as text (-o FILE, default stdout), one block per panel:
-       panel SHEET NAME STATUS N_POINTS N_DARTS MEAN_T2P_VS_TRUTH MS
+       panel SHEET NAME STATUS N_POINTS N_DARTS MEAN_T2P_VS_TRUTH MS PEAK_BYTES
        p X Y        N_POINTS times: pc_panel_sample at 0.5 px
        d X Y        N_DARTS times: the dart apexes
      and, with --json DIR, DIR/SHEET.json: pc_write_json of the sheet's panels
      that extracted (the determinism check compares these byte for byte).
 
    Coordinates are printed with %.6f of the exact value (a Q16.16 value is
-   v / 65536, exact in a double). tests/fixed_agree_cmp.c compares two such
+   v / 65536, exact in a double). PEAK_BYTES is the most heap the extraction
+   held at once (a counting allocator; pointer-size dependent). tests/fixed_agree_cmp.c compares two such
    files. Usage: fixed_agree_tool [-o FILE] [--json DIR] [--quiet] SHEET.json...
    Exit status 0 when every sheet was read (failed extractions are data, not
    errors), 2 on usage or I/O errors. */
 #define _POSIX_C_SOURCE 200809L
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +39,28 @@ static double from_real(pc_real v) { return (double)v; }
 
 static int file_write(void *user, const void *data, size_t n)
 { return fwrite(data, 1, n, (FILE *)user) == n; } /* non-zero = success */
+
+/* Counting allocator: the peak of live bytes (a 16-byte size header per block). */
+#define COUNT_HDR 16
+typedef struct Count { size_t live, peak; } Count;
+static void *count_alloc(void *user, size_t n)
+{
+    Count *c = (Count *)user;
+    size_t *b = (size_t *)malloc(n + COUNT_HDR);
+    if (!b) return NULL;
+    *b = n; c->live += n;
+    if (c->live > c->peak) c->peak = c->live;
+    return (char *)b + COUNT_HDR;
+}
+static void count_free(void *user, void *ptr)
+{
+    Count *c = (Count *)user;
+    size_t *b;
+    if (!ptr) return;
+    b = (size_t *)(void *)((char *)ptr - COUNT_HDR);
+    c->live -= *b;
+    free(b);
+}
 
 static const char *base_name(const char *p) { const char *s = strrchr(p, '/'); return s ? s + 1 : p; }
 
@@ -74,11 +98,14 @@ static int run_sheet(const char *json, FILE *out, const char *json_dir, int quie
         pct_score s;
         clock_t t0;
         double ms;
+        Count cnt = { 0, 0 };
+        pc_allocator al;
+        al.alloc = count_alloc; al.free = count_free; al.user = &cnt;
         memset(&p, 0, sizeof p); memset(&panel, 0, sizeof panel); memset(&s, 0, sizeof s);
         img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
         p.px_per_mm = to_real(sh.px_per_mm);
         t0 = clock();
-        st = pc_extract_panel(&img, pc_point_make(to_real(t->click.x), to_real(t->click.y)), &p, NULL, &panel);
+        st = pc_extract_panel(&img, pc_point_make(to_real(t->click.x), to_real(t->click.y)), &p, &al, &panel);
         ms = 1000.0 * (double)(clock() - t0) / CLOCKS_PER_SEC;
         if (st == PC_OK) {
             pc_status ss = pc_panel_sample(&panel, to_real(0.5), NULL, &pts, &n);
@@ -91,18 +118,18 @@ static int run_sheet(const char *json, FILE *out, const char *json_dir, int quie
                 for (k = 0; k < n; k++) { pp[k].x = from_real(pts[k].x); pp[k].y = from_real(pts[k].y); }
                 for (k = 0; k < panel.n_darts; k++) { ap[k].x = from_real(panel.darts[k].apex.x); ap[k].y = from_real(panel.darts[k].apex.y); }
                 pct_score_panel(t, pp, n, ap, panel.n_darts, &s);
-                fprintf(out, "panel %s %s ok %d %d %.6f %.1f\n", name, t->name[0] ? t->name : "-", n, panel.n_darts,
-                        s.ok ? s.mean_t2p : -1.0, ms);
+                fprintf(out, "panel %s %s ok %d %d %.6f %.1f %lu\n", name, t->name[0] ? t->name : "-", n, panel.n_darts,
+                        s.ok ? s.mean_t2p : -1.0, ms, (unsigned long)cnt.peak);
                 for (k = 0; k < n; k++) fprintf(out, "p %.6f %.6f\n", pp[k].x, pp[k].y);
                 for (k = 0; k < panel.n_darts; k++) fprintf(out, "d %.6f %.6f\n", ap[k].x, ap[k].y);
-            } else fprintf(out, "panel %s %s %s 0 0 -1 %.1f\n", name, t->name[0] ? t->name : "-", "nomem", ms);
+            } else fprintf(out, "panel %s %s %s 0 0 -1 %.1f %lu\n", name, t->name[0] ? t->name : "-", "nomem", ms, (unsigned long)cnt.peak);
             free(pp); free(ap);
             panels[n_ok++] = panel;
         } else {
             char stname[64]; size_t q;
             snprintf(stname, sizeof stname, "%s", pc_status_str(st));
             for (q = 0; stname[q]; q++) if (stname[q] == ' ') stname[q] = '_';
-            fprintf(out, "panel %s %s %s 0 0 -1 %.1f\n", name, t->name[0] ? t->name : "-", stname, ms);
+            fprintf(out, "panel %s %s %s 0 0 -1 %.1f %lu\n", name, t->name[0] ? t->name : "-", stname, ms, (unsigned long)cnt.peak);
         }
         if (!quiet) fprintf(stderr, "  [%s] %s %s: %s, %d points, %d darts, %.0f ms\n", BUILD_NAME, name, t->name,
                             st == PC_OK ? "ok" : pc_status_str(st), n, st == PC_OK ? panels[n_ok - 1].n_darts : 0, ms);
