@@ -17,9 +17,15 @@
 #include <math.h>
 #include <time.h>
 
-#ifndef PCT_CALL_BOUND_S
-#define PCT_CALL_BOUND_S 30.0
-#endif
+/* seconds; the environment's PCT_CALL_BOUND_S overrides it (tests/valgrind.sh
+   sets 300: memcheck runs ~50x slower) */
+#define PCT_CALL_BOUND_S pct_bound()
+static double pct_bound(void)
+{
+    const char *e = getenv("PCT_CALL_BOUND_S");
+    double v = e ? atof(e) : 0;
+    return v > 0 ? v : 30.0;
+}
 
 static double now_s(void)
 {

@@ -8,7 +8,7 @@ passed=0; failed=0
 command -v "$VG" >/dev/null 2>&1 || { echo "valgrind not found (apt-get install valgrind)"; echo "0 passed, 1 failed"; exit 1; }
 for t in "$@"; do
   echo "== valgrind $t"
-  out=$(PCT_QUICK=1 "$VG" -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect \
+  out=$(PCT_QUICK=1 PCT_CALL_BOUND_S=300 "$VG" -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect \
         --show-leak-kinds=definite,indirect "$t" 2>&1); rc=$?
   printf '%s\n' "$out" | grep -v '^RESULT '
   res=$(printf '%s\n' "$out" | grep '^RESULT ' | tail -1)
