@@ -257,13 +257,17 @@ $(FX)/armel/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(FX)/armel/tests
 	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
 
-# Each armel test runs through a two-line wrapper (qemu-arm -L SYSROOT BIN),
-# so tests/run.sh counts it like any other.
+# Each armel test runs through a small wrapper (qemu-arm -L SYSROOT BIN), so
+# tests/run.sh counts it like any other. Emulation is about 5x slower than
+# the host (measured), so the per-call time bound of test_adversarial.c
+# (PCT_CALL_BOUND_S, 30 s natively) is raised for it.
+ARMEL_CALL_BOUND_S ?= 300
 test-armel: check-stb $(ARM_TESTS)
 	@test "$(FIXED)" = 1 || { echo "test-armel: use make FIXED=1 test-armel (or make check-fixed)"; exit 1; }
 	@mkdir -p $(FX)/armel/run
 	@for t in $(ARM_TESTS); do w=$(FX)/armel/run/$${t##*/}; \
-	  printf '#!/bin/sh\nexec %s %s "$$@"\n' '$(QEMU_RUN)' "$$t" > $$w; chmod +x $$w; done
+	  printf '#!/bin/sh\n: "$${PCT_CALL_BOUND_S:=%s}"; export PCT_CALL_BOUND_S\nexec %s %s "$$@"\n' \
+	    '$(ARMEL_CALL_BOUND_S)' '$(QEMU_RUN)' "$$t" > $$w; chmod +x $$w; done
 	@sh tests/run.sh $(patsubst $(FX)/armel/tests/%,$(FX)/armel/run/%,$(ARM_TESTS))
 
 # ---- fixed vs float agreement, and determinism across x86-64 / armel -------
