@@ -247,7 +247,7 @@ check-fixed-m0: $(FX)/m0/panelcut.o
 	@$(M0_SIZE) $(FX)/m0/panelcut.o
 	@echo "largest stack frames ($(FX)/m0/panelcut.su):"; sort -t'	' -k2,2n $(FX)/m0/panelcut.su | tail -5 | sed 's/^/  /'
 	@if grep -v '	static$$' $(FX)/m0/panelcut.su; then echo "FAIL frames above are dynamic or bounded (VLA/alloca)"; exit 1; fi
-	@echo "ok   every frame is static (no VLA or alloca; -Wvla -Werror)"
+	@echo "ok   every frame is static (no VLA or alloca; -Werror=vla)"
 	@awk -v roots="$$($(M0_NM) -g --defined-only $(FX)/m0/panelcut.o | awk '$$2 == "T" {print $$3}' | tr '\n' ' ')" \
 	  -f tests/fixed_stack.awk $(FX)/m0/panelcut.ci > $(FX)/m0/stack.txt; rc=$$?; \
 	  grep -v '^stack ' $(FX)/m0/stack.txt; sort -k2,2n $(FX)/m0/stack.txt | grep '^stack ' | tail -3 | sed 's/^/  /'; \
