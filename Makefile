@@ -209,6 +209,16 @@ check-fixed-tools:
 	@for t in $(ARM_CC) $(ARM_NM) $(M0_CC) $(M0_NM) $(M0_SIZE) $(QEMU_ARM); do command -v $$t >/dev/null 2>&1 || \
 	 { echo "check-fixed: $$t not found: apt-get install gcc-arm-linux-gnueabi libc6-dev-armel-cross gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user"; exit 1; }; done
 
+# The static proof (steps 0-2: source scan, armel and Cortex-M0 symbols,
+# M0 size/stack): a minute; this is what .ci/run runs. The emulated test
+# suite (step 3) takes over half an hour on 2 cores: `make check-fixed`.
+check-fixed-static: check-fixed-tools
+	@rc=0; \
+	$(MAKE) --no-print-directory check-fixed-source || rc=1; \
+	$(MAKE) --no-print-directory check-fixed-armel || rc=1; \
+	$(MAKE) --no-print-directory check-fixed-m0 || rc=1; \
+	if [ $$rc -eq 0 ]; then echo "check-fixed-static: ok"; else echo "check-fixed-static: FAILED (see above)"; fi; exit $$rc
+
 # Every step runs; the target fails at the end if any did.
 check-fixed: check-fixed-tools
 	@rc=0; \
