@@ -317,6 +317,22 @@ static int is_opt(const char *a, const char *name, const char **inline_val)
     return 0;
 }
 
+/* Writes the panels to OUT in format fmt (a PNG overlay needs the grey scan);
+   0, or EXIT_BAD after a one-line message. */
+static int emit_panels(const char *cmd, const char *out, int fmt, const unsigned char *grey,
+                       const pc_sheet_info *sheet, const pc_panel *panels, int n)
+{
+    const char *why = NULL;
+    int ok;
+    if (fmt == FMT_PNG) {
+        ok = write_png(out, grey, sheet->width, sheet->height, panels, n);
+        if (!ok) why = "cannot write PNG";
+    } else ok = write_panels(out, fmt, sheet, panels, n, &why);
+    if (ok) return 0;
+    fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
+    return EXIT_BAD;
+}
+
 /* Loads IMAGE with stb_image and converts it to 8-bit grey; NULL (and a
    one-line message naming the command and the file) on failure. */
 static unsigned char *load_grey(const char *cmd, const char *image, int *w, int *h)
@@ -464,21 +480,12 @@ static int cmd_extract(int argc, char **argv)
     sheet.height = h;
     sheet.px_per_mm = pc_cli_real(px_per_mm);
     {
-        int ok = 1;
-        const char *why = NULL;
-        if (fmt == FMT_PNG) {
-            ok = write_png(out, grey, w, h, panels, n_clicks);
-            if (!ok) why = "cannot write PNG";
-        } else ok = write_panels(out, fmt, &sheet, panels, n_clicks, &why);
+        int rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks);
         for (i = 0; i < n_clicks; i++) pc_panel_free(&panels[i]);
         free(panels);
         free(grey);
-        if (!ok) {
-            fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
-            return EXIT_BAD;
-        }
+        return rc;
     }
-    return 0;
 }
 
 /* ---- auto: every panel of a sheet, no clicks (pc_find_panels) ---------------- */
@@ -497,7 +504,7 @@ static int cmd_auto(int argc, char **argv)
     const char *image = NULL, *out = NULL;
     double px_per_mm = 0, v, bw = 0, bh = 0;
     pc_edge_kind edge = PC_EDGE_AUTO;
-    int i, w, h, fmt, n = 0, quiet = 0, ok;
+    int i, w, h, fmt, n = 0, quiet = 0;
     unsigned char *grey;
     pc_image view;
     pc_sheet_params sp;
@@ -505,7 +512,6 @@ static int cmd_auto(int argc, char **argv)
     pc_panel *panels = NULL;
     pc_sheet_info sheet;
     pc_status st;
-    const char *why = NULL;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(auto_help, stdout); return 0; }
@@ -559,15 +565,10 @@ static int cmd_auto(int argc, char **argv)
                 info.scale_source == PC_SCALE_TEST_BOX ? ", scale from the test box" : "",
                 info.failed ? " (some seeds not extracted)" : "");
     sheet.width = w; sheet.height = h; sheet.px_per_mm = info.px_per_mm;
-    if (fmt == FMT_PNG) { ok = write_png(out, grey, w, h, panels, n); if (!ok) why = "cannot write PNG"; }
-    else ok = write_panels(out, fmt, &sheet, panels, n, &why);
+    i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n); /* 0 or EXIT_BAD */
     pc_sheet_free(panels, n, &info);
     free(grey);
-    if (!ok) {
-        fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
-        return EXIT_BAD;
-    }
-    return 0;
+    return i;
 }
 
 /* ---- resize ------------------------------------------------------------------ */
