@@ -89,6 +89,29 @@ bench: check-stb
 	$(CC) -std=c99 -O3 -march=x86-64-v3 $(DEFS) -I. -isystem $(STB_INCLUDE) bench/bench_extract.c panelcut.c $(LDLIBS) -o $(B)/bench_extract
 	$(B)/bench_extract
 
+# `make bench-opencv` (issue 8): bench/bench_opencv.cpp times panelcut's
+# kernels side by side with OpenCV's in one process (Debian's libopencv-dev
+# 4.6; installed here when pkg-config does not find opencv4; never needed by
+# the library, the examples or the tests). panelcut.c is compiled as C, the
+# bench as C++; both sides run with glibc.malloc.hugetlb=1 (malloc on
+# transparent huge pages: first touch of fresh memory is cheap).
+# BENCH_OPENCV_ARGS = [largest size 0..2 (1000x1400, 3500x5000, 7000x10000)] [runs].
+BENCH_OPENCV_OPT  ?= -O3 -march=x86-64-v3
+BENCH_OPENCV_ARGS ?=
+BENCH_OPENCV_DIR   = build/bench-opencv
+.PHONY: bench-opencv
+bench-opencv:
+	@pkg-config --exists opencv4 2>/dev/null || { \
+	  SUDO=$$( [ "$$(id -u)" -eq 0 ] || echo sudo ); \
+	  echo "bench-opencv: opencv4 not found by pkg-config: $$SUDO apt-get install -y pkg-config libopencv-dev"; \
+	  $$SUDO apt-get install -y pkg-config libopencv-dev || \
+	  { $$SUDO apt-get update && $$SUDO apt-get install -y pkg-config libopencv-dev; }; }
+	@mkdir -p $(BENCH_OPENCV_DIR)
+	$(CC) -std=c99 $(BENCH_OPENCV_OPT) -c panelcut.c -o $(BENCH_OPENCV_DIR)/panelcut.o
+	$(CXX) -std=c++17 $(BENCH_OPENCV_OPT) -I. $$(pkg-config --cflags opencv4) bench/bench_opencv.cpp \
+	  $(BENCH_OPENCV_DIR)/panelcut.o $$(pkg-config --libs opencv4) -lm -o $(BENCH_OPENCV_DIR)/bench_opencv
+	GLIBC_TUNABLES=glibc.malloc.hugetlb=1 $(BENCH_OPENCV_DIR)/bench_opencv $(BENCH_OPENCV_ARGS)
+
 clean:
 	rm -rf build
 
