@@ -259,9 +259,12 @@ int main(int argc, char **argv)
             cv::absdiff(pc_u8, cv_u8, d);
             double mx;
             cv::minMaxLoc(d, NULL, &mx);
-            int ksize = cvRound(sg * 3 * 2 + 1) | 1;
-            printf("  check gaussian u8 sigma %d (cv ksize %d, BORDER_REPLICATE): max |diff| %.0f, mean %.4f, %.4f %% of px differ\n",
-                   sg, ksize, mx, cv::mean(d)[0], 100.0 * cv::countNonZero(d) / npx);
+            int ksize = cvRound(sg * 3 * 2 + 1) | 1, mg = 4 * sg;
+            double mi;
+            cv::minMaxLoc(d(cv::Rect(mg, mg, w - 2 * mg, h - 2 * mg)), NULL, &mi);
+            printf("  check gaussian u8 sigma %d (cv ksize %d, BORDER_REPLICATE): max |diff| %.0f (%.0f farther than %d px from "
+                   "the border), mean %.4f, %.4f %% of px differ\n",
+                   sg, ksize, mx, mi, mg, cv::mean(d)[0], 100.0 * cv::countNonZero(d) / npx);
             char name[64];
             snprintf(name, sizeof name, "gaussian u8 s=%d", sg);
             timeit(name, sg == 2 ? "g2" : "g8", si,
@@ -315,9 +318,11 @@ int main(int argc, char **argv)
             double mx, top;
             cv::minMaxLoc(d, NULL, &mx);
             cv::minMaxLoc(cv_f32b, NULL, &top);
-            int ksize = cvRound(sg * 4 * 2 + 1) | 1;
-            printf("  check gaussian u16 vs f32 sigma %d on |grad| (cv ksize %d): max |diff| %.2f (of max %.0f), mean %.3f\n", sg,
-                   ksize, mx, top, cv::mean(d)[0]);
+            int ksize = cvRound(sg * 4 * 2 + 1) | 1, mg = 4 * sg;
+            double mi;
+            cv::minMaxLoc(d(cv::Rect(mg, mg, w - 2 * mg, h - 2 * mg)), NULL, &mi);
+            printf("  check gaussian u16 vs f32 sigma %d on |grad| (cv ksize %d): max |diff| %.2f (%.2f farther than %d px from "
+                   "the border; values up to %.0f), mean %.3f\n", sg, ksize, mx, mi, mg, top, cv::mean(d)[0]);
             char name[64];
             snprintf(name, sizeof name, "gaussian u16 s=%d vs cv f32", sg);
             timeit(name, sg == 2 ? "g2f" : "g8f", si,
