@@ -1,8 +1,10 @@
 /* panelcut - the command-line tool.
 
      panelcut extract IMAGE --at X,Y [--at X,Y ...] [--dpi N | --px-per-mm S]
-                      [--edge line|fill|auto] [--err-max E] [--no-darts]
-                      [--quiet] [-o OUT]
+                      [--test-box W,H] [--edge line|fill|auto] [--err-max E]
+                      [--no-darts] [--quiet] [-o OUT]
+     panelcut auto IMAGE [--dpi N | --px-per-mm S] [--test-box W,H]
+                      [--edge line|fill|auto] [-q] [-o OUT]
      panelcut resize PANELS.json (--tape X1,Y1,X2,Y2:U1,V1,U2,V2 |
                       --pairs X,Y:U,V[;X,Y:U,V...] [--model similarity|affine|
                       projective|warp]) [--err-max E] [--size W,H]
@@ -20,6 +22,11 @@
    (pc_obj.h). Exit 0 on success, 1 on bad input (a one-line message naming
    the file, the argument or the failed stage), 2 on a usage error.
 
+   Scale (extract and auto): --dpi / --px-per-mm, else the PNG's pHYs chunk
+   (pc_png.h: read from the file's bytes, stb_image ignores it), else the
+   printed test box pc_find_panels measures; the JSON's "image" says which
+   in "px_per_mm_source".
+
    The tool only parses arguments, loads images with stb_image, meshes and
    JSON with its own small readers, and writes files with stdio; everything
    else is the library. */
@@ -28,6 +35,7 @@
 #include "pc_cli_util.h"
 #include "pc_json_read.h"
 #include "pc_obj.h"
+#include "pc_png.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -73,6 +81,12 @@ static const char *extract_help =
     "  --at X,Y          a click near the panel's outline (repeatable, up to 256)\n"
     "  --dpi N           scan resolution in dots per inch\n"
     "  --px-per-mm S     scan resolution in px per mm (not with --dpi)\n"
+    "                    Without either: the PNG's pHYs chunk (metre unit,\n"
+    "                    square pixels, 0.5..1000 px/mm), else a printed test\n"
+    "                    box found on the sheet, else unknown; the JSON's\n"
+    "                    image.px_per_mm_source says which (\"caller\",\n"
+    "                    \"png-phys\", \"test-box\" or null)\n"
+    "  --test-box W,H    the test box's inner size in mm (default 100,50)\n"
     "  --edge KIND       line (drawn outline), fill (cut piece on a contrasting\n"
     "                    ground) or auto (default)\n"
     "  --err-max E       largest Bezier fitting error in px (default 0.5)\n"
@@ -283,10 +297,79 @@ static int output_format(const char *out, int allow_png)
     return -1;
 }
 
+/* Where px/mm came from, for the JSON's "image": "px_per_mm_source". */
+enum { SRC_NONE, SRC_CALLER, SRC_PHYS, SRC_TEST_BOX };
+static const char *source_json(int src)
+{
+    return src == SRC_CALLER ? "\"caller\"" : src == SRC_PHYS ? "\"png-phys\"" : src == SRC_TEST_BOX ? "\"test-box\"" : "null";
+}
+static const char *source_words(int src)
+{
+    return src == SRC_CALLER ? "given" : src == SRC_PHYS ? "from the PNG's pHYs chunk" : src == SRC_TEST_BOX ? "from the test box" : "unknown";
+}
+
+/* The JSON "image" fields of the scale: ", \"px_per_mm_source\": ..." and,
+   when a test box was measured, ", \"test_box_px\": [W, H]" (its inner sides). */
+static void scale_fields(char *buf, size_t cap, int src, int box_found, double box_w, double box_h)
+{
+    int k = snprintf(buf, cap, ", \"px_per_mm_source\": %s", source_json(src));
+    if (box_found && k > 0 && (size_t)k < cap)
+        snprintf(buf + k, cap - (size_t)k, ", \"test_box_px\": [%.2f, %.2f]", box_w, box_h);
+}
+
+/* pc_write_fn into a growing buffer */
+typedef struct membuf { char *p; size_t n, cap; int failed; } membuf;
+static int membuf_write(void *user, const void *data, size_t n)
+{
+    membuf *b = (membuf *)user;
+    if (b->failed) return 0;
+    if (n > b->cap - b->n) {
+        size_t nc = b->cap ? b->cap : 1 << 16;
+        char *np;
+        while (nc - b->n < n) {
+            if (nc > ((size_t)-1) / 2) { b->failed = 1; return 0; }
+            nc *= 2;
+        }
+        np = (char *)realloc(b->p, nc);
+        if (!np) { b->failed = 1; return 0; }
+        b->p = np; b->cap = nc;
+    }
+    memcpy(b->p + b->n, data, n);
+    b->n += n;
+    return 1;
+}
+
+/* pc_write_json's bytes with the fields `extra` (", \"name\": value...")
+   added to "image" (after its "px_per_mm" field, which the writer puts last
+   in that object) */
+static pc_status write_json_extra(FILE *f, const pc_sheet_info *sheet, const pc_panel *panels, int n,
+                                  const char *extra)
+{
+    membuf b;
+    pc_status st;
+    const char *key = "\"px_per_mm\": ", *at, *end;
+    size_t head;
+    memset(&b, 0, sizeof b);
+    st = pc_write_json(sheet, panels, n, membuf_write, &b);
+    if (st != PC_OK) { free(b.p); return b.failed ? PC_ERR_NOMEM : st; }
+    at = NULL;
+    if (b.n > 0 && membuf_write(&b, "", 1)) {      /* a NUL for strstr, not written */
+        b.n--;
+        at = strstr(b.p, key);
+    }
+    end = at ? strchr(at, '}') : NULL;
+    head = end ? (size_t)(end - b.p) : b.n;
+    if (fwrite(b.p, 1, head, f) != head ||
+        (end && (fputs(extra, f) == EOF || fwrite(end, 1, b.n - head, f) != b.n - head))) st = PC_ERR_WRITE;
+    free(b.p);
+    return st;
+}
+
 /* Writes the panels as JSON, SVG or DXF to out (NULL: stdout); on failure
-   removes the file and gives the one-line reason in *why. */
+   removes the file and gives the one-line reason in *why. image_extra
+   (NULL: none): fields added to the JSON's "image" (write_json_extra). */
 static int write_panels(const char *out, int fmt, const pc_sheet_info *sheet, const pc_panel *panels,
-                        int n, const char **why)
+                        int n, const char *image_extra, const char **why)
 {
     FILE *f;
     pc_status st;
@@ -296,6 +379,7 @@ static int write_panels(const char *out, int fmt, const pc_sheet_info *sheet, co
     if (!f) { *why = strerror(errno); return 0; }
     st = fmt == FMT_SVG ? pc_write_svg(sheet, panels, n, pc_cli_file_write, f)
        : fmt == FMT_DXF ? pc_write_dxf(sheet, panels, n, pc_cli_file_write, f)
+       : image_extra    ? write_json_extra(f, sheet, panels, n, image_extra)
                         : pc_write_json(sheet, panels, n, pc_cli_file_write, f);
     if (st != PC_OK) { ok = 0; *why = st == PC_ERR_WRITE && errno ? strerror(errno) : pc_status_str(st); }
     if (out) { if (fclose(f) != 0 && ok) { ok = 0; *why = strerror(errno); } }
@@ -320,29 +404,48 @@ static int is_opt(const char *a, const char *name, const char **inline_val)
 /* Writes the panels to OUT in format fmt (a PNG overlay needs the grey scan);
    0, or EXIT_BAD after a one-line message. */
 static int emit_panels(const char *cmd, const char *out, int fmt, const unsigned char *grey,
-                       const pc_sheet_info *sheet, const pc_panel *panels, int n)
+                       const pc_sheet_info *sheet, const pc_panel *panels, int n, const char *image_extra)
 {
     const char *why = NULL;
     int ok;
     if (fmt == FMT_PNG) {
         ok = write_png(out, grey, sheet->width, sheet->height, panels, n);
         if (!ok) why = "cannot write PNG";
-    } else ok = write_panels(out, fmt, sheet, panels, n, &why);
+    } else ok = write_panels(out, fmt, sheet, panels, n, image_extra, &why);
     if (ok) return 0;
     fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);
     return EXIT_BAD;
 }
 
+static char *read_file(const char *path, size_t *len, const char **why);
+
 /* Loads IMAGE with stb_image and converts it to 8-bit grey; NULL (and a
-   one-line message naming the command and the file) on failure. */
-static unsigned char *load_grey(const char *cmd, const char *image, int *w, int *h)
+   one-line message naming the command and the file) on failure. *phys_ppm:
+   the px/mm of the file's PNG pHYs chunk (pc_png.h: metre unit, square
+   pixels, 0.5..1000 px/mm), 0 when it has none or none usable. */
+static unsigned char *load_grey(const char *cmd, const char *image, int *w, int *h, double *phys_ppm)
 {
-    int ch;
+    int ch, unit;
     pc_image view;
     pc_status st;
-    unsigned char *grey, *pixels = stbi_load(image, w, h, &ch, 0);
+    unsigned char *grey, *pixels;
+    char *bytes;
+    size_t len = 0;
+    const char *why = NULL;
+    uint32_t ppx, ppy;
+    *phys_ppm = 0;
+    bytes = read_file(image, &len, &why);
+    if (!bytes) {
+        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, why);
+        return NULL;
+    }
+    if (pc_png_phys((const unsigned char *)bytes, len, &ppx, &ppy, &unit))
+        pc_png_phys_px_per_mm(ppx, ppy, unit, phys_ppm);
+    pixels = len <= 0x7fffffff ? stbi_load_from_memory((const unsigned char *)bytes, (int)len, w, h, &ch, 0) : NULL;
+    free(bytes);
     if (!pixels) {
-        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image, stbi_failure_reason());
+        fprintf(stderr, "panelcut: %s: %s: cannot read image: %s\n", cmd, image,
+                len > 0x7fffffff ? "file too large" : stbi_failure_reason());
         return NULL;
     }
     view.width = *w; view.height = *h; view.stride = *w * ch; view.channels = ch; view.data = pixels;
@@ -372,8 +475,10 @@ static int cmd_extract(int argc, char **argv)
 {
     static const char *cmd = "extract";
     click clicks[MAX_CLICKS];
-    int n_clicks = 0, i, dpi_given = 0, ppm_given = 0, no_darts = 0, quiet = 0, fmt;
-    double px_per_mm = 0, err_max = 0, v;
+    int n_clicks = 0, i, dpi_given = 0, ppm_given = 0, no_darts = 0, quiet = 0, fmt, src = SRC_NONE;
+    int box_found = 0;
+    double px_per_mm = 0, err_max = 0, v, phys = 0, bw = 0, bh = 0, box_w = 0, box_h = 0;
+    char extra[160];
     pc_edge_kind edge = PC_EDGE_AUTO;
     const char *image = NULL, *out = NULL;
     unsigned char *grey;
@@ -410,6 +515,10 @@ static int cmd_extract(int argc, char **argv)
                 return usage_error(cmd, "--px-per-mm wants a positive number, got", val);
             px_per_mm = v;
             ppm_given = 1;
+        } else if (is_opt(a, "--test-box", &val)) {
+            NEED_VALUE("--test-box");
+            if (!pc_cli_pair(val, &bw, &bh) || bw <= 0 || bh <= 0 || bw > 10000 || bh > 10000)
+                return usage_error(cmd, "--test-box wants W,H in mm, got", val);
         } else if (is_opt(a, "--edge", &val)) {
             NEED_VALUE("--edge");
             if (!strcmp(val, "line")) edge = PC_EDGE_LINE;
@@ -439,10 +548,39 @@ static int cmd_extract(int argc, char **argv)
     if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
     if (out && !strcmp(out, "-")) out = NULL;
 
-    grey = load_grey(cmd, image, &w, &h);
+    grey = load_grey(cmd, image, &w, &h, &phys);
     if (!grey) return EXIT_BAD;
     view.width = w; view.height = h;
     view.stride = w; view.channels = 1; view.data = grey;
+    /* the scale: the caller's, else the PNG's pHYs, else the test box */
+    if (px_per_mm > 0) src = SRC_CALLER;
+    else if (phys > 0) { px_per_mm = phys; src = SRC_PHYS; }
+    {   /* the test box (pc_find_panels, seeds only: no extraction); with a
+           scale it is still measured and reported when it agrees within 5 % */
+        pc_sheet_params sp;
+        pc_sheet_result info;
+        pc_panel *none = NULL;
+        int n_none = 0;
+        memset(&sp, 0, sizeof sp);
+        sp.extract.edge = edge;
+        sp.extract.px_per_mm = pc_cli_real(px_per_mm);
+        sp.test_box_w_mm = pc_cli_real(bw);
+        sp.test_box_h_mm = pc_cli_real(bh);
+        sp.seeds_only = 1;
+        sp.max_panels = 4096;      /* more closed marks: no box looked for */
+        memset(&info, 0, sizeof info);
+        if (pc_find_panels(&view, &sp, NULL, &none, &n_none, &info) == PC_OK) {
+            if (info.test_box_found) {
+                box_found = 1;
+                box_w = pc_cli_double(info.test_box_w_px);
+                box_h = pc_cli_double(info.test_box_h_px);
+                if (src == SRC_NONE) { px_per_mm = pc_cli_double(info.test_box_px_per_mm); src = SRC_TEST_BOX; }
+            }
+            pc_sheet_free(none, n_none, &info);
+        }
+    }
+    if (!quiet && (src == SRC_PHYS || src == SRC_TEST_BOX))
+        fprintf(stderr, "panelcut: %s: %.6f px/mm %s\n", cmd, px_per_mm, source_words(src));
 
     panels = (pc_panel *)calloc((size_t)n_clicks, sizeof *panels);
     if (!panels) { free(grey); fprintf(stderr, "panelcut: %s: out of memory\n", cmd); return EXIT_BAD; }
@@ -480,7 +618,9 @@ static int cmd_extract(int argc, char **argv)
     sheet.height = h;
     sheet.px_per_mm = pc_cli_real(px_per_mm);
     {
-        int rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks);
+        int rc;
+        scale_fields(extra, sizeof extra, src, box_found, box_w, box_h);
+        rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks, extra);
         for (i = 0; i < n_clicks; i++) pc_panel_free(&panels[i]);
         free(panels);
         free(grey);
@@ -495,16 +635,20 @@ static const char *auto_help =
     "\n"
     "Finds every panel of a whole sheet (text, legends, arrows, the test box and\n"
     "small marks left out), in reading order. The scale is the one given, else\n"
-    "the printed test box's (inner box W x H mm, default 100,50).\n"
+    "the PNG's pHYs chunk (metre unit, square pixels, 0.5..1000 px/mm), else the\n"
+    "printed test box's (inner box W x H mm, default 100,50); the JSON's\n"
+    "image.px_per_mm_source says which (\"caller\", \"png-phys\", \"test-box\" or\n"
+    "null) and image.test_box_px gives the box's measured inner sides.\n"
     "OUT: .json (default: standard output), .svg, .dxf or .png.\n";
 
 static int cmd_auto(int argc, char **argv)
 {
     static const char *cmd = "auto";
     const char *image = NULL, *out = NULL;
-    double px_per_mm = 0, v, bw = 0, bh = 0;
+    double px_per_mm = 0, v, bw = 0, bh = 0, phys = 0;
     pc_edge_kind edge = PC_EDGE_AUTO;
-    int i, w, h, fmt, n = 0, quiet = 0;
+    int i, w, h, fmt, n = 0, quiet = 0, src;
+    char extra[160];
     unsigned char *grey;
     pc_image view;
     pc_sheet_params sp;
@@ -544,13 +688,15 @@ static int cmd_auto(int argc, char **argv)
     fmt = output_format(out, 1);
     if (fmt < 0) return usage_error(cmd, "output format unknown (want .json, .svg, .dxf or .png)", out);
     if (out && !strcmp(out, "-")) out = NULL;
-    grey = load_grey(cmd, image, &w, &h);
+    grey = load_grey(cmd, image, &w, &h, &phys);
     if (!grey) return EXIT_BAD;
     view.width = w; view.height = h;
     view.stride = w; view.channels = 1; view.data = grey;
     memset(&sp, 0, sizeof sp);
     sp.extract.edge = edge;
-    sp.extract.px_per_mm = pc_cli_real(px_per_mm);
+    /* the caller's scale, else the pHYs chunk's; else pc_find_panels looks
+       for the test box */
+    sp.extract.px_per_mm = pc_cli_real(px_per_mm > 0 ? px_per_mm : phys);
     sp.test_box_w_mm = pc_cli_real(bw);
     sp.test_box_h_mm = pc_cli_real(bh);
     memset(&info, 0, sizeof info);
@@ -560,12 +706,21 @@ static int cmd_auto(int argc, char **argv)
         free(grey);
         return EXIT_BAD;
     }
-    if (!quiet)
-        fprintf(stderr, "panelcut: %s: %d panels%s%s\n", cmd, n,
-                info.scale_source == PC_SCALE_TEST_BOX ? ", scale from the test box" : "",
-                info.failed ? " (some seeds not extracted)" : "");
+    src = info.scale_source == PC_SCALE_CALLER ? (px_per_mm > 0 ? SRC_CALLER : SRC_PHYS)
+        : info.scale_source == PC_SCALE_TEST_BOX ? SRC_TEST_BOX : SRC_NONE;
+    if (!quiet) {
+        fprintf(stderr, "panelcut: %s: %d panels", cmd, n);
+        if (src == SRC_NONE) fprintf(stderr, ", scale unknown");
+        else fprintf(stderr, ", %.6f px/mm %s", pc_cli_double(info.px_per_mm), source_words(src));
+        if (info.test_box_found)
+            fprintf(stderr, ", test box %.2f x %.2f px", pc_cli_double(info.test_box_w_px),
+                    pc_cli_double(info.test_box_h_px));
+        fprintf(stderr, "%s\n", info.failed ? " (some seeds not extracted)" : "");
+    }
     sheet.width = w; sheet.height = h; sheet.px_per_mm = info.px_per_mm;
-    i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n); /* 0 or EXIT_BAD */
+    scale_fields(extra, sizeof extra, src, info.test_box_found, pc_cli_double(info.test_box_w_px),
+                 pc_cli_double(info.test_box_h_px));
+    i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n, extra); /* 0 or EXIT_BAD */
     pc_sheet_free(panels, n, &info);
     free(grey);
     return i;
@@ -811,7 +966,7 @@ static int cmd_resize(int argc, char **argv)
     sheet.width = size_w > 0 ? (int)size_w : js.width;
     sheet.height = size_h > 0 ? (int)size_h : js.height;
     sheet.px_per_mm = pc_cli_real(px_per_mm > 0 ? px_per_mm : js.px_per_mm);
-    ok = write_panels(out, fmt, &sheet, outp, n_panels, &why);
+    ok = write_panels(out, fmt, &sheet, outp, n_panels, NULL, &why);
     pcj_free_panels(outp, n_panels);
     if (!ok) {
         fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, out ? out : "standard output", why);

@@ -247,5 +247,82 @@ check auto_finds_4_panels   test "$(grep -o '"id": [0-9]*' "$TMP/auto.json" | wc
 run auto_missing_image      2 'missing IMAGE' -- auto
 run auto_bad_test_box       2 '--test-box' -- auto fixtures/gen-multi.png --test-box 0,5
 
+# ---- scale from the PNG's pHYs chunk (issue 9) ------------------------------
+# phys_png IN OUT PX_PER_M_X PX_PER_M_Y UNIT [ok|badcrc|short|after]: IN with
+# a pHYs chunk put in after IHDR (after: after the first IDAT; badcrc: its
+# CRC off by one; short: 5 bytes of data with a matching CRC)
+phys_png() {
+  python3 - "$@" <<'PYEOF'
+import struct, sys, zlib
+src, dst, x, y, unit = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+mode = sys.argv[6] if len(sys.argv) > 6 else "ok"
+d = open(src, "rb").read()
+data = struct.pack(">IIB", x, y, unit)
+if mode == "short": data = data[:5]
+crc = zlib.crc32(b"pHYs" + data) & 0xffffffff
+if mode == "badcrc": crc = (crc + 1) & 0xffffffff
+ch = struct.pack(">I", len(data)) + b"pHYs" + data + struct.pack(">I", crc)
+pos = 8
+while True:   # after IHDR, or after the first IDAT
+    n, t = struct.unpack(">I4s", d[pos:pos + 8])
+    pos += 12 + n
+    if t == (b"IDAT" if mode == "after" else b"IHDR"): break
+open(dst, "wb").write(d[:pos] + ch + d[pos:])
+PYEOF
+}
+# img_field FILE NAME: the value of "image"'s field NAME in panelcut JSON
+img_field() { sed -n '2s/.*"'"$2"'": \(\[[^]]*\]\|"[^"]*"\|[^,}]*\).*/\1/p' "$1"; }
+if command -v python3 >/dev/null 2>&1; then
+  phys_png "$SHEET" "$TMP/p2.png" 2000 2000 1
+  run phys_extract            0 '' -- extract "$TMP/p2.png" --at "$C1" -q -o "$TMP/p2.json"
+  check phys_2_px_per_mm      test "$(img_field "$TMP/p2.json" px_per_mm)" = 2.000000
+  check phys_source           test "$(img_field "$TMP/p2.json" px_per_mm_source)" = '"png-phys"'
+  # same panel as with --px-per-mm 2: the scale really went into the extraction
+  run phys_vs_caller          0 '' -- extract "$SHEET" --at "$C1" --px-per-mm 2 -q -o "$TMP/c2.json"
+  check phys_same_panel       sh -c "sed 1,2d '$TMP/p2.json' >'$TMP/x1'; sed 1,2d '$TMP/c2.json' >'$TMP/x2'; cmp -s '$TMP/x1' '$TMP/x2'"
+  check caller_source         test "$(img_field "$TMP/c2.json" px_per_mm_source)" = '"caller"'
+  run phys_note_on_stderr     0 '2.000000 px/mm from the PNG' -- extract "$TMP/p2.png" --at "$C1" -o "$TMP/p2b.json"
+  # 150 dpi = 5905.5 px/m, written 5906: read back exactly 5.906000
+  phys_png "$SHEET" "$TMP/p150.png" 5906 5906 1
+  run phys_150dpi             0 '' -- extract "$TMP/p150.png" --at "$C2" -q --no-darts
+  check phys_5906_exact       test "$(img_field "$TMP/out" px_per_mm)" = 5.906000
+  run phys_px_per_mm_overrides 0 '' -- extract "$TMP/p150.png" --at "$C2" --px-per-mm 2.5 -q --no-darts
+  check phys_override_value   sh -c "test \"\$(sed -n 2p '$TMP/out')\" = ' \"image\": {\"width\": 942, \"height\": 584, \"px_per_mm\": 2.500000, \"px_per_mm_source\": \"caller\"},'"
+  run phys_dpi_overrides      0 '' -- extract "$TMP/p150.png" --at "$C2" --dpi 127 -q --no-darts
+  check phys_dpi_value        test "$(img_field "$TMP/out" px_per_mm)" = 5.000000
+  # ignored: bad CRC, 5-byte chunk, after IDAT, unit 0, x != y, 0.1 px/mm
+  for m in "badcrc 2000 2000 1" "short 2000 2000 1" "after 2000 2000 1" "ok 2000 2000 0" "ok 2000 2100 1" "ok 100 100 1"; do
+    set -- $m
+    phys_png "$SHEET" "$TMP/pb.png" "$2" "$3" "$4" "$1"
+    run "phys_ignored_$1_$2_$3_$4" 0 '' -- extract "$TMP/pb.png" --at "$C2" -q --no-darts
+    check "phys_ignored_$1_$2_$3_$4_null" sh -c "test \"\$(sed -n 2p '$TMP/out')\" = ' \"image\": {\"width\": 942, \"height\": 584, \"px_per_mm\": null, \"px_per_mm_source\": null},'"
+  done
+  # a file cut inside its pHYs chunk: not an image (stb_image), exit 1
+  head -c 40 "$TMP/p2.png" >"$TMP/cut.png"
+  run phys_cut_file           1 'cut.png: cannot read image' -- extract "$TMP/cut.png" --at "$C2"
+  # auto: the pHYs scale for every panel; --px-per-mm still first
+  run auto_phys               0 '3 panels, 2.000000 px/mm from the PNG' -- auto "$TMP/p2.png" -o "$TMP/ap.json"
+  check auto_phys_source      test "$(img_field "$TMP/ap.json" px_per_mm_source)" = '"png-phys"'
+  check auto_phys_3_panels    test "$(grep -o '"id": [0-9]*' "$TMP/ap.json" | wc -l)" -eq 3
+  run auto_caller_over_phys   0 '' -- auto "$TMP/p2.png" --px-per-mm 2.2 -q
+  check auto_caller_source    sh -c "test \"\$(sed -n 2p '$TMP/out')\" = ' \"image\": {\"width\": 942, \"height\": 584, \"px_per_mm\": 2.200000, \"px_per_mm_source\": \"caller\"},'"
+else
+  echo "    python3 not installed: pHYs files not written, pHYs not checked"
+fi
+run auto_no_scale           0 'scale unknown' -- auto "$SHEET" -o "$TMP/an.json"
+check auto_no_scale_null    test "$(img_field "$TMP/an.json" px_per_mm_source)" = null
+# the test box of the 150-dpi whole sheet (truth 5.905512 px/mm, inner box
+# 100 x 50 mm): extract takes the scale from it, within 0.2 %
+MULTI=fixtures/patterns-dev/charlie-m36-multi1.png
+if [ -f "$MULTI" ]; then
+  run test_box_extract      0 'px/mm from the test box' -- extract "$MULTI" --at 114.5,1133 --no-darts -o "$TMP/tb.json"
+  check test_box_source     test "$(img_field "$TMP/tb.json" px_per_mm_source)" = '"test-box"'
+  check test_box_within_0_2pct awk -v s="$(img_field "$TMP/tb.json" px_per_mm)" 'BEGIN { e = (s - 5.905512) / 5.905512; printf "    test box px/mm %s, error %+.3f %%\n", s, 100 * e; exit !(e < 0.002 && e > -0.002) }'
+  # its measured inner sides against 100 x 50 mm at the true scale (590.55 x 295.28 px)
+  check test_box_sides      awk -v s="$(img_field "$TMP/tb.json" test_box_px | tr -d '[],')" 'BEGIN { split(s, v, " ")
+    ew = v[1] / 590.5512 - 1; eh = v[2] / 295.2756 - 1; printf "    test box %s x %s px, errors %+.3f %%, %+.3f %%\n", v[1], v[2], 100 * ew, 100 * eh
+    exit !(ew < 0.002 && ew > -0.002 && eh < 0.002 && eh > -0.002) }'
+fi
+
 echo "RESULT $passed $failed"
 [ "$failed" -eq 0 ]

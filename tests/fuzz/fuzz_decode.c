@@ -1,7 +1,9 @@
 /* fuzz_decode.c - libFuzzer harness (b): the CLI's input path. Bytes ->
    stb_image (stbi_load_from_memory, STBI_MAX_DIMENSIONS = PANELCUT_MAX_SIDE
    as examples/panelcut.c) -> pc_image_check -> pc_grey -> pc_extract_panel
-   at the centre and at a point from the input's last bytes. Deviation from
+   at the centre and at a point from the input's last bytes; before that the
+   same bytes through the CLI's pHYs reader (examples/pc_png.h, which must
+   never read outside them and only give scales in its range). Deviation from
    the CLI, for the fuzzer's memory limit only: headers claiming more than
    2^22 pixels are skipped before decoding (stbi_info_from_memory), and
    only images up to 512 x 512 are extracted from. */
@@ -13,6 +15,7 @@
 #endif
 #include <stb_image.h>
 #include "fuzz_common.h"
+#include "../../examples/pc_png.h"
 
 #ifndef PCT_FUZZ_ENTRY
 #define PCT_FUZZ_ENTRY LLVMFuzzerTestOneInput
@@ -27,6 +30,13 @@ int PCT_FUZZ_ENTRY(const uint8_t *d, size_t n)
     pc_image view;
     pc_status s;
     if (n < 4 || n > (size_t)1 << 24) return 0;
+    {
+        uint32_t ppx, ppy;
+        int unit;
+        double ppm = 0;
+        if (pc_png_phys(d, n, &ppx, &ppy, &unit) && pc_png_phys_px_per_mm(ppx, ppy, unit, &ppm))
+            PCT_FUZZ_REQUIRE(H, ppm >= PC_PNG_PPM_MIN && ppm <= PC_PNG_PPM_MAX);
+    }
     if (!stbi_info_from_memory(d, (int)n, &w, &h, &ch)) return 0;
     if (w < 1 || h < 1 || (double)w * h > (double)(1 << 22)) return 0;
     px = stbi_load_from_memory(d, (int)n, &w, &h, &ch, 0);
