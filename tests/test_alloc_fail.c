@@ -7,9 +7,13 @@
    Covered: pc_extract_panel (small synthetic panel, and the gen-line-block
    fixture whose dart exercises the dart path; grey and RGB input; single
    and persistent failures), pc_rough_contour, pc_gvf, pc_snake, the
-   kernels with temporaries, pc_bezier_fit/sample, pc_panel_sample. The
-   writers allocate nothing (documented); their analogue, a write callback
-   failing at the N-th call, is swept here too. Then the block allocator
+   kernels with temporaries, pc_bezier_fit/sample, pc_panel_sample; resize:
+   pc_panel_transform (similarity, mirroring affine, projective with and
+   without curves), pc_warp_fit, pc_panel_warp (landmarks on and off the
+   outline) and the body calls pc_body_render / pc_body_girth. The writers
+   allocate nothing (documented, and their section of panelcut.c is scanned
+   for allocation calls); their analogue, a write callback failing at the
+   N-th call, is swept for JSON, SVG and DXF. Then the block allocator
    (pc_extract_workspace_size) and the max_memory cap. The test prints how
    many failure points it covered. */
 #define STB_IMAGE_IMPLEMENTATION
@@ -402,7 +406,253 @@ TEST(stages_fail_cleanly_at_every_allocation)
     free(g);
 }
 
+/* ---- resize: panel transforms, landmark warps, bodies ------------------ */
+/* The panel maps of `panelcut resize` (pc_panel_transform for --tape and the
+   similarity / affine / projective --pairs models, pc_panel_warp for
+   --model warp, pc_warp_fit underneath) and the body calls that give its
+   target tape (pc_body_render, pc_body_girth). On failure the output panel
+   must hold no array (nothing for pc_panel_free to free); a call that still
+   succeeds must give the reference result exactly. */
+#ifdef PANELCUT_FIXED
+#define AF_R2D(v) ((double)(v) / 65536.0)
+#else
+#define AF_R2D(v) ((double)(v))
+#endif
+
+typedef struct rctx {
+    const pc_panel *in;
+    pc_transform t;
+    const pc_point *src, *dst;
+    int n;
+    pc_panel ref;       /* the reference output (first, unfailed call) */
+    int have_ref;
+    long mismatch;      /* OK results that differ from the reference */
+} rctx;
+
+static int panel_same(const pc_panel *x, const pc_panel *y)
+{
+    return x->n_segments == y->n_segments && x->n_boundary == y->n_boundary && x->n_darts == y->n_darts &&
+           (!x->n_segments || !memcmp(x->segments, y->segments, sizeof *x->segments * (size_t)x->n_segments)) &&
+           (!x->n_boundary || !memcmp(x->boundary, y->boundary, sizeof *x->boundary * (size_t)x->n_boundary)) &&
+           (!x->n_darts || !memcmp(x->darts, y->darts, sizeof *x->darts * (size_t)x->n_darts));
+}
+
+/* a malloc'd copy of p's arrays (outside the counting allocator) */
+static void *dup_arr(const void *p, size_t n)
+{
+    void *q = n ? malloc(n) : NULL;
+    if (q) memcpy(q, p, n);
+    return q;
+}
+static void ref_free(pc_panel *r)
+{
+    free(r->segments); free(r->boundary); free(r->darts);
+    memset(r, 0, sizeof *r);
+}
+
+/* common tail: empty on failure (as pc_panel_free leaves a panel: no arrays,
+   zero counts), equal to the reference on success */
+static pc_status r_finish(rctx *c, pc_status s, pc_panel *out)
+{
+    if (s != PC_OK) return panel_empty(out) ? s : PC_ERR_ARG;
+    if (out->n_segments <= 0 || out->n_boundary <= 0) { pc_panel_free(out); return PC_ERR_ARG; }
+    if (!c->have_ref) {
+        c->ref = *out;
+        c->ref.segments = (pc_bezier *)dup_arr(out->segments, sizeof *out->segments * (size_t)out->n_segments);
+        c->ref.boundary = (pc_point *)dup_arr(out->boundary, sizeof *out->boundary * (size_t)out->n_boundary);
+        c->ref.darts = (pc_dart *)dup_arr(out->darts, sizeof *out->darts * (size_t)out->n_darts);
+        c->have_ref = 1;
+    } else if (!panel_same(out, &c->ref)) c->mismatch++;
+    pc_panel_free(out);
+    return s;
+}
+
+static pc_status r_transform(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    rctx *c = (rctx *)v;
+    pc_panel out;
+    (void)f;
+    return r_finish(c, pc_panel_transform(c->in, &c->t, 0, a, &out), &out);
+}
+
+static pc_status r_panel_warp(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    rctx *c = (rctx *)v;
+    pc_panel out;
+    (void)f;
+    return r_finish(c, pc_panel_warp(c->in, c->src, c->dst, c->n, 0, a, &out), &out);
+}
+
+static pc_status r_warp_fit(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    rctx *c = (rctx *)v;
+    pc_warp w;
+    pc_status s;
+    (void)f;
+    s = pc_warp_fit(c->src, c->dst, c->n, a, &w);
+    if (s != PC_OK) return (!w.c && !w.wx && !w.wy && !w.n) ? s : PC_ERR_ARG;
+    if (w.n != c->n) s = PC_ERR_ARG;
+    pc_warp_free(&w);
+    return s;
+}
+
+/* One sweep of a resize call; the reference result is freed here, and the
+   results at failure points that still succeeded must equal it. */
+static void sweep_resize(const char *name, call_fn fn, rctx *c)
+{
+    c->have_ref = 0;
+    c->mismatch = 0;
+    sweep_call(name, fn, c, 0);
+    CHECK(c->mismatch == 0, "%s: %ld successful calls differ from the reference", name, c->mismatch);
+    CHECK(c->have_ref, "%s: no reference result", name);
+    if (c->have_ref) ref_free(&c->ref);
+    c->have_ref = 0;
+}
+
+/* an axis-aligned box, x -100..100, y 0..200, z -50..50 mm: 8 vertices,
+   12 triangles; its girth at any height between is 2 * (200 + 100) mm */
+static const int32_t body_tris[36] = {
+    0, 1, 2, 0, 2, 3,   4, 6, 5, 4, 7, 6,   0, 4, 5, 0, 5, 1,
+    1, 5, 6, 1, 6, 2,   2, 6, 7, 2, 7, 3,   3, 7, 4, 3, 4, 0 };
+typedef struct bctx { pc_real verts[24]; pc_body_view view; double girth; } bctx;
+
+static pc_status b_render(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    bctx *c = (bctx *)v;
+    unsigned char *px = NULL;
+    int w = 0, h = 0;
+    pc_body_map map;
+    pc_status s;
+    (void)f;
+    s = pc_body_render(c->verts, 8, body_tris, 12, c->view, PC_RQ(1, 2), 4, a, &px, &w, &h, &map);
+    if (s != PC_OK) return px ? PC_ERR_ARG : s;
+    /* front: 200 x 200 mm at 0.5 px/mm + 2 x 4 px; side: 100 x 200 mm */
+    if (w < (c->view == PC_VIEW_FRONT ? 100 : 50) || h < 100 || px[(size_t)(h / 2) * w + w / 2] != PC_BODY_INK)
+        s = PC_ERR_ARG;
+    pc_free(a, px);
+    return s;
+}
+
+static pc_status b_girth(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    bctx *c = (bctx *)v;
+    pc_body_slice sl;
+    pc_status s;
+    (void)f;
+    s = pc_body_girth(c->verts, 8, body_tris, 12, PC_RI(100), a, &sl);
+    if (s == PC_OK) c->girth = AF_R2D(sl.girth);
+    return s;
+}
+
+TEST(resize_fails_cleanly_at_every_allocation)
+{
+    int w, h, i;
+    pc_point click;
+    unsigned char *g = pct_small_panel(&w, &h, &click);
+    pc_image img;
+    pc_panel pn, bare;
+    rctx c;
+    bctx b;
+    /* corners of the block outline in pct_small_xy, and where they go */
+    pc_point corners[4], moved[4], off[5], off_to[5];
+    pc_point s3[3], d3[3];
+    img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = g;
+    CHECK(pc_extract_panel(&img, click, NULL, NULL, &pn) == PC_OK, "extract");
+    CHECK(pn.n_darts >= 1, "the small panel has its dart (%d)", pn.n_darts);
+    memset(&c, 0, sizeof c);
+    c.in = &pn;
+
+    CHECK(pc_transform_similarity_2pt(pc_point_make(PC_RI(12), PC_RI(148)), pc_point_make(PC_RI(148), PC_RI(148)),
+                                      pc_point_make(PC_RI(20), PC_RI(180)), pc_point_make(PC_RI(180), PC_RI(170)),
+                                      &c.t) == PC_OK, "similarity");
+    sweep_resize("pc_panel_transform similarity", r_transform, &c);
+
+    /* an affine map that mirrors: segments and boundary are reversed */
+    s3[0] = pc_point_make(PC_RI(12), PC_RI(12)); d3[0] = pc_point_make(PC_RI(150), PC_RI(10));
+    s3[1] = pc_point_make(PC_RI(148), PC_RI(12)); d3[1] = pc_point_make(PC_RI(10), PC_RI(14));
+    s3[2] = pc_point_make(PC_RI(12), PC_RI(148)); d3[2] = pc_point_make(PC_RI(152), PC_RI(160));
+    {
+        int refl = 0;
+        CHECK(pc_transform_affine_3pt(s3, d3, &c.t, &refl) == PC_OK && refl == 1, "affine (reflects %d)", refl);
+    }
+    sweep_resize("pc_panel_transform affine, mirror", r_transform, &c);
+
+    corners[0] = pc_point_make(PC_RI(12), PC_RI(12));   moved[0] = pc_point_make(PC_RI(20), PC_RI(15));
+    corners[1] = pc_point_make(PC_RI(148), PC_RI(12));  moved[1] = pc_point_make(PC_RI(150), PC_RI(10));
+    corners[2] = pc_point_make(PC_RI(148), PC_RI(148)); moved[2] = pc_point_make(PC_RI(160), PC_RI(165));
+    corners[3] = pc_point_make(PC_RI(12), PC_RI(148));  moved[3] = pc_point_make(PC_RI(8), PC_RI(150));
+    CHECK(pc_transform_fit_projective(corners, moved, 4, &c.t, NULL, NULL) == PC_OK, "projective");
+    sweep_resize("pc_panel_transform projective", r_transform, &c);
+    bare = pn;            /* boundary only: the refit starts from it */
+    bare.segments = NULL; bare.n_segments = 0;
+    c.in = &bare;
+    sweep_resize("pc_panel_transform projective, bare", r_transform, &c);
+    c.in = &pn;
+
+    /* warps: 4 landmarks on the outline (arcs + spline), 2 on it (arcs
+       only), 5 off it (spline only) */
+    c.src = corners; c.dst = moved; c.n = 4;
+    sweep_call("pc_warp_fit 4 landmarks", r_warp_fit, &c, 0);
+    sweep_resize("pc_panel_warp 4 on the outline", r_panel_warp, &c);
+    c.n = 2;
+    sweep_resize("pc_panel_warp 2 on the outline", r_panel_warp, &c);
+    for (i = 0; i < 5; i++) {
+        off[i] = pc_point_make(PC_RI(40 + 20 * i), PC_RI(50 + 15 * (i % 3)));
+        off_to[i] = pc_point_make(PC_RI(42 + 21 * i), PC_RI(48 + 16 * (i % 3)));
+    }
+    c.src = off; c.dst = off_to; c.n = 5;
+    sweep_resize("pc_panel_warp 5 off the outline", r_panel_warp, &c);
+
+    memset(&b, 0, sizeof b);
+    for (i = 0; i < 8; i++) {
+        b.verts[3 * i] = PC_RI((i & 1) ^ ((i >> 1) & 1) ? 100 : -100);
+        b.verts[3 * i + 1] = PC_RI(i & 4 ? 200 : 0);
+        b.verts[3 * i + 2] = PC_RI(i & 2 ? 50 : -50);
+    }
+    b.view = PC_VIEW_FRONT;
+    sweep_call("pc_body_render front", b_render, &b, 0);
+    b.view = PC_VIEW_SIDE;
+    sweep_call("pc_body_render side", b_render, &b, 0);
+    sweep_call("pc_body_girth", b_girth, &b, 0);
+    CHECK(fabs(b.girth - 600) < 0.5, "box girth %.3f mm, want 600", b.girth);
+    pc_panel_free(&pn);
+    free(g);
+}
+
+/* The writers take no allocator; their section of panelcut.c (between the
+   WRITERS-BEGIN and WRITERS-END markers) must not allocate either, so the
+   write-failure sweep below is their whole failure surface. */
+TEST(writers_section_makes_no_allocation)
+{
+    FILE *fp = fopen("panelcut.c", "rb");
+    char line[4096];
+    int in = 0, seen_begin = 0, seen_end = 0, lines = 0, bad = 0, k;
+    static const char *const spell[] = { "malloc(", "calloc(", "realloc(", "PANELCUT_MALLOC", "pc__alloc",
+                                         "pc__mem_make", "->alloc(", ".alloc(" };
+    CHECK(fp != NULL, "panelcut.c (tests run from the repository root)");
+    if (!fp) return;
+    while (fgets(line, sizeof line, fp)) {
+        if (strstr(line, "==== WRITERS-BEGIN")) { in = 1; seen_begin = 1; continue; }
+        if (strstr(line, "==== WRITERS-END")) { in = 0; seen_end = 1; continue; }
+        if (!in) continue;
+        lines++;
+        for (k = 0; k < (int)(sizeof spell / sizeof *spell); k++)
+            if (strstr(line, spell[k])) { bad++; NOTE("allocation in the writers: %s", line); }
+    }
+    fclose(fp);
+    CHECK(seen_begin && seen_end && lines > 100, "writers section found (%d lines)", lines);
+    CHECK(bad == 0, "%d allocating lines in the writers", bad);
+    NOTE("writers section: %d lines of panelcut.c, no allocation", lines);
+}
+
 /* ---- writers: no allocation; a write failure at every call ------------- */
+/* which: 0/2 JSON (px, px_per_mm), 1/3 SVG (px, mm), 4/5 DXF (px, mm) */
+static pc_status write_which(int which, const pc_sheet_info *sh, const pc_panel *pn, pct_buf *b)
+{
+    if (which >= 4) return pc_write_dxf(sh, pn, 2, pct_buf_write, b);
+    return which & 1 ? pc_write_svg(sh, pn, 2, pct_buf_write, b) : pc_write_json(sh, pn, 2, pct_buf_write, b);
+}
+
 TEST(writers_stop_at_every_write_failure)
 {
     int w, h, which;
@@ -416,27 +666,28 @@ TEST(writers_stop_at_every_write_failure)
     pn[1] = pn[0];
     pn[1].n_segments = 0;   /* a panel with only its boundary */
     sh.width = w; sh.height = h; sh.px_per_mm = 0;
-    for (which = 0; which < 4; which++) {
+    for (which = 0; which < 6; which++) {
         pct_buf b;
         long total, k, bad = 0;
         pc_status s;
-        sh.px_per_mm = which & 2 ? PC_R(2.4) : 0;
+        sh.px_per_mm = (which >= 4 ? which & 1 : which & 2) ? PC_R(2.4) : 0;
         memset(&b, 0, sizeof b);
-        s = which & 1 ? pc_write_svg(&sh, pn, 2, pct_buf_write, &b) : pc_write_json(&sh, pn, 2, pct_buf_write, &b);
+        s = write_which(which, &sh, pn, &b);
         CHECK(s == PC_OK, "reference %s", pc_status_str(s));
         total = b.calls;
         pct_buf_free(&b);
         for (k = 1; k <= total; k++) {
             memset(&b, 0, sizeof b);
             b.fail_at = k;
-            s = which & 1 ? pc_write_svg(&sh, pn, 2, pct_buf_write, &b) : pc_write_json(&sh, pn, 2, pct_buf_write, &b);
+            s = write_which(which, &sh, pn, &b);
             if (s != PC_ERR_WRITE || b.calls != k) bad++;
             pct_buf_free(&b);
         }
         CHECK(bad == 0, "%ld of %ld failure points misbehaved", bad, total);
         NOTE("%-34s %ld write-failure points, PC_ERR_WRITE and no write after at each",
-             which & 1 ? (which & 2 ? "pc_write_svg (mm)" : "pc_write_svg (px)")
-                       : (which & 2 ? "pc_write_json (px_per_mm)" : "pc_write_json"), total);
+             which >= 4 ? (which & 1 ? "pc_write_dxf (mm)" : "pc_write_dxf (px)")
+             : which & 1 ? (which & 2 ? "pc_write_svg (mm)" : "pc_write_svg (px)")
+                         : (which & 2 ? "pc_write_json (px_per_mm)" : "pc_write_json"), total);
         g_points += total;
     }
     pc_panel_free(&pn[0]);
@@ -571,6 +822,8 @@ int main(void)
     TRUN(extraction_fails_cleanly_at_every_allocation_fixture_with_dart);
     TRUN(kernels_fail_cleanly_at_every_allocation);
     TRUN(stages_fail_cleanly_at_every_allocation);
+    TRUN(resize_fails_cleanly_at_every_allocation);
+    TRUN(writers_section_makes_no_allocation);
     TRUN(writers_stop_at_every_write_failure);
     TRUN(extraction_runs_in_a_block_of_the_stated_size_and_fails_cleanly_in_a_smaller_one);
     TRUN(max_memory_caps_the_working_memory_with_nomem);
