@@ -175,7 +175,9 @@ determinism: check-stb
 # `make fuzz`: libFuzzer harnesses tests/fuzz/fuzz_*.c (clang; on Debian the
 # runtime is in libclang-rt-14-dev). `make fuzz-smoke`: each for FUZZ_SECONDS
 # from its seed corpus tests/fuzz/corpus/<name>/ (new units go to
-# $(B)/fuzz/work-<name>); a crash leaves crash-* in $(B)/fuzz and fails.
+# $(B)/fuzz/work-<name>, the log to $(B)/fuzz/smoke-<name>.log); a crash,
+# leak, timeout or out-of-memory leaves crash-*/leak-*/timeout-*/oom-* in
+# $(B)/fuzz and fails, and so does a harness that executed no input.
 FUZZ_CC ?= clang
 FUZZ_SECONDS ?= 15
 FUZZFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
@@ -186,16 +188,20 @@ $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h panelcut.c panelc
 	@mkdir -p $(B)/fuzz
 	$(FUZZ_CC) $(FUZZFLAGS) $< panelcut.c -lm -o $@
 fuzz: check-stb $(FUZZ_BINS)
+FUZZ_ART = $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* $(B)/fuzz/oom-*
 fuzz-smoke: fuzz
-	@rm -f $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-*
+	@rm -f $(FUZZ_ART)
 	@set -e; for f in $(FUZZERS); do \
 	  mkdir -p $(B)/fuzz/work-$$f; \
 	  echo "== fuzz_$$f for $(FUZZ_SECONDS) s"; \
 	  ( cd $(B)/fuzz && ./fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 \
-	      -print_final_stats=1 work-$$f $(CURDIR)/tests/fuzz/corpus/$$f 2>&1 | \
-	      grep -E '^(stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY)|crash-|timeout-|leak-' ) || true; \
-	  if ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* >/dev/null 2>&1; then \
-	    echo "fuzz-smoke: fuzz_$$f found a crash/leak/timeout: $$(ls $(B)/fuzz/crash-* $(B)/fuzz/leak-* $(B)/fuzz/timeout-* 2>/dev/null)"; exit 1; fi; \
+	      -print_final_stats=1 work-$$f $(CURDIR)/tests/fuzz/corpus/$$f > smoke-$$f.log 2>&1 ) || true; \
+	  grep -E '^(stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY)|crash-|timeout-|leak-|oom-' \
+	    $(B)/fuzz/smoke-$$f.log || true; \
+	  if [ -n "$$(ls $(FUZZ_ART) 2>/dev/null)" ]; then \
+	    echo "fuzz-smoke: fuzz_$$f found a crash/leak/timeout/oom: $$(ls $(FUZZ_ART) 2>/dev/null)"; exit 1; fi; \
+	  grep -Eq '^stat::number_of_executed_units: *[1-9]' $(B)/fuzz/smoke-$$f.log || \
+	    { echo "fuzz-smoke: fuzz_$$f executed no input (see $(B)/fuzz/smoke-$$f.log)"; exit 1; }; \
 	done; echo "fuzz-smoke: $(FUZZERS): no crash"
 
 # ---- fixed point on ARM (issue 6; tests/fixed_*.{sh,awk,c}) ----------------
