@@ -443,7 +443,8 @@ int main(int argc, char **argv)
 
         /* ---- Hough lines on panelcut's Canny map ------------------------ */
         {
-            const int TH = 100, NL = 20, MAXL = 4096;
+            /* threshold grows with the sheet's side (the drawn lines' length does): 100 votes at 1000 px wide */
+            const int TH = 100 * w / 1000, NL = 20, MAXL = 1 << 17;
             std::vector<pc_line> pl(MAXL);
             int npl = 0;
             pc_hough_params hp;
