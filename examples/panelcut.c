@@ -94,7 +94,10 @@ static const char *extract_help =
     "  -o, --output OUT  output file; its extension picks the format: .json,\n"
     "                    .svg, .dxf (pattern CAD: AAMA/ASTM D6673 layers, mm\n"
     "                    when the scale is known) or .png (overlay of the\n"
-    "                    curves on the scan).\n"
+    "                    curves on the scan, a palette PNG with a pHYs chunk\n"
+    "                    when the scale is known; the test box in cyan).\n"
+    "  --png-scale F     the PNG overlay at F times the scan's size (0.01..1,\n"
+    "                    default 1)\n"
     "                    Default: JSON on standard output (also for OUT \"-\")\n"
     "  -q, --quiet       no progress bar (it is shown only when standard\n"
     "                    error is a terminal)\n"
@@ -160,9 +163,31 @@ static void progress_clear(progress *pr)
 }
 
 /* ---- PNG overlay ------------------------------------------------------------- */
-typedef struct canvas { unsigned char *rgb; int w, h, r; } canvas;
+/* The overlay is a palette PNG: 40 greys (the scan lightened to 96..255 in
+   steps of 4: a scan's noise in 160 levels doubled the file's size) and
+   the drawing colours, so it is a fraction of an RGB file's size. It is
+   written here (stb_image_write's zlib, chunks and CRCs of our own) so that
+   it can carry a pHYs chunk with the scale when that is known. */
+enum { N_GREYS = 40, COL_RED = N_GREYS, COL_BLUE, COL_ORANGE, COL_GREEN, COL_MAGENTA, COL_LBLUE, COL_CYAN,
+       N_COLOURS };
+static const unsigned char colour_rgb[N_COLOURS - N_GREYS][3] = {
+    { 214, 39, 40 }, { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 }, { 200, 0, 200 },
+    { 120, 170, 230 }, { 0, 170, 190 } };
 
-static void plot(canvas *c, double x, double y, int r, const unsigned char col[3])
+/* what goes on the overlay besides the panels */
+typedef struct overlay {
+    double f;          /* output px per image px (0 < f <= 1; 1 = the scan's size) */
+    double ppm;        /* the image's px/mm (0 = unknown): pHYs chunk of ppm * f */
+    int plain;         /* curves and darts only (no control points, joins, clicks) */
+    int n_box;         /* 4: the test box (bx, by), drawn in cyan */
+    double bx[4], by[4];
+    int tape;          /* 1: a tape (tx0, ty0) -> (tx1, ty1) in magenta */
+    double tx0, ty0, tx1, ty1;
+} overlay;
+
+typedef struct canvas { unsigned char *px; int w, h; double f; } canvas;
+
+static void plot_out(canvas *c, double x, double y, int r, int col)
 {
     int cx, cy, dx, dy;
     if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6)) return;
@@ -173,25 +198,31 @@ static void plot(canvas *c, double x, double y, int r, const unsigned char col[3
             int px = cx + dx, py = cy + dy;
             if (dx * dx + dy * dy > r * r + r) continue;
             if (px < 0 || py < 0 || px >= c->w || py >= c->h) continue;
-            memcpy(c->rgb + ((size_t)py * (size_t)c->w + (size_t)px) * 3, col, 3);
+            c->px[(size_t)py * (size_t)c->w + (size_t)px] = (unsigned char)col;
         }
 }
 
-static void line(canvas *c, double x0, double y0, double x1, double y1, int r,
-                 const unsigned char col[3])
+/* image px -> output px (pixel centres at integers in both) */
+static double to_out(const canvas *c, double v) { return (v + 0.5) * c->f - 0.5; }
+
+static void plot(canvas *c, double x, double y, int r, int col) { plot_out(c, to_out(c, x), to_out(c, y), r, col); }
+
+static void line(canvas *c, double x0, double y0, double x1, double y1, int r, int col)
 {
-    double len = hypot(x1 - x0, y1 - y0);
-    int n = (int)(len * 2) + 1, i;
+    double len, i_n;
+    int n, i;
+    x0 = to_out(c, x0); y0 = to_out(c, y0); x1 = to_out(c, x1); y1 = to_out(c, y1);
+    len = hypot(x1 - x0, y1 - y0);
     if (!(len < 1e6)) return;
-    for (i = 0; i <= n; i++) {
-        double t = (double)i / n;
-        plot(c, x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, r, col);
-    }
+    n = (int)(len * 2) + 1;
+    i_n = 1.0 / n;
+    for (i = 0; i <= n; i++) plot_out(c, x0 + (x1 - x0) * i * i_n, y0 + (y1 - y0) * i * i_n, r, col);
 }
 
-static void square(canvas *c, double x, double y, int r, const unsigned char col[3])
+static void square(canvas *c, double x, double y, int r, int col)
 {
     int cx, cy, dx, dy;
+    x = to_out(c, x); y = to_out(c, y);
     if (!(x > -1e6 && x < 1e6 && y > -1e6 && y < 1e6)) return;
     cx = (int)floor(x + 0.5);
     cy = (int)floor(y + 0.5);
@@ -199,84 +230,174 @@ static void square(canvas *c, double x, double y, int r, const unsigned char col
         for (dx = -r; dx <= r; dx++) {
             int px = cx + dx, py = cy + dy;
             if (px < 0 || py < 0 || px >= c->w || py >= c->h) continue;
-            memcpy(c->rgb + ((size_t)py * (size_t)c->w + (size_t)px) * 3, col, 3);
+            c->px[(size_t)py * (size_t)c->w + (size_t)px] = (unsigned char)col;
         }
 }
 
-static int write_png(const char *path, const unsigned char *grey, int w, int h,
-                     const pc_panel *panels, int n)
+static int put_chunk(FILE *f, const char *type, const unsigned char *data, size_t n)
 {
-    static const unsigned char red[3] = { 214, 39, 40 }, blue[3] = { 31, 119, 180 },
-                               orange[3] = { 255, 127, 14 }, green[3] = { 44, 160, 44 },
-                               magenta[3] = { 200, 0, 200 }, lblue[3] = { 120, 170, 230 };
-    canvas c;
-    size_t npx = (size_t)w * (size_t)h, i;
-    int p, s, k, ok, r = 1 + (w > h ? w : h) / 2000;
-    if (npx / (size_t)h != (size_t)w || npx > ((size_t)-1) / 3) return 0;
-    c.rgb = (unsigned char *)malloc(npx * 3);
-    if (!c.rgb) return 0;
-    c.w = w; c.h = h; c.r = r;
-    for (i = 0; i < npx; i++) {
-        unsigned char v = (unsigned char)(96 + grey[i] * 159 / 255); /* lightened grey */
-        c.rgb[3 * i] = c.rgb[3 * i + 1] = c.rgb[3 * i + 2] = v;
+    unsigned char b[8];
+    uint32_t crc = 0xffffffffu;
+    size_t i;
+    int k;
+    if (n > 0x7fffffffu) return 0;
+    b[0] = (unsigned char)(n >> 24); b[1] = (unsigned char)(n >> 16); b[2] = (unsigned char)(n >> 8);
+    b[3] = (unsigned char)n;
+    memcpy(b + 4, type, 4);
+    for (i = 0; i < 4 + n; i++) {   /* CRC-32 over type and data (pc_png_crc, in one pass) */
+        crc ^= i < 4 ? b[4 + i] : data[i - 4];
+        for (k = 0; k < 8; k++) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
     }
+    crc ^= 0xffffffffu;
+    if (fwrite(b, 1, 8, f) != 8 || (n && fwrite(data, 1, n, f) != n)) return 0;
+    b[0] = (unsigned char)(crc >> 24); b[1] = (unsigned char)(crc >> 16); b[2] = (unsigned char)(crc >> 8);
+    b[3] = (unsigned char)crc;
+    return fwrite(b, 1, 4, f) == 4;
+}
+
+/* An 8-bit palette PNG of px (w x h indices into pal, n_pal entries) with a
+   pHYs chunk when ppm > 0 (px/m = ppm * 1000 rounded); 1 on success. */
+static int write_png_indexed(const char *path, const unsigned char *px, int w, int h,
+                             const unsigned char (*pal)[3], int n_pal, double ppm)
+{
+    static const unsigned char sig[8] = { 137, 80, 78, 71, 13, 10, 26, 10 };
+    unsigned char ihdr[13], plte[256 * 3], phys[9], *raw, *z;
+    size_t row = (size_t)w + 1, i;
+    int y, zlen = 0, ok;
+    FILE *f;
+    if (w < 1 || h < 1 || n_pal < 1 || n_pal > 256 || (double)row * h > 2147483647.0) return 0;
+    raw = (unsigned char *)malloc(row * (size_t)h);
+    if (!raw) return 0;
+    for (y = 0; y < h; y++) {                  /* filter type 0 on every row (the best here) */
+        raw[(size_t)y * row] = 0;
+        memcpy(raw + (size_t)y * row + 1, px + (size_t)y * (size_t)w, (size_t)w);
+    }
+    z = stbi_zlib_compress(raw, (int)(row * (size_t)h), &zlen, 9);
+    free(raw);
+    if (!z) return 0;
+    for (i = 0; i < 4; i++) {
+        ihdr[i] = (unsigned char)((uint32_t)w >> (24 - 8 * i));
+        ihdr[4 + i] = (unsigned char)((uint32_t)h >> (24 - 8 * i));
+    }
+    ihdr[8] = 8; ihdr[9] = 3; ihdr[10] = ihdr[11] = ihdr[12] = 0;
+    memcpy(plte, pal, (size_t)n_pal * 3);
+    f = fopen(path, "wb");
+    if (!f) { free(z); return 0; }
+    ok = fwrite(sig, 1, 8, f) == 8 && put_chunk(f, "IHDR", ihdr, 13) && put_chunk(f, "PLTE", plte, (size_t)n_pal * 3);
+    if (ok && ppm > 0 && ppm * 1000 < 4e9) {
+        uint32_t v = (uint32_t)(ppm * 1000 + 0.5);
+        for (i = 0; i < 4; i++) phys[i] = phys[4 + i] = (unsigned char)(v >> (24 - 8 * i));
+        phys[8] = 1;
+        ok = put_chunk(f, "pHYs", phys, 9);
+    }
+    ok = ok && put_chunk(f, "IDAT", z, (size_t)zlen) && put_chunk(f, "IEND", NULL, 0);
+    free(z);
+    if (fclose(f) != 0) ok = 0;
+    if (!ok) remove(path);
+    return ok;
+}
+
+/* The overlay: the scan (scaled by o->f, box-averaged) lightened to grey
+   with the panels drawn over it; 1 on success. */
+static int write_png(const char *path, const unsigned char *grey, int w, int h,
+                     const pc_panel *panels, int n, const overlay *o)
+{
+    unsigned char pal[N_COLOURS][3];
+    canvas c;
+    double f = o && o->f > 0 && o->f <= 1 ? o->f : 1;
+    int p, s, k, ok, r, X, Y, ow = (int)floor(w * f + 0.5), oh = (int)floor(h * f + 0.5);
+    int plain = o ? o->plain : 0;
+    size_t npx;
+    if (ow < 1) ow = 1;
+    if (oh < 1) oh = 1;
+    npx = (size_t)ow * (size_t)oh;
+    c.px = (unsigned char *)malloc(npx);
+    if (!c.px) return 0;
+    c.w = ow; c.h = oh; c.f = f;
+    r = 1 + (ow > oh ? ow : oh) / 2000;
+    for (k = 0; k < N_GREYS; k++) pal[k][0] = pal[k][1] = pal[k][2] = (unsigned char)(96 + k * 159 / (N_GREYS - 1));
+    for (k = N_GREYS; k < N_COLOURS; k++) memcpy(pal[k], colour_rgb[k - N_GREYS], 3);
+    for (Y = 0; Y < oh; Y++) {
+        int y0 = (int)(Y / f), y1 = (int)((Y + 1) / f);
+        if (y0 >= h) y0 = h - 1;
+        if (y1 > h) y1 = h;
+        if (y1 <= y0) y1 = y0 + 1;
+        for (X = 0; X < ow; X++) {
+            int x0 = (int)(X / f), x1 = (int)((X + 1) / f), xx, yy;
+            unsigned long sum = 0, cnt;
+            if (x0 >= w) x0 = w - 1;
+            if (x1 > w) x1 = w;
+            if (x1 <= x0) x1 = x0 + 1;
+            for (yy = y0; yy < y1; yy++)
+                for (xx = x0; xx < x1; xx++) sum += grey[(size_t)yy * (size_t)w + (size_t)xx];
+            cnt = (unsigned long)(x1 - x0) * (unsigned long)(y1 - y0);
+            c.px[(size_t)Y * (size_t)ow + (size_t)X] = (unsigned char)(((sum + cnt / 2) / cnt * (N_GREYS - 1) + 127) / 255);
+        }
+    }
+    if (o && o->n_box == 4)
+        for (k = 0; k < 4; k++) line(&c, o->bx[k], o->by[k], o->bx[(k + 1) % 4], o->by[(k + 1) % 4], r, COL_CYAN);
     for (p = 0; p < n; p++) {
         const pc_panel *pn = &panels[p];
-        for (s = 0; s < pn->n_segments; s++) {
-            double X[4], Y[4];
+        for (s = 0; s < pn->n_segments && !plain; s++) {
+            double X4[4], Y4[4];
             for (k = 0; k < 4; k++) {
-                X[k] = pc_cli_double(pn->segments[s].p[k].x);
-                Y[k] = pc_cli_double(pn->segments[s].p[k].y);
+                X4[k] = pc_cli_double(pn->segments[s].p[k].x);
+                Y4[k] = pc_cli_double(pn->segments[s].p[k].y);
             }
-            line(&c, X[0], Y[0], X[1], Y[1], 0, lblue);
-            line(&c, X[3], Y[3], X[2], Y[2], 0, lblue);
+            line(&c, X4[0], Y4[0], X4[1], Y4[1], 0, COL_LBLUE);
+            line(&c, X4[3], Y4[3], X4[2], Y4[2], 0, COL_LBLUE);
         }
         for (s = 0; s < pn->n_segments; s++) {
-            double X[4], Y[4], len = 0, px, py;
+            double X4[4], Y4[4], len = 0, px, py;
             int steps;
             for (k = 0; k < 4; k++) {
-                X[k] = pc_cli_double(pn->segments[s].p[k].x);
-                Y[k] = pc_cli_double(pn->segments[s].p[k].y);
-                if (k) len += hypot(X[k] - X[k - 1], Y[k] - Y[k - 1]);
+                X4[k] = pc_cli_double(pn->segments[s].p[k].x);
+                Y4[k] = pc_cli_double(pn->segments[s].p[k].y);
+                if (k) len += hypot(X4[k] - X4[k - 1], Y4[k] - Y4[k - 1]);
             }
             if (!(len < 1e6)) continue;
-            steps = (int)(len * 2) + 2;
-            px = X[0]; py = Y[0];
+            steps = (int)(len * 2 * f) + 2;
+            px = X4[0]; py = Y4[0];
             for (k = 1; k <= steps; k++) {
                 double t = (double)k / steps, u = 1 - t;
-                double x = u * u * u * X[0] + 3 * u * u * t * X[1] + 3 * u * t * t * X[2] + t * t * t * X[3];
-                double y = u * u * u * Y[0] + 3 * u * u * t * Y[1] + 3 * u * t * t * Y[2] + t * t * t * Y[3];
-                line(&c, px, py, x, y, r, red);
+                double x = u * u * u * X4[0] + 3 * u * u * t * X4[1] + 3 * u * t * t * X4[2] + t * t * t * X4[3];
+                double y = u * u * u * Y4[0] + 3 * u * u * t * Y4[1] + 3 * u * t * t * Y4[2] + t * t * t * Y4[3];
+                line(&c, px, py, x, y, r, COL_RED);
                 px = x; py = y;
             }
         }
         if (pn->n_segments == 0)
             for (s = 0; s < pn->n_boundary; s++) {
                 pc_point a = pn->boundary[s], b = pn->boundary[(s + 1) % pn->n_boundary];
-                line(&c, pc_cli_double(a.x), pc_cli_double(a.y), pc_cli_double(b.x),
-                     pc_cli_double(b.y), r, red);
+                line(&c, pc_cli_double(a.x), pc_cli_double(a.y), pc_cli_double(b.x), pc_cli_double(b.y), r,
+                     COL_RED);
             }
-        for (s = 0; s < pn->n_segments; s++) {
-            square(&c, pc_cli_double(pn->segments[s].p[1].x), pc_cli_double(pn->segments[s].p[1].y), r + 1, blue);
-            square(&c, pc_cli_double(pn->segments[s].p[2].x), pc_cli_double(pn->segments[s].p[2].y), r + 1, blue);
-            square(&c, pc_cli_double(pn->segments[s].p[0].x), pc_cli_double(pn->segments[s].p[0].y), r + 2, orange);
+        for (s = 0; s < pn->n_segments && !plain; s++) {
+            square(&c, pc_cli_double(pn->segments[s].p[1].x), pc_cli_double(pn->segments[s].p[1].y), r + 1, COL_BLUE);
+            square(&c, pc_cli_double(pn->segments[s].p[2].x), pc_cli_double(pn->segments[s].p[2].y), r + 1, COL_BLUE);
+            square(&c, pc_cli_double(pn->segments[s].p[0].x), pc_cli_double(pn->segments[s].p[0].y), r + 2, COL_ORANGE);
         }
         for (s = 0; s < pn->n_darts; s++) {
             const pc_dart *d = &pn->darts[s];
             double ax = pc_cli_double(d->apex.x), ay = pc_cli_double(d->apex.y);
             for (k = 0; k < 2; k++)
-                line(&c, pc_cli_double(d->legs[k].x), pc_cli_double(d->legs[k].y), ax, ay, r, green);
-            plot(&c, ax, ay, r + 3, green);
+                line(&c, pc_cli_double(d->legs[k].x), pc_cli_double(d->legs[k].y), ax, ay, r, COL_GREEN);
+            plot(&c, ax, ay, r + 3, COL_GREEN);
         }
-        {
+        if (!plain) {
             double cx = pc_cli_double(pn->click.x), cy = pc_cli_double(pn->click.y);
-            int a = 4 + 2 * r;
-            line(&c, cx - a, cy, cx + a, cy, r, magenta);
-            line(&c, cx, cy - a, cx, cy + a, r, magenta);
+            double a = (4 + 2 * r) / f;
+            line(&c, cx - a, cy, cx + a, cy, r, COL_MAGENTA);
+            line(&c, cx, cy - a, cx, cy + a, r, COL_MAGENTA);
         }
     }
-    ok = stbi_write_png(path, w, h, 3, c.rgb, w * 3);
-    free(c.rgb);
+    if (o && o->tape) {
+        line(&c, o->tx0, o->ty0, o->tx1, o->ty1, r, COL_MAGENTA);
+        plot(&c, o->tx0, o->ty0, r + 2, COL_MAGENTA);
+        plot(&c, o->tx1, o->ty1, r + 2, COL_MAGENTA);
+    }
+    ok = write_png_indexed(path, c.px, ow, oh, (const unsigned char (*)[3])pal, N_COLOURS, o ? o->ppm * f : 0);
+    free(c.px);
     return ok;
 }
 
@@ -401,15 +522,16 @@ static int is_opt(const char *a, const char *name, const char **inline_val)
     return 0;
 }
 
-/* Writes the panels to OUT in format fmt (a PNG overlay needs the grey scan);
-   0, or EXIT_BAD after a one-line message. */
+/* Writes the panels to OUT in format fmt (a PNG overlay needs the grey scan
+   and takes o); 0, or EXIT_BAD after a one-line message. */
 static int emit_panels(const char *cmd, const char *out, int fmt, const unsigned char *grey,
-                       const pc_sheet_info *sheet, const pc_panel *panels, int n, const char *image_extra)
+                       const pc_sheet_info *sheet, const pc_panel *panels, int n, const char *image_extra,
+                       const overlay *o)
 {
     const char *why = NULL;
     int ok;
     if (fmt == FMT_PNG) {
-        ok = write_png(out, grey, sheet->width, sheet->height, panels, n);
+        ok = write_png(out, grey, sheet->width, sheet->height, panels, n, o);
         if (!ok) why = "cannot write PNG";
     } else ok = write_panels(out, fmt, sheet, panels, n, image_extra, &why);
     if (ok) return 0;
@@ -479,6 +601,7 @@ static int cmd_extract(int argc, char **argv)
     int box_found = 0;
     double px_per_mm = 0, err_max = 0, v, phys = 0, bw = 0, bh = 0, box_w = 0, box_h = 0;
     char extra[160];
+    overlay ov;
     pc_edge_kind edge = PC_EDGE_AUTO;
     const char *image = NULL, *out = NULL;
     unsigned char *grey;
@@ -489,6 +612,8 @@ static int cmd_extract(int argc, char **argv)
     pc_sheet_info sheet;
     progress pr;
 
+    memset(&ov, 0, sizeof ov);
+    ov.f = 1;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
 #define NEED_VALUE(name)                                                        \
@@ -519,6 +644,11 @@ static int cmd_extract(int argc, char **argv)
             NEED_VALUE("--test-box");
             if (!pc_cli_pair(val, &bw, &bh) || bw <= 0 || bh <= 0 || bw > 10000 || bh > 10000)
                 return usage_error(cmd, "--test-box wants W,H in mm, got", val);
+        } else if (is_opt(a, "--png-scale", &val)) {
+            NEED_VALUE("--png-scale");
+            if (!pc_cli_number(val, &v) || v < 0.01 || v > 1)
+                return usage_error(cmd, "--png-scale wants a number in 0.01..1, got", val);
+            ov.f = v;
         } else if (is_opt(a, "--edge", &val)) {
             NEED_VALUE("--edge");
             if (!strcmp(val, "line")) edge = PC_EDGE_LINE;
@@ -571,7 +701,13 @@ static int cmd_extract(int argc, char **argv)
         memset(&info, 0, sizeof info);
         if (pc_find_panels(&view, &sp, NULL, &none, &n_none, &info) == PC_OK) {
             if (info.test_box_found) {
+                int k;
                 box_found = 1;
+                ov.n_box = 4;
+                for (k = 0; k < 4; k++) {
+                    ov.bx[k] = pc_cli_double(info.test_box[k].x);
+                    ov.by[k] = pc_cli_double(info.test_box[k].y);
+                }
                 box_w = pc_cli_double(info.test_box_w_px);
                 box_h = pc_cli_double(info.test_box_h_px);
                 if (src == SRC_NONE) { px_per_mm = pc_cli_double(info.test_box_px_per_mm); src = SRC_TEST_BOX; }
@@ -620,7 +756,8 @@ static int cmd_extract(int argc, char **argv)
     {
         int rc;
         scale_fields(extra, sizeof extra, src, box_found, box_w, box_h);
-        rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks, extra);
+        ov.ppm = px_per_mm;
+        rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks, extra, &ov);
         for (i = 0; i < n_clicks; i++) pc_panel_free(&panels[i]);
         free(panels);
         free(grey);
@@ -631,7 +768,7 @@ static int cmd_extract(int argc, char **argv)
 /* ---- auto: every panel of a sheet, no clicks (pc_find_panels) ---------------- */
 static const char *auto_help =
     "usage: panelcut auto IMAGE [--dpi N | --px-per-mm S] [--edge line|fill|auto]\n"
-    "                     [--test-box W,H] [-q] [-o OUT]\n"
+    "                     [--test-box W,H] [--png-scale F] [-q] [-o OUT]\n"
     "\n"
     "Finds every panel of a whole sheet (text, legends, arrows, the test box and\n"
     "small marks left out), in reading order. The scale is the one given, else\n"
@@ -639,7 +776,9 @@ static const char *auto_help =
     "printed test box's (inner box W x H mm, default 100,50); the JSON's\n"
     "image.px_per_mm_source says which (\"caller\", \"png-phys\", \"test-box\" or\n"
     "null) and image.test_box_px gives the box's measured inner sides.\n"
-    "OUT: .json (default: standard output), .svg, .dxf or .png.\n";
+    "OUT: .json (default: standard output), .svg, .dxf or .png (the overlay, as\n"
+    "for extract, with the test box in cyan; --png-scale F draws it at F times\n"
+    "the sheet's size, 0.01..1).\n";
 
 static int cmd_auto(int argc, char **argv)
 {
@@ -649,6 +788,7 @@ static int cmd_auto(int argc, char **argv)
     pc_edge_kind edge = PC_EDGE_AUTO;
     int i, w, h, fmt, n = 0, quiet = 0, src;
     char extra[160];
+    overlay ov;
     unsigned char *grey;
     pc_image view;
     pc_sheet_params sp;
@@ -656,6 +796,8 @@ static int cmd_auto(int argc, char **argv)
     pc_panel *panels = NULL;
     pc_sheet_info sheet;
     pc_status st;
+    memset(&ov, 0, sizeof ov);
+    ov.f = 1;
     for (i = 0; i < argc; i++) {
         const char *a = argv[i], *val = NULL;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) { fputs(auto_help, stdout); return 0; }
@@ -674,6 +816,11 @@ static int cmd_auto(int argc, char **argv)
             if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
             if (!pc_cli_pair(val, &bw, &bh) || bw <= 0 || bh <= 0 || bw > 10000 || bh > 10000)
                 return usage_error(cmd, "--test-box wants W,H in mm, got", val);
+        } else if (is_opt(a, "--png-scale", &val)) {
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
+            if (!pc_cli_number(val, &v) || v < 0.01 || v > 1)
+                return usage_error(cmd, "--png-scale wants a number in 0.01..1, got", val);
+            ov.f = v;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) {
             if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", "-o"); val = argv[++i]; }
@@ -720,7 +867,13 @@ static int cmd_auto(int argc, char **argv)
     sheet.width = w; sheet.height = h; sheet.px_per_mm = info.px_per_mm;
     scale_fields(extra, sizeof extra, src, info.test_box_found, pc_cli_double(info.test_box_w_px),
                  pc_cli_double(info.test_box_h_px));
-    i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n, extra); /* 0 or EXIT_BAD */
+    ov.ppm = pc_cli_double(info.px_per_mm);
+    if (info.test_box_found) {
+        int k;
+        ov.n_box = 4;
+        for (k = 0; k < 4; k++) { ov.bx[k] = pc_cli_double(info.test_box[k].x); ov.by[k] = pc_cli_double(info.test_box[k].y); }
+    }
+    i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n, extra, &ov); /* 0 or EXIT_BAD */
     pc_sheet_free(panels, n, &info);
     free(grey);
     return i;

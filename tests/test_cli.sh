@@ -309,6 +309,33 @@ if command -v python3 >/dev/null 2>&1; then
 else
   echo "    python3 not installed: pHYs files not written, pHYs not checked"
 fi
+# the PNG overlay: a palette PNG (colour type 3) that carries the scale in pHYs
+# png_info FILE: "W H COLOUR_TYPE PX_PER_M_X PX_PER_M_Y UNIT" (pHYs "- - -" if none)
+png_info() {
+  python3 -c '
+import struct, sys
+d = open(sys.argv[1], "rb").read(); i = 8; w = h = ct = None; ph = ("-", "-", "-")
+while i + 8 <= len(d):
+    n, t = struct.unpack(">I4s", d[i:i + 8])
+    if t == b"IHDR": w, h = struct.unpack(">II", d[i + 8:i + 16]); ct = d[i + 17]
+    if t == b"pHYs": ph = struct.unpack(">IIB", d[i + 8:i + 17])
+    i += 12 + n
+print(w, h, ct, *ph)' "$1"
+}
+if command -v python3 >/dev/null 2>&1; then
+  run overlay_half_size     0 '' -- auto "$SHEET" --px-per-mm 2 --png-scale 0.5 -q -o "$TMP/half.png"
+  check overlay_half_info   test "$(png_info "$TMP/half.png")" = "471 292 3 1000 1000 1"
+  run overlay_full_size     0 '' -- extract "$SHEET" --at "$C1" --px-per-mm 2 -q -o "$TMP/full.png"
+  check overlay_full_info   test "$(png_info "$TMP/full.png")" = "942 584 3 2000 2000 1"
+  run overlay_no_scale      0 '' -- extract "$SHEET" --at "$C1" -q -o "$TMP/nos.png"
+  check overlay_no_phys     test "$(png_info "$TMP/nos.png")" = "942 584 3 - - -"
+  # the overlay read back by the tool: its pHYs gives the scale
+  run overlay_read_back     0 '' -- extract "$TMP/full.png" --at "$C1" -q
+  check overlay_phys_scale  test "$(img_field "$TMP/out" px_per_mm)_$(img_field "$TMP/out" px_per_mm_source)" = '2.000000_"png-phys"'
+  check overlay_small       test "$(wc -c <"$TMP/full.png")" -lt 300000
+fi
+run bad_png_scale           2 '--png-scale wants' -- auto "$SHEET" --png-scale 0 -o "$TMP/x.png"
+run bad_png_scale_extract   2 '--png-scale wants' -- extract "$SHEET" --at "$C1" --png-scale 1.5 -o "$TMP/x.png"
 run auto_no_scale           0 'scale unknown' -- auto "$SHEET" -o "$TMP/an.json"
 check auto_no_scale_null    test "$(img_field "$TMP/an.json" px_per_mm_source)" = null
 # the test box of the 150-dpi whole sheet (truth 5.905512 px/mm, inner box
