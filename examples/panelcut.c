@@ -1132,6 +1132,7 @@ static int cmd_resize(int argc, char **argv)
 static const char *body_help =
     "usage: panelcut body MESH.obj [--view front|side] --px-per-mm S -o VIEW.png\n"
     "                     [--margin M] [--tape-at HEIGHT_MM --fraction F [--ease E]]\n"
+    "                     [--panels PANELS.json]\n"
     "       panelcut body MESH.obj --girth-at HEIGHT_MM\n"
     "\n"
     "MESH.obj: a triangle mesh in mm (+y up, facing +z), read by examples/pc_obj.h.\n"
@@ -1143,6 +1144,10 @@ static const char *body_help =
     "With --tape-at the JSON also gives \"tape\": [U1, V1, U2, V2], the target tape\n"
     "for `resize --tape` on that view: F * girth + E mm long at that height, from\n"
     "the centre line outwards (F = 0.25 for a quarter panel).\n"
+    "With --panels the view is drawn as an overlay instead: the silhouette\n"
+    "lightened, the panels of PANELS.json (in the view's px, as `resize --tape`\n"
+    "with the tape above writes them) in red, their darts in green and the tape\n"
+    "in magenta (a palette PNG with the view's scale in its pHYs chunk).\n"
     "With --girth-at: prints {\"height_mm\": H, \"girth_mm\": G, \"loops\": N} (G: the\n"
     "torso's girth as a tape measure reads it, N: loops the plane cuts).\n"
     "\n"
@@ -1150,12 +1155,13 @@ static const char *body_help =
     "  --view V          front (default) or side\n"
     "  --px-per-mm S     the view's scale\n"
     "  --margin M        px of paper round the body (default 10)\n"
+    "  --panels P        draw the panels of P (panelcut JSON) over the view\n"
     "  -h, --help        this text\n";
 
 static int cmd_body(int argc, char **argv)
 {
     static const char *cmd = "body";
-    const char *mesh = NULL, *out = NULL, *why = NULL;
+    const char *mesh = NULL, *out = NULL, *why = NULL, *panels_json = NULL;
     double ppm = 0, girth_at = -1, tape_at = -1, fraction = 0, ease = 0, v, margin = 10;
     int i, fraction_given = 0, ease_given = 0;
     pc_body_view view = PC_VIEW_FRONT;
@@ -1192,7 +1198,8 @@ static int cmd_body(int argc, char **argv)
         } else if (is_opt(a, "--ease", &val)) {
             NUMBER("--ease", -1000, 1000, ease);
             ease_given = 1;
-        } else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) { NEED_VALUE("-o"); out = val; }
+        } else if (is_opt(a, "--panels", &val)) { NEED_VALUE("--panels"); panels_json = val; }
+        else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) { NEED_VALUE("-o"); out = val; }
         else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) { /* nothing to silence */ }
         else if (a[0] == '-' && a[1] != 0) return usage_error(cmd, "unknown option", a);
         else if (mesh) return usage_error(cmd, "more than one MESH", a);
@@ -1208,8 +1215,8 @@ static int cmd_body(int argc, char **argv)
         if (strcmp(ext, "png")) return usage_error(cmd, "the view is written as .png, got", out);
         if ((tape_at != -1) != fraction_given || (ease_given && tape_at == -1))
             return usage_error(cmd, "--tape-at and --fraction go together (and --ease with them)", NULL);
-    } else if (tape_at != -1 || fraction_given || ease_given)
-        return usage_error(cmd, "--tape-at / --fraction / --ease go with -o VIEW.png", NULL);
+    } else if (tape_at != -1 || fraction_given || ease_given || panels_json)
+        return usage_error(cmd, "--tape-at / --fraction / --ease / --panels go with -o VIEW.png", NULL);
 
     errno = 0;
     if (pc_obj_load(mesh, &obj) != 0) {
@@ -1259,7 +1266,41 @@ static int cmd_body(int argc, char **argv)
             }
         }
         pc_obj_free(&obj);
-        okw = stbi_write_png(out, w, h, 1, px, w);
+        if (panels_json) {   /* the panels (and the tape) drawn over the view */
+            char err[200], *text;
+            size_t len;
+            pcj_sheet js;
+            pc_panel *pans = NULL;
+            int n_pans = 0, ok;
+            overlay ov;
+            text = read_file(panels_json, &len, &why);
+            if (!text) {
+                pc_free(NULL, px);
+                fprintf(stderr, "panelcut: %s: %s: cannot read: %s\n", cmd, panels_json, why);
+                return EXIT_BAD;
+            }
+            ok = pcj_read_panels(text, len, &js, &pans, &n_pans, err, sizeof err);
+            free(text);
+            if (!ok) {
+                pc_free(NULL, px);
+                fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, panels_json, err);
+                return EXIT_BAD;
+            }
+            if (js.width != w || js.height != h)
+                fprintf(stderr, "panelcut: %s: note: %s is for a %dx%d image, the view is %dx%d "
+                        "(resize --size %d,%d puts that in)\n", cmd, panels_json, js.width, js.height, w, h, w, h);
+            memset(&ov, 0, sizeof ov);
+            ov.f = 1;
+            ov.ppm = pc_cli_double(map.scale);
+            ov.plain = 1;
+            if (with_tape) {
+                ov.tape = 1;
+                ov.tx0 = pc_cli_double(sp.x); ov.ty0 = pc_cli_double(sp.y);
+                ov.tx1 = pc_cli_double(ep.x); ov.ty1 = pc_cli_double(ep.y);
+            }
+            okw = write_png(out, px, w, h, pans, n_pans, &ov);
+            pcj_free_panels(pans, n_pans);
+        } else okw = stbi_write_png(out, w, h, 1, px, w);
         pc_free(NULL, px);
         if (!okw) {
             fprintf(stderr, "panelcut: %s: %s: cannot write PNG\n", cmd, out);

@@ -45,6 +45,21 @@ check() { # NAME CONDITION-COMMAND...
   else echo "FAIL $name"; failed=$((failed + 1)); fi
 }
 
+# img_field FILE NAME: the value of "image"'s field NAME in panelcut JSON
+img_field() { sed -n '2s/.*"'"$2"'": \(\[[^]]*\]\|"[^"]*"\|[^,}]*\).*/\1/p' "$1"; }
+# png_info FILE: "W H COLOUR_TYPE PX_PER_M_X PX_PER_M_Y UNIT" (pHYs "- - -" if none)
+png_info() {
+  python3 -c '
+import struct, sys
+d = open(sys.argv[1], "rb").read(); i = 8; w = h = ct = None; ph = ("-", "-", "-")
+while i + 8 <= len(d):
+    n, t = struct.unpack(">I4s", d[i:i + 8])
+    if t == b"IHDR": w, h = struct.unpack(">II", d[i + 8:i + 16]); ct = d[i + 17]
+    if t == b"pHYs": ph = struct.unpack(">IIB", d[i + 8:i + 17])
+    i += 12 + n
+print(w, h, ct, *ph)' "$1"
+}
+
 run help_exits_0            0 '' -- --help
 check help_names_extract    grep -q extract "$TMP/out"
 run version_exits_0         0 '' -- --version
@@ -239,6 +254,41 @@ if [ -f "$BODY" ]; then
   run body_both_modes       2 'one of them' -- body "$BODY" --girth-at 1000 -o "$TMP/f.png" --px-per-mm 1
   run body_no_scale         2 'missing --px-per-mm' -- body "$BODY" -o "$TMP/f.png"
   run body_bad_view         2 '--view wants' -- body "$BODY" --view top --px-per-mm 1 -o "$TMP/f.png"
+  # a panel placed on the front view (README, resizing): the demo bodice's
+  # waist, centre-front corner -> side-waist corner, onto the quarter waist
+  # (girth / 4 + 10 mm) at the body's waist height, 1028 mm
+  run body_panel_extract    0 '' -- extract "$SHEET" --at "$C1" --px-per-mm 2 -q -o "$TMP/bp.json"
+  run body_panel_tape       0 '' -- body "$BODY" --px-per-mm 1 -o "$TMP/bv.png" --tape-at 1028 --fraction 0.25 --ease 10
+  check body_tape_value     grep -q '"width": 992, "height": 1611, .*"tape": \[495.37, 571.79, 668.33, 571.79\]' "$TMP/out"
+  run body_panel_resize     0 '' -- resize "$TMP/bp.json" --tape 36.00,497.32,280.02,485.19:495.37,571.79,668.33,571.79 --size 992,1611 --px-per-mm 1 -o "$TMP/bpr.json"
+  # the corners the tape was drawn between land on the body's tape ends
+  check body_panel_on_tape  awk -v F="$TMP/bpr.json" 'BEGIN { while ((getline l <F) > 0) if (l ~ /"segments"/) { gsub(/[^-0-9.]+/, " ", l); n = split(l, t, " ") }
+    a = b = 1e9; for (i = 1; i + 1 <= n; i += 8) { da = (t[i] - 495.37) ^ 2 + (t[i + 1] - 571.79) ^ 2; db = (t[i] - 668.33) ^ 2 + (t[i + 1] - 571.79) ^ 2
+      if (da < a) a = da; if (db < b) b = db }
+    printf "    panel corners %.3f px and %.3f px from the tape ends\n", sqrt(a), sqrt(b); exit !(sqrt(a) < 0.05 && sqrt(b) < 0.05) }'
+  run body_panels_overlay   0 '' -- body "$BODY" --px-per-mm 1 -o "$TMP/bo.png" --tape-at 1028 --fraction 0.25 --ease 10 --panels "$TMP/bpr.json"
+  if command -v python3 >/dev/null 2>&1; then
+    check body_overlay_info test "$(png_info "$TMP/bo.png")" = "992 1611 3 1000 1000 1"
+    # decoded: the tape's ends magenta, the panel's red curve drawn (palette
+    # PNG, filter 0 rows as the tool writes them)
+    check body_overlay_pixels python3 -c '
+import struct, sys, zlib
+d = open(sys.argv[1], "rb").read(); i = 8; z = b""; pal = None
+while i < len(d):
+    n, t = struct.unpack(">I4s", d[i:i + 8])
+    if t == b"IHDR": w, h = struct.unpack(">II", d[i + 8:i + 16])
+    if t == b"PLTE": pal = [tuple(d[i + 8 + k:i + 11 + k]) for k in range(0, n, 3)]
+    if t == b"IDAT": z += d[i + 8:i + 8 + n]
+    i += 12 + n
+raw = zlib.decompress(z)
+px = lambda x, y: pal[raw[y * (w + 1) + 1 + x]]
+red = sum(1 for y in range(h) for x in range(w) if px(x, y) == (214, 39, 40))
+print("    %d red px, tape ends %s %s, body grey %s, paper %s" % (red, px(495, 572), px(668, 572), px(495, 800), px(5, 5)))
+sys.exit(not (red > 1500 and px(495, 572) == px(668, 572) == (200, 0, 200) and px(5, 5) == (255, 255, 255) and px(495, 800)[0] < 200))' "$TMP/bo.png"
+  fi
+  run body_panels_needs_view 2 'go with -o VIEW.png' -- body "$BODY" --girth-at 1000 --panels "$TMP/bpr.json"
+  run body_panels_missing   1 'nope.json: cannot read' -- body "$BODY" --px-per-mm 1 -o "$TMP/bx.png" --panels "$TMP/nope.json"
+  run body_panels_size_note 0 'is for a 942x584 image, the view is' -- body "$BODY" --px-per-mm 1 -o "$TMP/bx.png" --panels "$TMP/bp.json"
 fi
 
 # auto: every panel of a sheet (gen-multi: 4 panels, no test box)
@@ -270,8 +320,6 @@ while True:   # after IHDR, or after the first IDAT
 open(dst, "wb").write(d[:pos] + ch + d[pos:])
 PYEOF
 }
-# img_field FILE NAME: the value of "image"'s field NAME in panelcut JSON
-img_field() { sed -n '2s/.*"'"$2"'": \(\[[^]]*\]\|"[^"]*"\|[^,}]*\).*/\1/p' "$1"; }
 if command -v python3 >/dev/null 2>&1; then
   phys_png "$SHEET" "$TMP/p2.png" 2000 2000 1
   run phys_extract            0 '' -- extract "$TMP/p2.png" --at "$C1" -q -o "$TMP/p2.json"
@@ -310,18 +358,6 @@ else
   echo "    python3 not installed: pHYs files not written, pHYs not checked"
 fi
 # the PNG overlay: a palette PNG (colour type 3) that carries the scale in pHYs
-# png_info FILE: "W H COLOUR_TYPE PX_PER_M_X PX_PER_M_Y UNIT" (pHYs "- - -" if none)
-png_info() {
-  python3 -c '
-import struct, sys
-d = open(sys.argv[1], "rb").read(); i = 8; w = h = ct = None; ph = ("-", "-", "-")
-while i + 8 <= len(d):
-    n, t = struct.unpack(">I4s", d[i:i + 8])
-    if t == b"IHDR": w, h = struct.unpack(">II", d[i + 8:i + 16]); ct = d[i + 17]
-    if t == b"pHYs": ph = struct.unpack(">IIB", d[i + 8:i + 17])
-    i += 12 + n
-print(w, h, ct, *ph)' "$1"
-}
 if command -v python3 >/dev/null 2>&1; then
   run overlay_half_size     0 '' -- auto "$SHEET" --px-per-mm 2 --png-scale 0.5 -q -o "$TMP/half.png"
   check overlay_half_info   test "$(png_info "$TMP/half.png")" = "471 292 3 1000 1000 1"
