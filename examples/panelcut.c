@@ -685,8 +685,8 @@ static int cmd_extract(int argc, char **argv)
     /* the scale: the caller's, else the PNG's pHYs, else the test box */
     if (px_per_mm > 0) src = SRC_CALLER;
     else if (phys > 0) { px_per_mm = phys; src = SRC_PHYS; }
-    {   /* the test box (pc_find_panels, seeds only: no extraction); with a
-           scale it is still measured and reported when it agrees within 5 % */
+    if (src == SRC_NONE) {   /* the test box (pc_find_panels, seeds only: no extraction;
+                                0.1 s on a 13.5 Mpx sheet, so only when it is needed) */
         pc_sheet_params sp;
         pc_sheet_result info;
         pc_panel *none = NULL;
