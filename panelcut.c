@@ -39,6 +39,16 @@
 
 /* ==== common ============================================================= */
 
+/* C99 restrict (or the compilers' spelling elsewhere): loops over arrays that
+   never alias vectorise without run-time overlap checks. */
+#if defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L
+#define PC__RESTRICT restrict
+#elif defined(__GNUC__) || defined(_MSC_VER)
+#define PC__RESTRICT __restrict
+#else
+#define PC__RESTRICT
+#endif
+
 PCDEF const char *pc_status_str(pc_status s)
 {
     switch (s) {
@@ -1658,6 +1668,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
 
 #define PC__FILL_OPEN 2 /* px: opening of a cut piece's mask */
 #define PC__FILL_CLOSE 6 /* px: closing of a cut piece's region */
+#define PC__ROUGH_MARGIN 64 /* px: margin of the crop around a line's extent */
 #define PC__L_OUT 0
 #define PC__L_MASK 1
 #define PC__L_COMP 2
@@ -1673,6 +1684,8 @@ typedef struct pc__rough {
     pc_point *pts; int n;      /* rough contour in IMAGE coordinates */
     int lim_x, lim_y, lim_thr; /* PC_ERR_LIMIT: seed (image coords) and threshold of the
                                   line-mode component that reached the window's edge */
+    int crop[4];               /* crop[2] > 0: after the levels, work on this part
+                                  (x0, y0, w, h in the image) of the window only */
 } pc__rough;
 
 static void pc__rough_free(pc__mem *m, pc__rough *r)
@@ -1781,39 +1794,56 @@ static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char st
 }
 
 /* Chamfer (3-4) distance to the nearest pixel where in[p] == 0, in thirds of
-   a pixel, capped. */
+   a pixel, capped. Each sweep takes the row above (below) first, a loop the
+   compiler vectorises, then the left (right) neighbour in order; min is
+   order-free, so this is the classic two-pass transform exactly. */
+static uint16_t pc__min16(uint16_t a, unsigned b) { return b < a ? (uint16_t)b : a; }
+
+/* d[x] = min(start, n[x] + 3, n[x-1] + 4, n[x+1] + 4), start = big where
+   r[x] (0 elsewhere), or d[x] itself when r is NULL. */
+static void pc__chamfer_row(uint16_t *PC__RESTRICT d, const unsigned char *PC__RESTRICT r,
+                            const uint16_t *PC__RESTRICT nb, int w, uint16_t big)
+{
+    int x;
+    for (x = 0; x < w; x++) {
+        uint16_t v = r ? (r[x] ? big : 0) : d[x];
+        d[x] = pc__min16(v, (unsigned)nb[x] + 3);
+    }
+    for (x = 1; x < w; x++) d[x] = pc__min16(d[x], (unsigned)nb[x - 1] + 4);
+    for (x = 0; x < w - 1; x++) d[x] = pc__min16(d[x], (unsigned)nb[x + 1] + 4);
+}
+
 static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h)
 {
     int x, y;
     const uint16_t big = 60000;
-    for (y = 0; y < h; y++)
-        for (x = 0; x < w; x++) {
-            size_t p = (size_t)y * w + x;
-            uint16_t v = in[p] ? big : 0;
-            if (v) {
-                if (x > 0 && dist[p - 1] + 3 < v) v = (uint16_t)(dist[p - 1] + 3);
-                if (y > 0) {
-                    if (dist[p - w] + 3 < v) v = (uint16_t)(dist[p - w] + 3);
-                    if (x > 0 && dist[p - w - 1] + 4 < v) v = (uint16_t)(dist[p - w - 1] + 4);
-                    if (x < w - 1 && dist[p - w + 1] + 4 < v) v = (uint16_t)(dist[p - w + 1] + 4);
+    for (y = 0; y < h; y++) {
+        uint16_t *d = dist + (size_t)y * w;
+        const unsigned char *r = in + (size_t)y * w;
+        const uint16_t *u = d - w;
+        if (y == 0) for (x = 0; x < w; x++) d[x] = r[x] ? 3 : 0; /* border */
+        else {
+            pc__chamfer_row(d, r, u, w, big);
+            if (y == h - 1) { for (x = 0; x < w; x++) if (d[x] > 3) d[x] = 3; }
+            else {
+                if (d[0] > 3) d[0] = 3;
+                for (x = 1; x < w; x++) {
+                    unsigned t = (unsigned)d[x - 1] + 3;
+                    if (t < d[x]) d[x] = (uint16_t)t;
                 }
-                if (x == 0 || y == 0 || x == w - 1 || y == h - 1) { if (v > 3) v = 3; }
+                if (d[w - 1] > 3) d[w - 1] = 3;
             }
-            dist[p] = v;
         }
-    for (y = h - 1; y >= 0; y--)
-        for (x = w - 1; x >= 0; x--) {
-            size_t p = (size_t)y * w + x;
-            uint16_t v = dist[p];
-            if (!v) continue;
-            if (x < w - 1 && dist[p + 1] + 3 < v) v = (uint16_t)(dist[p + 1] + 3);
-            if (y < h - 1) {
-                if (dist[p + w] + 3 < v) v = (uint16_t)(dist[p + w] + 3);
-                if (x < w - 1 && dist[p + w + 1] + 4 < v) v = (uint16_t)(dist[p + w + 1] + 4);
-                if (x > 0 && dist[p + w - 1] + 4 < v) v = (uint16_t)(dist[p + w - 1] + 4);
-            }
-            dist[p] = v;
+    }
+    for (y = h - 1; y >= 0; y--) {
+        uint16_t *d = dist + (size_t)y * w;
+        const uint16_t *b = d + w;
+        if (y < h - 1) pc__chamfer_row(d, NULL, b, w, 0);
+        for (x = w - 2; x >= 0; x--) {
+            unsigned t = (unsigned)d[x + 1] + 3;
+            if (t < d[x]) d[x] = (uint16_t)t;
         }
+    }
 }
 
 /* Morphological opening of the binary region (lab == 1) by a disc of radius
@@ -1920,6 +1950,19 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         r->paper = med; r->ink = mn;
         if (med - mn < 24) { st = PC_ERR_NO_EDGE; goto done; }
         thr = (med + mn + 1) / 2;
+        if (r->crop[2] > 0) {
+            /* the levels are the window's; the rest needs only the part that
+               holds the line (the same pixels, so the same result) */
+            int ox = r->crop[0] - r->x0, oy = r->crop[1] - r->y0;
+            size_t cw = (size_t)r->crop[2];
+            for (y = 0; y < r->crop[3]; y++)
+                memmove(r->gs + (size_t)y * cw, r->gs + (size_t)(oy + y) * w + ox, cw);
+            r->x0 = r->crop[0]; r->y0 = r->crop[1];
+            w = r->w = r->crop[2]; h = r->h = r->crop[3];
+            n = (size_t)w * h;
+            cx = pc_r_round(click.x) - r->x0;
+            cy = pc_r_round(click.y) - r->y0;
+        }
         for (k = 0; k < n; k++) lab[k] = r->gs[k] < thr ? PC__L_MASK : PC__L_OUT;
     } else {
         int lo = 0, hi = 255;
@@ -2215,6 +2258,25 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
                              (cx + next >= W - 1 || (cx + next) - box[2] >= 5) &&
                              (cy + next >= H - 1 || (cy + next) - box[3] >= 5)))
                         next *= 2;
+                    /* that window sets the levels; the work is done on the
+                       line's box plus a margin inside it */
+                    pc__rough_centred(r, cx, cy, next, W, H);
+                    {   /* the crop also holds the click's search disc */
+                        int sr = p->search_radius;
+                        if (cx - sr < box[0]) box[0] = cx - sr;
+                        if (cy - sr < box[1]) box[1] = cy - sr;
+                        if (cx + sr > box[2]) box[2] = cx + sr;
+                        if (cy + sr > box[3]) box[3] = cy + sr;
+                    }
+                    r->crop[0] = box[0] - PC__ROUGH_MARGIN > r->x0 ? box[0] - PC__ROUGH_MARGIN : r->x0;
+                    r->crop[1] = box[1] - PC__ROUGH_MARGIN > r->y0 ? box[1] - PC__ROUGH_MARGIN : r->y0;
+                    r->crop[2] = (box[2] + PC__ROUGH_MARGIN < r->x0 + r->w - 1 ? box[2] + PC__ROUGH_MARGIN : r->x0 + r->w - 1) - r->crop[0] + 1;
+                    r->crop[3] = (box[3] + PC__ROUGH_MARGIN < r->y0 + r->h - 1 ? box[3] + PC__ROUGH_MARGIN : r->y0 + r->h - 1) - r->crop[1] + 1;
+                    st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
+                    r->crop[2] = 0;
+                    if (st != PC_ERR_LIMIT) break;
+                    /* not expected (the same component at the same threshold):
+                       go on doubling without a crop */
                 } else if (es == PC_OK || es == PC_ERR_LIMIT) { /* at the border, or huge: the image */
                     while (next < 4 * PC_MAX_SIDE && !(cx - next <= 0 && cy - next <= 0 &&
                                                        cx + next >= W - 1 && cy + next >= H - 1))
@@ -2475,6 +2537,20 @@ static pc_real pc__band_sample(const pc__band *b, const pc_real *f, pc_real x, p
 
 /* pc_gvf on the band: f (band layout, ghosts free) in; u, v (band layout)
    out. Same update and borders as pc_gvf, the band's edge a border. */
+/* One span of eq. (6) for one component: o = x - b x + mu lap(x) + c, x the
+   span (with ghost cells at -1 and n), xu/xd the rows above/below. The
+   pointers never alias, which lets the compiler vectorise the loop. */
+static void pc__gvf_span(int n, const pc_real *PC__RESTRICT x, const pc_real *PC__RESTRICT xu,
+                         const pc_real *PC__RESTRICT xd, const pc_real *PC__RESTRICT b,
+                         const pc_real *PC__RESTRICT c, pc_real mu, pc_real *PC__RESTRICT o)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        pc_real l = x[i - 1] + x[i + 1] + xu[i] + xd[i] - 4 * x[i];
+        o[i] = x[i] - PC__MUL(b[i], x[i]) + PC__MUL(mu, l) + c[i];
+    }
+}
+
 static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_real mu, int iterations,
                               pc_real *u, pc_real *v, const pc_extract_params *p)
 {
@@ -2507,17 +2583,12 @@ static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_rea
         pc__band_ghosts(bd, v);
         for (g = 0; g < bd->nseg; g++) {
             const int32_t *sg = bd->seg + 4 * (size_t)g;
-            int n = sg[0], i;
+            int n = sg[0];
             const pc_real *ur = u + sg[1], *uu = u + sg[2], *ud = u + sg[3];
             const pc_real *vr = v + sg[1], *vu = v + sg[2], *vd = v + sg[3];
             const pc_real *br = b + sg[1], *c1r = c1 + sg[1], *c2r = c2 + sg[1];
-            pc_real *uo = un + sg[1], *vo = vn + sg[1];
-            for (i = 0; i < n; i++) {
-                pc_real lu = ur[i - 1] + ur[i + 1] + uu[i] + ud[i] - 4 * ur[i];
-                pc_real lv = vr[i - 1] + vr[i + 1] + vu[i] + vd[i] - 4 * vr[i];
-                uo[i] = ur[i] - PC__MUL(br[i], ur[i]) + PC__MUL(mu, lu) + c1r[i];
-                vo[i] = vr[i] - PC__MUL(br[i], vr[i]) + PC__MUL(mu, lv) + c2r[i];
-            }
+            pc__gvf_span(n, ur, uu, ud, br, c1r, mu, un + sg[1]);
+            pc__gvf_span(n, vr, vu, vd, br, c2r, mu, vn + sg[1]);
         }
         t = un; un = u; u = t; t = vn; vn = v; v = t;
         if (p->progress && (it & 7) == 7 && p->progress(p->progress_user, PC_STAGE_GVF, it + 1, iterations)) {
@@ -2783,8 +2854,10 @@ static pc_point pc__normal_at(const pc_point *p, int n, int i, int k)
 
 /* Moves each point to the centroid of the profile near it; returns how many
    points moved. reach: how far (px) a point may move. */
+#define PC__PROFILE_KEEP 256
 static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line_w, pc_real reach, pc_point *tmp)
 {
+    pc_real prof[PC__PROFILE_KEEP];
     int i, moved = 0, pass;
     pc_real step = PC_RQ(1, 4);
     pc_real hw = im->kind == PC_EDGE_LINE ? PC__MUL(line_w, PC_RQ(3, 4)) : PC_RQ(3, 2);
@@ -2800,14 +2873,19 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
                strongest: the other leg of a narrow dart may be in reach) */
             {
                 pc_real prev2 = -PC_RI(1), prev = -PC_RI(1), tp = -reach - step, bestd = PC_REAL_MAX, top = 0, lim;
+                int ns = 0, k;
+                /* the profile once (kept for the second scan when it fits) */
                 for (t = -reach; t <= reach; t += step) {
                     pc_real d = pc__profile(im, p[i], nrm, t);
+                    if (ns < PC__PROFILE_KEEP) prof[ns] = d;
+                    ns++;
                     if (d > top) top = d;
                 }
                 lim = PC__MUL(top, PC_RQ(7, 10));
                 if (lim < PC_RQ(35, 100)) lim = PC_RQ(35, 100);
-                for (t = -reach; t <= reach + step; t += step) {
-                    pc_real d = t <= reach ? pc__profile(im, p[i], nrm, t) : -PC_RI(1);
+                for (t = -reach, k = 0; t <= reach + step; t += step, k++) {
+                    pc_real d = t > reach ? -PC_RI(1) :
+                                k < ns && ns <= PC__PROFILE_KEEP ? prof[k] : pc__profile(im, p[i], nrm, t);
                     if (prev >= prev2 && prev >= d && prev >= lim && pc_r_abs(tp) < bestd) {
                         bestd = pc_r_abs(tp); peak = prev; c = tp;
                     }
@@ -3300,19 +3378,81 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
    snaps p, b_i and b_j on the strokes. */
 
 /* First crossing of the ray o + t d (t > 0) with the closed polyline. */
-static int pc__ray_hit(const pc_point *z, int n, pc_point o, pc_point d, pc_point *hit, int *seg, pc_real *tout)
+/* Boxes of the contour's sides in chunks of PC__CHUNK (side i: z[i] ->
+   z[i+1]), so the ray and inside tests skip the chunks that cannot matter. */
+#define PC__CHUNK 32
+static void pc__chunk_boxes(const pc_point *z, int n, pc_real *cb)
 {
-    int i, best = -1;
+    int c, i;
+    for (c = 0; c * PC__CHUNK < n; c++) {
+        pc_real *b = cb + 4 * (size_t)c;
+        int e = (c + 1) * PC__CHUNK < n ? (c + 1) * PC__CHUNK : n;
+        b[0] = b[2] = z[c * PC__CHUNK].x; b[1] = b[3] = z[c * PC__CHUNK].y;
+        for (i = c * PC__CHUNK + 1; i <= e; i++) {
+            pc_point q = z[i % n];
+            if (q.x < b[0]) b[0] = q.x;
+            if (q.y < b[1]) b[1] = q.y;
+            if (q.x > b[2]) b[2] = q.x;
+            if (q.y > b[3]) b[3] = q.y;
+        }
+    }
+}
+
+/* Even-odd test with chunk boxes: a chunk wholly above or below x crosses
+   no row through x (the same comparisons as pc__inside). */
+static int pc__inside_cb(const pc_point *p, int n, const pc_real *cb, pc_point x)
+{
+    int c, i, in = 0;
+    for (c = 0; c * PC__CHUNK < n; c++) {
+        const pc_real *b = cb + 4 * (size_t)c;
+        int e = (c + 1) * PC__CHUNK < n ? (c + 1) * PC__CHUNK : n;
+        if (b[1] > x.y || b[3] <= x.y) continue;
+        for (i = c * PC__CHUNK; i < e; i++) {
+            pc_point a = p[i], q = p[(i + 1) % n];
+            if ((a.y > x.y) != (q.y > x.y)) {
+                pc_real t = PC__DIV(x.y - a.y, q.y - a.y);
+                if (x.x < a.x + PC__MUL(t, q.x - a.x)) in = !in;
+            }
+        }
+    }
+    return in;
+}
+
+/* Nearest crossing of the ray o + t d (t > 0) with the contour's sides. */
+static int pc__ray_hit(const pc_point *z, int n, const pc_real *cb, pc_point o, pc_point d,
+                       pc_point *hit, int *seg, pc_real *tout)
+{
+    int c, i, best = -1;
     pc_real bt = PC_REAL_MAX;
-    for (i = 0; i < n; i++) {
-        pc_point a = z[i], b = z[(i + 1) % n];
-        pc_real ex = b.x - a.x, ey = b.y - a.y;
-        pc_real den = PC__MUL(d.x, ey) - PC__MUL(d.y, ex), t, u;
-        if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
-        t = PC__DIV(PC__MUL(a.x - o.x, ey) - PC__MUL(a.y - o.y, ex), den);
-        u = PC__DIV(PC__MUL(a.x - o.x, d.y) - PC__MUL(a.y - o.y, d.x), den);
-        if (t <= 0 || u < 0 || u > PC_RI(1)) continue;
-        if (t < bt) { bt = t; best = i; }
+    const pc_real eps = PC_RQ(1, 64);
+    for (c = 0; c * PC__CHUNK < n; c++) {
+        const pc_real *b = cb + 4 * (size_t)c;
+        int e = (c + 1) * PC__CHUNK < n ? (c + 1) * PC__CHUNK : n, k, pos = 0, neg = 0;
+        pc_real sa, sb;
+        /* a chunk whose box lies on one side of the ray's line cannot cross
+           it (the sign at the box's corners bounds it; the margin keeps
+           rounding out of it) */
+        for (k = 0; k < 4; k++) {
+            pc_real sx = b[k & 1 ? 2 : 0] - o.x, sy = b[k & 2 ? 3 : 1] - o.y;
+            pc_real sd = PC__MUL(d.x, sy) - PC__MUL(d.y, sx);
+            if (sd > eps) pos++;
+            else if (sd < -eps) neg++;
+        }
+        if (pos == 4 || neg == 4) continue;
+        sa = PC__MUL(d.x, z[c * PC__CHUNK].y - o.y) - PC__MUL(d.y, z[c * PC__CHUNK].x - o.x);
+        for (i = c * PC__CHUNK; i < e; i++) {
+            pc_point a = z[i], q = z[(i + 1) % n];
+            pc_real ex = q.x - a.x, ey = q.y - a.y, den, t, u;
+            sb = PC__MUL(d.x, q.y - o.y) - PC__MUL(d.y, q.x - o.x);
+            if ((sa > eps && sb > eps) || (sa < -eps && sb < -eps)) { sa = sb; continue; }
+            sa = sb;
+            den = PC__MUL(d.x, ey) - PC__MUL(d.y, ex);
+            if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
+            t = PC__DIV(PC__MUL(a.x - o.x, ey) - PC__MUL(a.y - o.y, ex), den);
+            u = PC__DIV(PC__MUL(a.x - o.x, d.y) - PC__MUL(a.y - o.y, d.x), den);
+            if (t <= 0 || u < 0 || u > PC_RI(1)) continue;
+            if (t < bt) { bt = t; best = i; }
+        }
     }
     if (best < 0) return 0;
     hit->x = o.x + PC__MUL(bt, d.x); hit->y = o.y + PC__MUL(bt, d.y);
@@ -3361,6 +3501,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     size_t nb;
     unsigned char *mask = NULL;
     uint16_t *dist = NULL;
+    pc_real *cb = NULL;
     pc_line lines[48];
     pc_hough_params hp;
     pc_status st = PC_OK;
@@ -3381,13 +3522,19 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     nb = (size_t)bw * bh;
     mask = (unsigned char *)pc__alloc(m, nb);
     dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
-    if (!mask || !dist) { st = PC_ERR_NOMEM; goto done; }
+    cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
+    if (!mask || !dist || !cb) { st = PC_ERR_NOMEM; goto done; }
+    pc__chunk_boxes(z, n, cb);
     /* inside of z, by even-odd crossings of each row */
     memset(mask, 0, nb);
-    for (y = 0; y < bh; y++) {
-        pc_real yy = PC_RI(by0 + y);
-        for (i = 0; i < n; i++) {
-            pc_point a = z[i], b = z[(i + 1) % n];
+    for (i = 0; i < n; i++) { /* each side toggles the rows it crosses */
+        pc_point a = z[i], b = z[(i + 1) % n];
+        pc_real lo = a.y < b.y ? a.y : b.y, hi = a.y < b.y ? b.y : a.y;
+        int y0 = pc_r_floor(lo) - by0, y1 = pc_r_floor(hi) - by0 + 1; /* a row more each way */
+        if (y0 < 0) y0 = 0;
+        if (y1 > bh - 1) y1 = bh - 1;
+        for (y = y0; y <= y1; y++) {
+            pc_real yy = PC_RI(by0 + y);
             if ((a.y > yy) != (b.y > yy)) {
                 pc_real t = PC__DIV(yy - a.y, b.y - a.y);
                 int xc = pc_r_round(a.x + PC__MUL(t, b.x - a.x)) - bx0;
@@ -3396,6 +3543,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
                 mask[(size_t)y * bw + xc] ^= 1;
             }
         }
+    }
+    for (y = 0; y < bh; y++) {
         for (x = 0, j = 0; x < bw; x++) {
             j ^= mask[(size_t)y * bw + x];
             mask[(size_t)y * bw + x] = (unsigned char)j;
@@ -3435,7 +3584,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             /* the apex must lie inside z, so inside its box (also keeps Q16.16 in range) */
             if (px < 0 || py < 0 || px > PC_RI(bw) || py > PC_RI(bh)) continue;
             apex.x = px + PC_RI(bx0); apex.y = py + PC_RI(by0);
-            if (!pc__inside(z, n, apex)) continue;
+            if (!pc__inside_cb(z, n, cb, apex)) continue;
             di.x = -si_; di.y = ci_; dj.x = -sj; dj.y = cj;
             /* each leg runs from the apex to z with ink all the way */
             for (leg = 0; leg < 2; leg++) {
@@ -3444,7 +3593,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
                 for (sgn = -1; sgn <= 1; sgn += 2) {
                     pc_point dd, h; int sg; pc_real tt;
                     dd.x = sgn * d->x; dd.y = sgn * d->y;
-                    if (!pc__ray_hit(z, n, apex, dd, &h, &sg, &tt)) continue;
+                    if (!pc__ray_hit(z, n, cb, apex, dd, &h, &sg, &tt)) continue;
                     if (tt < PC_RI(10 * w)) continue;
                     probe.x = apex.x + PC__MUL(PC_RI(2 * w), dd.x);
                     probe.y = apex.y + PC__MUL(PC_RI(2 * w), dd.y);
@@ -3455,14 +3604,14 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
                 d->x = ok_sign * d->x; d->y = ok_sign * d->y;
             }
             if (leg < 2) continue;
-            if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
+            if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
             {   /* Hough lines are coarse: re-fit both legs on the ink and meet them */
                 pc_point c1, d1, c2, d2, x2;
                 if (pc__refine_leg(im, apex, di, ti, w, &c1, &d1) && pc__refine_leg(im, apex, dj, tj, w, &c2, &d2) &&
                     pc__intersect(c1, d1, c2, d2, &x2) && pc__hypot(x2.x - apex.x, x2.y - apex.y) < PC_RI(4 * w + 4) &&
-                    pc__inside(z, n, x2)) {
+                    pc__inside_cb(z, n, cb, x2)) {
                     apex = x2; di = d1; dj = d2;
-                    if (!pc__ray_hit(z, n, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, apex, dj, &bj, &segj, &tj)) continue;
+                    if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
                 }
             }
             si = segi; sj2 = segj;
@@ -3503,6 +3652,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     *pts = z; *np = n;
 done:
     pc__free(m, out);
+    pc__free(m, cb);
     pc__free(m, dist);
     pc__free(m, mask);
     return st;
