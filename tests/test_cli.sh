@@ -333,7 +333,10 @@ if command -v python3 >/dev/null 2>&1; then
   # 150 dpi = 5905.5 px/m, written 5906: read back exactly 5.906000
   phys_png "$SHEET" "$TMP/p150.png" 5906 5906 1
   run phys_150dpi             0 '' -- extract "$TMP/p150.png" --at "$C2" -q --no-darts
-  check phys_5906_exact       test "$(img_field "$TMP/out" px_per_mm)" = 5.906000
+  # exact in the float build; the Q16.16 build (make FIXED=1: $BIN under
+  # build/fixed/) holds px/mm to 1/65536, so within half of that there
+  case "$BIN" in */fixed/*) QTOL=0.0000077 ;; *) QTOL=0 ;; esac
+  check phys_5906_exact       awk -v v="$(img_field "$TMP/out" px_per_mm)" -v t="$QTOL" 'BEGIN { d = v - 5.906; exit !(v != "" && d <= t + 5e-7 && -d <= t + 5e-7) }'
   run phys_px_per_mm_overrides 0 '' -- extract "$TMP/p150.png" --at "$C2" --px-per-mm 2.5 -q --no-darts
   check phys_override_value   sh -c "test \"\$(sed -n 2p '$TMP/out')\" = ' \"image\": {\"width\": 942, \"height\": 584, \"px_per_mm\": 2.500000, \"px_per_mm_source\": \"caller\"},'"
   run phys_dpi_overrides      0 '' -- extract "$TMP/p150.png" --at "$C2" --dpi 127 -q --no-darts
@@ -353,7 +356,8 @@ if command -v python3 >/dev/null 2>&1; then
   check auto_phys_source      test "$(img_field "$TMP/ap.json" px_per_mm_source)" = '"png-phys"'
   check auto_phys_3_panels    test "$(grep -o '"id": [0-9]*' "$TMP/ap.json" | wc -l)" -eq 3
   run auto_caller_over_phys   0 '' -- auto "$TMP/p2.png" --px-per-mm 2.2 -q
-  check auto_caller_source    sh -c "test \"\$(sed -n 2p '$TMP/out')\" = ' \"image\": {\"width\": 942, \"height\": 584, \"px_per_mm\": 2.200000, \"px_per_mm_source\": \"caller\"},'"
+  check auto_caller_source    test "$(img_field "$TMP/out" px_per_mm_source)" = '"caller"'
+  check auto_caller_value     awk -v v="$(img_field "$TMP/out" px_per_mm)" -v t="$QTOL" 'BEGIN { d = v - 2.2; exit !(v != "" && d <= t + 5e-7 && -d <= t + 5e-7) }'
 else
   echo "    python3 not installed: pHYs files not written, pHYs not checked"
 fi
