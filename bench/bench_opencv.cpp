@@ -4,8 +4,8 @@
    text-like strokes) at 1000x1400, 3500x5000 and 7000x10000 8-bit grey.
    For every kernel it first checks that the two outputs agree (and prints
    how), then times both in turn: one warm-up each, then N alternating runs
-   (panelcut, OpenCV, panelcut, ...; N = 9, 5 at 7000x10000, 3 when one run
-   takes over 3 s), CLOCK_MONOTONIC, medians. OpenCV single-threaded
+   (panelcut, OpenCV, panelcut, ...; N = 15 at 1000x1400, 9 at 3500x5000,
+   5 at 7000x10000, 3 when one run takes over 3 s), CLOCK_MONOTONIC, medians. OpenCV single-threaded
    (cv::setNumThreads(1)).
 
    Workspaces: panelcut's temporaries come from one pc_block_allocator over a
@@ -157,7 +157,7 @@ static void timeit(const char *kernel, const char *key, int si, const std::funct
                    const std::function<void()> &cvf)
 {
     double npx = (double)SIZES[si][0] * SIZES[si][1];
-    int runs = RUNS_OVERRIDE ? RUNS_OVERRIDE : npx > 20e6 ? 5 : 9;
+    int runs = RUNS_OVERRIDE ? RUNS_OVERRIDE : npx > 20e6 ? 5 : npx > 5e6 ? 9 : 15;
     double t0 = now_ms();
     pc();
     double t1 = now_ms();
