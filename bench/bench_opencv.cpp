@@ -218,7 +218,11 @@ int main(int argc, char **argv)
     printf("panelcut %s vs OpenCV %s, cv::getNumThreads() = %d, GLIBC_TUNABLES=%s\n", PANELCUT_VERSION, CV_VERSION,
            cv::getNumThreads(), tun ? tun : "(unset)");
     printf("OpenCV CPU features: %s\n", cv::getCPUFeaturesLine().c_str());
-    printf("medians after one warm-up each; ratio = panelcut / OpenCV (< 1: panelcut faster)\n");
+    printf("medians after one warm-up each; ratio = panelcut / OpenCV (< 1: panelcut faster)\n"
+           "compared: pc_gaussian_u8 vs GaussianBlur u8 (ksize from sigma); pc_gaussian_u16 vs GaussianBlur CV_32F on |grad|;\n"
+           "  pc_gradient (gx, gy, mag) vs Sobel 32F x2 + magnitude, and vs spatialGradient + convertTo + magnitude;\n"
+           "  pc_canny_u8 vs Canny (aperture 3, L2); pc_harris_response vs cornerHarris; pc_harris vs cornerHarris + NMS;\n"
+           "  pc_hough_lines vs HoughLines on pc's Canny map; scan + pc_trace_boundary vs findContours (one blob)\n");
 
     for (int si = 0; si <= max_si; si++) {
         const int w = SIZES[si][0], h = SIZES[si][1];
