@@ -593,6 +593,55 @@ static unsigned char *load_grey(const char *cmd, const char *image, int *w, int 
     return grey;
 }
 
+/* The printed test box measured without a scale (pc_find_panels with
+   seeds_only: no extraction; about 0.1 s on a 13.5 Mpx sheet): 1 with its
+   corners in ov, its inner sides and its px/mm; 0 when none is found. */
+static int measure_test_box(const pc_image *view, pc_edge_kind edge, double bw, double bh, overlay *ov,
+                            double *w_px, double *h_px, double *box_ppm)
+{
+    pc_sheet_params sp;
+    pc_sheet_result info;
+    pc_panel *none = NULL;
+    int n_none = 0, found = 0, k;
+    memset(&sp, 0, sizeof sp);
+    sp.extract.edge = edge;
+    sp.test_box_w_mm = pc_cli_real(bw);
+    sp.test_box_h_mm = pc_cli_real(bh);
+    sp.seeds_only = 1;
+    sp.max_panels = 4096;      /* more closed marks: no box looked for */
+    memset(&info, 0, sizeof info);
+    if (pc_find_panels(view, &sp, NULL, &none, &n_none, &info) != PC_OK) return 0;
+    if (info.test_box_found) {
+        found = 1;
+        ov->n_box = 4;
+        for (k = 0; k < 4; k++) {
+            ov->bx[k] = pc_cli_double(info.test_box[k].x);
+            ov->by[k] = pc_cli_double(info.test_box[k].y);
+        }
+        *w_px = pc_cli_double(info.test_box_w_px);
+        *h_px = pc_cli_double(info.test_box_h_px);
+        *box_ppm = pc_cli_double(info.test_box_px_per_mm);
+    }
+    pc_sheet_free(none, n_none, &info);
+    return found;
+}
+
+/* A pHYs scale against the test box printed on the sheet: more than 5 %
+   apart (a default 72 or 96 dpi chunk of a program that did not scan the
+   sheet; the library would then not know the box and count it as a panel)
+   the chunk is not plausible and the box's scale is taken (*ppm, *src);
+   1..5 % apart the chunk is kept with a note (a print not at 100 % makes
+   the box differ from the scan's resolution). */
+static void phys_vs_box(const char *cmd, int quiet, double *ppm, int *src, double box_ppm)
+{
+    double e = *ppm / box_ppm - 1;
+    if (fabs(e) <= 0.01) return;
+    if (!quiet)
+        fprintf(stderr, "panelcut: %s: the PNG's pHYs chunk says %.6f px/mm, the test box %.6f (%+.1f %%): %s\n",
+                cmd, *ppm, box_ppm, 100 * e, fabs(e) > 0.05 ? "pHYs ignored" : "pHYs used");
+    if (fabs(e) > 0.05) { *ppm = box_ppm; *src = SRC_TEST_BOX; }
+}
+
 static int cmd_extract(int argc, char **argv)
 {
     static const char *cmd = "extract";
@@ -685,35 +734,11 @@ static int cmd_extract(int argc, char **argv)
     /* the scale: the caller's, else the PNG's pHYs, else the test box */
     if (px_per_mm > 0) src = SRC_CALLER;
     else if (phys > 0) { px_per_mm = phys; src = SRC_PHYS; }
-    if (src == SRC_NONE) {   /* the test box (pc_find_panels, seeds only: no extraction;
-                                0.1 s on a 13.5 Mpx sheet, so only when it is needed) */
-        pc_sheet_params sp;
-        pc_sheet_result info;
-        pc_panel *none = NULL;
-        int n_none = 0;
-        memset(&sp, 0, sizeof sp);
-        sp.extract.edge = edge;
-        sp.extract.px_per_mm = pc_cli_real(px_per_mm);
-        sp.test_box_w_mm = pc_cli_real(bw);
-        sp.test_box_h_mm = pc_cli_real(bh);
-        sp.seeds_only = 1;
-        sp.max_panels = 4096;      /* more closed marks: no box looked for */
-        memset(&info, 0, sizeof info);
-        if (pc_find_panels(&view, &sp, NULL, &none, &n_none, &info) == PC_OK) {
-            if (info.test_box_found) {
-                int k;
-                box_found = 1;
-                ov.n_box = 4;
-                for (k = 0; k < 4; k++) {
-                    ov.bx[k] = pc_cli_double(info.test_box[k].x);
-                    ov.by[k] = pc_cli_double(info.test_box[k].y);
-                }
-                box_w = pc_cli_double(info.test_box_w_px);
-                box_h = pc_cli_double(info.test_box_h_px);
-                if (src == SRC_NONE) { px_per_mm = pc_cli_double(info.test_box_px_per_mm); src = SRC_TEST_BOX; }
-            }
-            pc_sheet_free(none, n_none, &info);
-        }
+    if (src != SRC_CALLER) {   /* the test box: the scale, or a check of the pHYs one */
+        double box_ppm = 0;
+        box_found = measure_test_box(&view, edge, bw, bh, &ov, &box_w, &box_h, &box_ppm);
+        if (box_found && src == SRC_NONE) { px_per_mm = box_ppm; src = SRC_TEST_BOX; }
+        else if (box_found) phys_vs_box(cmd, quiet, &px_per_mm, &src, box_ppm);
     }
     if (!quiet && (src == SRC_PHYS || src == SRC_TEST_BOX))
         fprintf(stderr, "panelcut: %s: %.6f px/mm %s\n", cmd, px_per_mm, source_words(src));
@@ -841,8 +866,18 @@ static int cmd_auto(int argc, char **argv)
     view.stride = w; view.channels = 1; view.data = grey;
     memset(&sp, 0, sizeof sp);
     sp.extract.edge = edge;
-    /* the caller's scale, else the pHYs chunk's; else pc_find_panels looks
-       for the test box */
+    /* the caller's scale, else the pHYs chunk's (checked against the test
+       box); else pc_find_panels looks for the test box */
+    if (px_per_mm <= 0 && phys > 0) {
+        overlay tmp;
+        double a_px, b_px, box_ppm, use = phys;
+        int s2 = SRC_PHYS;
+        memset(&tmp, 0, sizeof tmp);
+        if (measure_test_box(&view, edge, bw, bh, &tmp, &a_px, &b_px, &box_ppm)) {
+            phys_vs_box(cmd, quiet, &use, &s2, box_ppm);
+            if (s2 == SRC_TEST_BOX) phys = 0;   /* pc_find_panels takes the box */
+        }
+    }
     sp.extract.px_per_mm = pc_cli_real(px_per_mm > 0 ? px_per_mm : phys);
     sp.test_box_w_mm = pc_cli_real(bw);
     sp.test_box_h_mm = pc_cli_real(bh);

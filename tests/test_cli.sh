@@ -389,6 +389,19 @@ if [ -f "$MULTI" ]; then
   check test_box_sides      awk -v s="$(img_field "$TMP/tb.json" test_box_px | tr -d '[],')" 'BEGIN { split(s, v, " ")
     ew = v[1] / 590.5512 - 1; eh = v[2] / 295.2756 - 1; printf "    test box %s x %s px, errors %+.3f %%, %+.3f %%\n", v[1], v[2], 100 * ew, 100 * eh
     exit !(ew < 0.002 && ew > -0.002 && eh < 0.002 && eh > -0.002) }'
+  # a pHYs chunk against the sheet's test box: a default 72 dpi (2835 px/m,
+  # -52 %) is not plausible, the box's scale is taken and the box is not
+  # counted as a panel; 150 dpi (5906 px/m, +0.008 %) is used
+  if command -v python3 >/dev/null 2>&1; then
+    phys_png "$MULTI" "$TMP/m72.png" 2835 2835 1
+    run phys_72dpi_vs_box   0 'pHYs chunk says 2.835000 px/mm, the test box 5.9076[0-9]* (-52.0 %): pHYs ignored' -- auto "$TMP/m72.png" -o "$TMP/m72.json"
+    check phys_72dpi_8_panels test "$(grep -o '"id": [0-9]*' "$TMP/m72.json" | wc -l)" -eq 8
+    check phys_72dpi_source test "$(img_field "$TMP/m72.json" px_per_mm_source)" = '"test-box"'
+    phys_png "$MULTI" "$TMP/m150.png" 5906 5906 1
+    run phys_150dpi_sheet   0 '' -- extract "$TMP/m150.png" --at 114.5,1133 --no-darts -o "$TMP/m150.json"
+    check phys_150dpi_used  test "$(img_field "$TMP/m150.json" px_per_mm_source)" = '"png-phys"'
+    check phys_150dpi_no_note sh -c "! grep -q 'pHYs chunk says' '$TMP/err'"
+  fi
 fi
 
 echo "RESULT $passed $failed"
