@@ -1776,9 +1776,8 @@ static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char st
     int sp = 0, x, y;
     static const int dx4[4] = {1, 0, -1, 0}, dy4[4] = {0, 1, 0, -1};
     for (y = 0; y < h; y++)
-        for (x = 0; x < w; x++) {
+        for (x = 0; x < w; x += (y == 0 || y == h - 1 || x == w - 1) ? 1 : w - 1) { /* the border */
             int p = y * w + x, d;
-            if (!(x == 0 || y == 0 || x == w - 1 || y == h - 1)) continue;
             if (lab[p] == stop || lab[p] == to) continue;
             lab[p] = to; stack[sp++] = p;
             while (sp > 0) {
@@ -1919,14 +1918,11 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     uint32_t hist[256];
     pc_status st = PC_OK;
     int *xs = NULL, *ys = NULL, npts = 0, max_pts;
-    int thr, touch_img = 0;
+    int thr = 0, touch_img = 0;
     pc_real lw = PC_RI(2);
 
     r->gs = (unsigned char *)pc__alloc(m, n);
-    lab = (unsigned char *)pc__alloc(m, n);
-    stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
-    dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
-    if (!r->gs || !lab || !stack || !dist) { st = PC_ERR_NOMEM; goto done; }
+    if (!r->gs) { st = PC_ERR_NOMEM; goto done; }
     { pc_allocator ma = pc__mem_view(m);
       st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma); }
     if (st != PC_OK) goto done;
@@ -1963,6 +1959,13 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
             cx = pc_r_round(click.x) - r->x0;
             cy = pc_r_round(click.y) - r->y0;
         }
+    }
+    /* the work buffers: window (or crop) size */
+    lab = (unsigned char *)pc__alloc(m, n);
+    stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
+    dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
+    if (!lab || !stack || !dist) { st = PC_ERR_NOMEM; goto done; }
+    if (r->kind == PC_EDGE_LINE) {
         for (k = 0; k < n; k++) lab[k] = r->gs[k] < thr ? PC__L_MASK : PC__L_OUT;
     } else {
         int lo = 0, hi = 255;
