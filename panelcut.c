@@ -572,29 +572,32 @@ typedef struct pc__boxpipe {
     pc__vstage st[3];
 } pc__boxpipe;
 
-static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst);
-
-/* Makes input rows up to upto (< h) of stage s available. */
-static void pc__box_feed(pc__boxpipe *p, int s, int upto)
+/* Makes source rows up to upto (< h) available to the first vertical stage:
+   the three horizontal passes of each row. */
+static void pc__box_feed_src(pc__boxpipe *p, int upto)
 {
-    pc__vstage *v = &p->st[s];
+    pc__vstage *v = &p->st[0];
     while (v->got <= upto) {
         uint16_t *d = v->ring + (size_t)(v->got % v->L) * (size_t)p->w;
-        if (s == 0) {
-            pc__load_pad(p->src, p->is16, (size_t)v->got * p->ss, p->w, p->rad[0], p->is16 ? 0 : 8, p->pad);
-            pc__box_row(p->pad, p->w, p->rad[0], p->rowb);
-            pc__load_pad(p->rowb, 1, 0, p->w, p->rad[1], 0, p->pad);
-            pc__box_row(p->pad, p->w, p->rad[1], p->rowb);
-            pc__load_pad(p->rowb, 1, 0, p->w, p->rad[2], 0, p->pad);
-            pc__box_row(p->pad, p->w, p->rad[2], d);
-        } else {
-            pc__box_emit(p, s - 1, d);
-        }
+        pc__load_pad(p->src, p->is16, (size_t)v->got * p->ss, p->w, p->rad[0], p->is16 ? 0 : 8, p->pad);
+        pc__box_row(p->pad, p->w, p->rad[0], p->rowb);
+        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[1], 0, p->pad);
+        pc__box_row(p->pad, p->w, p->rad[1], p->rowb);
+        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[2], 0, p->pad);
+        pc__box_row(p->pad, p->w, p->rad[2], d);
         v->got++;
     }
 }
 
-/* Produces the next output row of vertical stage s into dst. */
+/* The last input row stage s needs for its next output row. */
+static int pc__box_need(const pc__boxpipe *p, int s)
+{
+    const pc__vstage *v = &p->st[s];
+    return v->out + v->r + 1 >= p->h ? p->h - 1 : v->out + v->r + 1;
+}
+
+/* Next output row of vertical stage s into dst; its input rows up to
+   pc__box_need(p, s) are in its ring. */
 static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
 {
     pc__vstage *v = &p->st[s];
@@ -602,7 +605,6 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
     uint64_t half = (uint64_t)1 << (v->sh - 1);
     const uint16_t *a, *b;
     if (y == 0) {
-        pc__box_feed(p, s, r < h - 1 ? r : h - 1);
         for (x = 0; x < w; x++) v->acc[x] = 0;
         for (k = -r; k <= r; k++) {
             int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
@@ -611,13 +613,30 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
         }
     }
     for (x = 0; x < w; x++) dst[x] = (uint16_t)(((uint64_t)v->acc[x] * v->recip + half) >> v->sh);
-    hi = y + r + 1 >= h ? h - 1 : y + r + 1;
+    hi = pc__box_need(p, s);
     lo = y - r < 0 ? 0 : y - r;
-    pc__box_feed(p, s, hi);
     a = v->ring + (size_t)(hi % v->L) * (size_t)w;
     b = v->ring + (size_t)(lo % v->L) * (size_t)w;
     for (x = 0; x < w; x++) v->acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
     v->out++;
+}
+
+/* Next output row of the pipeline: each stage emits a row when the stage
+   above waits for it (a loop, not recursion: bounded stack for embedded
+   builds). A ring of 2r + 2 rows holds what a stage still needs. */
+static void pc__box_next(pc__boxpipe *p, uint16_t *dst)
+{
+    for (;;) {
+        int s = 2;
+        while (s > 0 && p->st[s].got <= pc__box_need(p, s)) s--;
+        if (s == 0) pc__box_feed_src(p, pc__box_need(p, 0));
+        if (s == 2) { pc__box_emit(p, 2, dst); return; }
+        {
+            pc__vstage *up = &p->st[s + 1];
+            pc__box_emit(p, s, up->ring + (size_t)(up->got % up->L) * (size_t)p->w);
+            up->got++;
+        }
+    }
 }
 
 /* Gaussian blur of a u8 (is16 = 0) or u16 plane; dst may be src. s8 is the
@@ -709,7 +728,7 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             }
         }
         for (y = 0; y < h; y++) {
-            pc__box_emit(&p, 2, orow);
+            pc__box_next(&p, orow);
             if (is16) {
                 memcpy((uint16_t *)dst + (size_t)y * ds, orow, (size_t)w * sizeof(uint16_t));
             } else {
@@ -4389,23 +4408,58 @@ PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n)
 }
 
 /* Arc length of cubic c by adaptive subdivision: (chord + control polygon)
-   / 2 once they agree within tol (Gravesen's estimate for a cubic). */
-static pc__w pc__bz_length_rec(const pc__wp *c, pc__w tol, int depth)
+   / 2 once they agree within tol (Gravesen's estimate for a cubic), at most
+   16 halvings deep. Depth-first with an explicit stack instead of recursion
+   (bounded stack for embedded builds); each piece's length is the sum of
+   its halves', added in the same order as the recursive form would. */
+#define PC__BZ_LEN_DEPTH 16
+typedef struct pc__bzlen { pc__wp c[4]; pc__w left; int stage; } pc__bzlen;
+
+static void pc__bz_halves(const pc__wp *c, pc__wp *l, pc__wp *r)
 {
-    pc__w chord = pc__wp_len(pc__wp_sub(c[3], c[0]));
-    pc__w poly = pc__wp_len(pc__wp_sub(c[1], c[0])) + pc__wp_len(pc__wp_sub(c[2], c[1])) +
-                 pc__wp_len(pc__wp_sub(c[3], c[2]));
-    pc__wp l[4], r[4], m01, m12, m23, m012, m123;
-    if (depth >= 16 || poly - chord <= tol) return (chord + poly) / 2;
-    m01 = pc__wp_make((c[0].x + c[1].x) / 2, (c[0].y + c[1].y) / 2);
-    m12 = pc__wp_make((c[1].x + c[2].x) / 2, (c[1].y + c[2].y) / 2);
-    m23 = pc__wp_make((c[2].x + c[3].x) / 2, (c[2].y + c[3].y) / 2);
-    m012 = pc__wp_make((m01.x + m12.x) / 2, (m01.y + m12.y) / 2);
-    m123 = pc__wp_make((m12.x + m23.x) / 2, (m12.y + m23.y) / 2);
+    pc__wp m01 = pc__wp_make((c[0].x + c[1].x) / 2, (c[0].y + c[1].y) / 2);
+    pc__wp m12 = pc__wp_make((c[1].x + c[2].x) / 2, (c[1].y + c[2].y) / 2);
+    pc__wp m23 = pc__wp_make((c[2].x + c[3].x) / 2, (c[2].y + c[3].y) / 2);
+    pc__wp m012 = pc__wp_make((m01.x + m12.x) / 2, (m01.y + m12.y) / 2);
+    pc__wp m123 = pc__wp_make((m12.x + m23.x) / 2, (m12.y + m23.y) / 2);
     l[0] = c[0]; l[1] = m01; l[2] = m012;
     l[3] = r[0] = pc__wp_make((m012.x + m123.x) / 2, (m012.y + m123.y) / 2);
     r[1] = m123; r[2] = m23; r[3] = c[3];
-    return pc__bz_length_rec(l, tol, depth + 1) + pc__bz_length_rec(r, tol, depth + 1);
+}
+
+static pc__w pc__bz_length(const pc__wp *c0, pc__w tol)
+{
+    pc__bzlen st[PC__BZ_LEN_DEPTH + 1];
+    pc__w ret = 0;
+    int sp = 0;
+    memcpy(st[0].c, c0, sizeof st[0].c);
+    st[0].stage = 0;
+    for (;;) {
+        pc__bzlen *f = &st[sp];
+        if (f->stage == 0) {
+            const pc__wp *c = f->c;
+            pc__w chord = pc__wp_len(pc__wp_sub(c[3], c[0]));
+            pc__w poly = pc__wp_len(pc__wp_sub(c[1], c[0])) + pc__wp_len(pc__wp_sub(c[2], c[1])) +
+                         pc__wp_len(pc__wp_sub(c[3], c[2]));
+            if (sp >= PC__BZ_LEN_DEPTH || poly - chord <= tol) ret = (chord + poly) / 2;
+            else { /* descend into the left half */
+                f->stage = 1;
+                pc__wp whole[4];
+                memcpy(whole, f->c, sizeof whole);
+                pc__bz_halves(whole, st[sp + 1].c, f->c); /* f->c keeps the right half */
+                st[++sp].stage = 0;
+                continue;
+            }
+        } else if (f->stage == 1) { /* left half done: the right half next */
+            f->left = ret;
+            f->stage = 2;
+            memcpy(st[sp + 1].c, f->c, sizeof f->c);
+            st[++sp].stage = 0;
+            continue;
+        } else ret = f->left + ret;
+        if (sp == 0) return ret;
+        sp--;
+    }
 }
 
 PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
@@ -4416,7 +4470,7 @@ PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
     if (!segs || n < 1) return 0;
     for (i = 0; i < n; i++) {
         pc__bz_local(&segs[i], pc__wp_of(segs[i].p[0]), 0, c);
-        sum += pc__bz_length_rec(c, pc__w_q(1, 10000), 0);
+        sum += pc__bz_length(c, pc__w_q(1, 10000));
     }
     return pc__w_to_r(sum);
 }
@@ -4435,7 +4489,7 @@ static pc_status pc__params_resolve(const pc_extract_params *in, pc_extract_para
 {
     memset(p, 0, sizeof *p);
     if (in) *p = *in;
-    if (p->edge < PC_EDGE_AUTO || p->edge > PC_EDGE_FILL) return PC_ERR_RANGE;
+    if ((unsigned)p->edge > (unsigned)PC_EDGE_FILL) /* AUTO = 0: a negative value wraps */ return PC_ERR_RANGE;
     if (p->px_per_mm < 0 || p->px_per_mm > PC_RI(1000)) return PC_ERR_RANGE;
     if (p->search_radius < 0 || p->search_radius > 1000) return PC_ERR_RANGE;
     if (p->gvf_mu < 0 || p->gvf_mu > PC_RQ(1, 4)) return PC_ERR_RANGE;
@@ -6332,7 +6386,7 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
     if (p.extract.px_per_mm < 0 || p.extract.px_per_mm > PC_RI(1000)) return PC_ERR_RANGE;
     if (p.test_box_w_mm < 0 || p.test_box_h_mm < 0 || p.min_side_mm < 0 || p.min_area_mm2 < 0 ||
         p.max_panels < 0 || p.max_runs < 0) return PC_ERR_RANGE;
-    if (p.extract.edge < PC_EDGE_AUTO || p.extract.edge > PC_EDGE_FILL) return PC_ERR_RANGE;
+    if ((unsigned)p.extract.edge > (unsigned)PC_EDGE_FILL) return PC_ERR_RANGE;
 #ifndef PANELCUT_FIXED
     if (p.extract.px_per_mm != p.extract.px_per_mm || p.test_box_w_mm != p.test_box_w_mm ||
         p.test_box_h_mm != p.test_box_h_mm || p.min_side_mm != p.min_side_mm ||

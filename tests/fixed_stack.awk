@@ -10,7 +10,7 @@
 # frames on the worst path. Library and compiler helpers (memcpy, qsort,
 # __aeabi_*) and indirect calls (allocator, progress and write callbacks,
 # qsort's comparator) count 0 bytes here. Exit status 1 on a non-static
-# frame; call cycles are reported (OPEN) but do not fail yet.
+# frame or a call cycle.
 function base(t) { sub(/^.*:/, "", t); return t }
 function field(s, key,    i, r) {
     i = index(s, key ": \""); if (!i) return ""
@@ -19,7 +19,7 @@ function field(s, key,    i, r) {
 function depth(f,    k, e, d, best, bpath) {
     if (f in done) return memo[f]
     if (f in onstack) {
-        if (!(f in cyc)) { cyc[f] = 1; ncyc++; printf "OPEN recursion (bounded, not yet removed: issue 6): a call cycle through %s (%s); its frame counts once below\n", f, where[f] }
+        if (!(f in cyc)) { cyc[f] = 1; ncyc++; printf "recursion: a call cycle through %s (%s)\n", f, where[f] }
         return 0
     }
     onstack[f] = 1; best = 0; bpath = ""
@@ -53,10 +53,8 @@ END {
     }
     ncyc = 0
     for (t in nodes) depth(t)
-    # cycles are reported, not failed, until the two bounded ones (the box
-    # blur's 3-stage pipeline, Bezier length subdivision to depth 16) are
-    # rewritten as loops
     if (!ncyc) print "recursion: none (no call cycle among the object's functions)"
+    else bad = 1
     n = split(roots, r, " "); worst = 0; wroot = ""
     for (i = 1; i <= n; i++) {
         if (!(r[i] in nodes)) continue
