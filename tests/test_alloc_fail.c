@@ -10,7 +10,8 @@
    kernels with temporaries, pc_bezier_fit/sample, pc_panel_sample; resize:
    pc_panel_transform (similarity, mirroring affine, projective with and
    without curves), pc_warp_fit, pc_panel_warp (landmarks on and off the
-   outline) and the body calls pc_body_render / pc_body_girth. The writers
+   outline) and the body calls pc_body_render / pc_body_girth; the whole
+   sheet (pc_find_panels, two panels). The writers
    allocate nothing (documented, and their section of panelcut.c is scanned
    for allocation calls); their analogue, a write callback failing at the
    N-th call, is swept for JSON, SVG and DXF. Then the block allocator
@@ -619,6 +620,43 @@ TEST(resize_fails_cleanly_at_every_allocation)
     free(g);
 }
 
+/* ---- whole sheet: pc_find_panels on two small panels side by side ----- */
+typedef struct shctx { pc_image img; int want; } shctx;
+
+static pc_status s_sheet(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    shctx *c = (shctx *)v;
+    pc_sheet_params p;
+    pc_sheet_result info;
+    pc_panel *pans = NULL;
+    int n = -1;
+    pc_status s;
+    (void)f;
+    memset(&p, 0, sizeof p);
+    memset(&info, 0, sizeof info);
+    s = pc_find_panels(&c->img, &p, a, &pans, &n, &info);
+    if (s != PC_OK) return (pans || n > 0 || info.boxes) ? PC_ERR_ARG : s;
+    if (n != c->want || !info.boxes) s = PC_ERR_ARG;
+    pc_sheet_free(pans, n, &info);
+    return s;
+}
+
+TEST(sheet_fails_cleanly_at_every_allocation)
+{
+    int w, h, x, y;
+    pc_point click;
+    unsigned char *one = pct_small_panel(&w, &h, &click), *two = pct_canvas(2 * w, h, 240);
+    shctx c;
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) two[(size_t)y * 2 * w + x] = two[(size_t)y * 2 * w + w + x] = one[(size_t)y * w + x];
+    memset(&c, 0, sizeof c);
+    c.img.width = 2 * w; c.img.height = h; c.img.stride = 2 * w; c.img.channels = 1; c.img.data = two;
+    c.want = 2;
+    sweep_call("pc_find_panels (2 panels)", s_sheet, &c, 0);
+    free(one);
+    free(two);
+}
+
 /* The writers take no allocator; their section of panelcut.c (between the
    WRITERS-BEGIN and WRITERS-END markers) must not allocate either, so the
    write-failure sweep below is their whole failure surface. */
@@ -823,6 +861,7 @@ int main(void)
     TRUN(kernels_fail_cleanly_at_every_allocation);
     TRUN(stages_fail_cleanly_at_every_allocation);
     TRUN(resize_fails_cleanly_at_every_allocation);
+    TRUN(sheet_fails_cleanly_at_every_allocation);
     TRUN(writers_section_makes_no_allocation);
     TRUN(writers_stop_at_every_write_failure);
     TRUN(extraction_runs_in_a_block_of_the_stated_size_and_fails_cleanly_in_a_smaller_one);
