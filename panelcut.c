@@ -1812,9 +1812,13 @@ static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char st
 }
 
 /* Chamfer (3-4) distance to the nearest pixel where in[p] == 0, in thirds of
-   a pixel, capped. Each sweep takes the row above (below) first, a loop the
-   compiler vectorises, then the left (right) neighbour in order; min is
-   order-free, so this is the classic two-pass transform exactly. */
+   a pixel, capped at cap (<= 60000): min(distance, cap), so any test
+   "dist <= T" or "dist > T" with T < cap is the uncapped one's. Each sweep
+   takes the row above (below) first, a loop the compiler vectorises, then
+   the left (right) neighbours: d[x] = min_k d[x - k] + 3k, by doubling
+   steps (k < 2s after the step of s, each step reading the old values: the
+   loop runs against the step's direction) up to the k that can still beat
+   the cap; min is order-free, so this is the two-pass transform exactly. */
 static uint16_t pc__min16(uint16_t a, unsigned b) { return b < a ? (uint16_t)b : a; }
 
 /* d[x] = min(start, n[x] + 3, n[x-1] + 4, n[x+1] + 4), start = big where
@@ -1831,10 +1835,15 @@ static void pc__chamfer_row(uint16_t *PC__RESTRICT d, const unsigned char *PC__R
     for (x = 0; x < w - 1; x++) d[x] = pc__min16(d[x], (unsigned)nb[x + 1] + 4);
 }
 
-static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h)
+static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, unsigned cap)
 {
-    int x, y;
-    const uint16_t big = 60000;
+    int x, y, sx, kmax;
+    uint16_t big;
+    if (cap > 60000) cap = 60000;
+    if (cap < 4) cap = 4;
+    big = (uint16_t)cap;
+    kmax = (int)((cap - 1) / 3); /* d[x - k] + 3k < cap needs k <= kmax */
+    if (kmax > w) kmax = w;
     for (y = 0; y < h; y++) {
         uint16_t *d = dist + (size_t)y * w;
         const unsigned char *r = in + (size_t)y * w;
@@ -1845,9 +1854,10 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h)
             if (y == h - 1) { for (x = 0; x < w; x++) if (d[x] > 3) d[x] = 3; }
             else {
                 if (d[0] > 3) d[0] = 3;
-                for (x = 1; x < w; x++) {
-                    unsigned t = (unsigned)d[x - 1] + 3;
-                    if (t < d[x]) d[x] = (uint16_t)t;
+                for (sx = 1; sx <= kmax; sx *= 2) {
+                    unsigned c = 3u * (unsigned)sx;
+                    for (x = w - 1; x >= sx; x--) d[x] = pc__min16(d[x], (unsigned)d[x - sx] + c);
+                    if (2 * sx - 1 >= kmax) break;
                 }
                 if (d[w - 1] > 3) d[w - 1] = 3;
             }
@@ -1857,9 +1867,10 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h)
         uint16_t *d = dist + (size_t)y * w;
         const uint16_t *b = d + w;
         if (y < h - 1) pc__chamfer_row(d, NULL, b, w, 0);
-        for (x = w - 2; x >= 0; x--) {
-            unsigned t = (unsigned)d[x + 1] + 3;
-            if (t < d[x]) d[x] = (uint16_t)t;
+        for (sx = 1; sx <= kmax; sx *= 2) {
+            unsigned c = 3u * (unsigned)sx;
+            for (x = 0; x + sx < w; x++) d[x] = pc__min16(d[x], (unsigned)d[x + sx] + c);
+            if (2 * sx - 1 >= kmax) break;
         }
     }
 }
@@ -1870,9 +1881,9 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, int w, int h, in
 {
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
-    pc__chamfer(lab, dist, w, h);
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);
     for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : 1; /* 0 = eroded core */
-    pc__chamfer(lab, dist, w, h);                          /* distance to the core */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);        /* distance to the core */
     for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;
 }
 
@@ -1883,9 +1894,9 @@ static void pc__close_mask(unsigned char *lab, uint16_t *dist, int w, int h, int
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
-    pc__chamfer(lab, dist, w, h);                                  /* distance to the mask */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);                /* distance to the mask */
     for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;        /* dilated mask = 1 */
-    pc__chamfer(lab, dist, w, h);                                  /* distance to outside */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);                /* distance to outside */
     for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? PC__L_MASK : PC__L_OUT;
 }
 
@@ -3573,7 +3584,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    pc__chamfer(mask, dist, bw, bh);
+    pc__chamfer(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1);
     for (y = 0; y < bh; y++)
         for (x = 0; x < bw; x++) {
             size_t k = (size_t)y * bw + x;
