@@ -1835,7 +1835,19 @@ static void pc__chamfer_row(uint16_t *PC__RESTRICT d, const unsigned char *PC__R
     for (x = 0; x < w - 1; x++) d[x] = pc__min16(d[x], (unsigned)nb[x + 1] + 4);
 }
 
-static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, unsigned cap)
+/* One doubling step along a row: d[x] = min(d[x], d[x -+ s] + 3s) from the
+   old values (kept in tmp, w entries), from the left (left = 1) or right. */
+static void pc__chamfer_step(uint16_t *PC__RESTRICT d, uint16_t *PC__RESTRICT tmp, int w, int s, int left)
+{
+    int x;
+    unsigned c = 3u * (unsigned)s;
+    memcpy(tmp, d, (size_t)w * sizeof *tmp);
+    if (left) for (x = s; x < w; x++) d[x] = pc__min16(tmp[x], (unsigned)tmp[x - s] + c);
+    else for (x = 0; x + s < w; x++) d[x] = pc__min16(tmp[x], (unsigned)tmp[x + s] + c);
+}
+
+static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, unsigned cap,
+                        uint16_t *tmp)
 {
     int x, y, sx, kmax;
     uint16_t big;
@@ -1855,8 +1867,7 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, u
             else {
                 if (d[0] > 3) d[0] = 3;
                 for (sx = 1; sx <= kmax; sx *= 2) {
-                    unsigned c = 3u * (unsigned)sx;
-                    for (x = w - 1; x >= sx; x--) d[x] = pc__min16(d[x], (unsigned)d[x - sx] + c);
+                    pc__chamfer_step(d, tmp, w, sx, 1);
                     if (2 * sx - 1 >= kmax) break;
                 }
                 if (d[w - 1] > 3) d[w - 1] = 3;
@@ -1868,8 +1879,7 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, u
         const uint16_t *b = d + w;
         if (y < h - 1) pc__chamfer_row(d, NULL, b, w, 0);
         for (sx = 1; sx <= kmax; sx *= 2) {
-            unsigned c = 3u * (unsigned)sx;
-            for (x = 0; x + sx < w; x++) d[x] = pc__min16(d[x], (unsigned)d[x + sx] + c);
+            pc__chamfer_step(d, tmp, w, sx, 0);
             if (2 * sx - 1 >= kmax) break;
         }
     }
@@ -1877,26 +1887,26 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, u
 
 /* Morphological opening of the binary region (lab == 1) by a disc of radius
    r px (chamfer metric): erosion then dilation. */
-static void pc__open_region(unsigned char *lab, uint16_t *dist, int w, int h, int r)
+static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);
     for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : 1; /* 0 = eroded core */
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);        /* distance to the core */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);        /* distance to the core */
     for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;
 }
 
 /* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges
    printed marks inside a cut piece that would otherwise cut into it. */
-static void pc__close_mask(unsigned char *lab, uint16_t *dist, int w, int h, int r)
+static void pc__close_mask(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);                /* distance to the mask */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);                /* distance to the mask */
     for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;        /* dilated mask = 1 */
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1);                /* distance to outside */
+    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);                /* distance to outside */
     for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? PC__L_MASK : PC__L_OUT;
 }
 
@@ -1944,7 +1954,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     size_t n = (size_t)w * h, k;
     unsigned char *lab = NULL;
     int32_t *stack = NULL;
-    uint16_t *dist = NULL;
+    uint16_t *dist = NULL, *crow = NULL;
     uint32_t hist[256];
     pc_status st = PC_OK;
     int *xs = NULL, *ys = NULL, npts = 0, max_pts;
@@ -1994,7 +2004,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     lab = (unsigned char *)pc__alloc(m, n);
     stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
     dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
-    if (!lab || !stack || !dist) { st = PC_ERR_NOMEM; goto done; }
+    crow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof *crow);
+    if (!lab || !stack || !dist || !crow) { st = PC_ERR_NOMEM; goto done; }
     if (r->kind == PC_EDGE_LINE) {
         for (k = 0; k < n; k++) lab[k] = r->gs[k] < thr ? PC__L_MASK : PC__L_OUT;
     } else {
@@ -2013,8 +2024,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         for (k = 0; k < n; k++) lab[k] = r->gs[k] > thr ? PC__L_MASK : PC__L_OUT;
         /* drop bright streaks of the table (wood grain, mat lines), then
            bridge print inside the piece */
-        pc__open_region(lab, dist, w, h, PC__FILL_OPEN);
-        pc__close_mask(lab, dist, w, h, 1);
+        pc__open_region(lab, dist, crow, w, h, PC__FILL_OPEN);
+        pc__close_mask(lab, dist, crow, w, h, 1);
     }
     /* bridge small gaps of a worn line: dilate the mask */
     for (i = 0; i < dilate; i++) {
@@ -2093,8 +2104,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         int best = -1, touch = 0;
         /* a cut piece: print touching its edge is as dark as the table and
            eats into the region; closing bridges such bites */
-        if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, w, h, PC__FILL_CLOSE);
-        pc__open_region(lab, dist, w, h, ro);
+        if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
+        pc__open_region(lab, dist, crow, w, h, ro);
         /* keep the largest piece */
         for (k = 0; k < n; k++) {
             if (lab[k] != 1) continue;
@@ -2128,6 +2139,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
 done:
     pc__free(m, ys);
     pc__free(m, xs);
+    pc__free(m, crow);
     pc__free(m, dist);
     pc__free(m, stack);
     pc__free(m, lab);
@@ -3410,7 +3422,6 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
    longer part kept, and b_i -> p -> b_j inserted. The corner stage then
    snaps p, b_i and b_j on the strokes. */
 
-/* First crossing of the ray o + t d (t > 0) with the closed polyline. */
 /* Boxes of the contour's sides in chunks of PC__CHUNK (side i: z[i] ->
    z[i+1]), so the ray and inside tests skip the chunks that cannot matter. */
 #define PC__CHUNK 32
@@ -3533,7 +3544,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     int n = *np, i, j, x, y, bx0, by0, bw, bh, nl = 0, w = pc_r_round(line_w);
     size_t nb;
     unsigned char *mask = NULL;
-    uint16_t *dist = NULL;
+    uint16_t *dist = NULL, *crow = NULL;
     pc_real *cb = NULL;
     pc_line lines[48];
     pc_hough_params hp;
@@ -3556,7 +3567,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     mask = (unsigned char *)pc__alloc(m, nb);
     dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
     cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
-    if (!mask || !dist || !cb) { st = PC_ERR_NOMEM; goto done; }
+    crow = (uint16_t *)pc__alloc_n(m, (size_t)bw, sizeof *crow);
+    if (!mask || !dist || !cb || !crow) { st = PC_ERR_NOMEM; goto done; }
     pc__chunk_boxes(z, n, cb);
     /* inside of z, by even-odd crossings of each row */
     memset(mask, 0, nb);
@@ -3584,7 +3596,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    pc__chamfer(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1);
+    pc__chamfer(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow);
     for (y = 0; y < bh; y++)
         for (x = 0; x < bw; x++) {
             size_t k = (size_t)y * bw + x;
@@ -3685,6 +3697,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     *pts = z; *np = n;
 done:
     pc__free(m, out);
+    pc__free(m, crow);
     pc__free(m, cb);
     pc__free(m, dist);
     pc__free(m, mask);
