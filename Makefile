@@ -3,7 +3,7 @@
 # `make test FIXED=1` does the same with PANELCUT_FIXED.
 CC      ?= cc
 STB_INCLUDE ?= /usr/include/stb
-OPT     ?= -O2
+OPT     ?= -O3
 WARN    = -std=c99 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wcast-qual -Werror
 ifeq ($(FIXED),1)
 DEFS    = -DPANELCUT_FIXED
