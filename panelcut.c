@@ -3362,6 +3362,104 @@ done:
     return st;
 }
 
+/* ---- notch marks (beyond the paper) ----
+   A notch is a small ring (or dot) centred on the cutting line. Seen from a
+   point P of the outline, rays leaving P at least 40 degrees off the
+   outline's direction, between 1.6 line widths and 5 line widths + 2 px,
+   all meet the ring's ink, on both sides of the line; a line crossing the
+   outline, a parallel seam line or text meets only some rays, or rays on
+   one side only. Score of P: over each side, the second weakest ray's
+   strongest darkness; then the weaker side. Notches are the score's peaks
+   above PC__NOTCH_MIN along the outline, a ring's width apart. */
+#define PC__MAX_NOTCHES 64 /* notches kept per panel */
+#define PC__NOTCH_RAYS 24
+#define PC__NOTCH_MIN PC_RQ(1, 5)
+static pc_real pc__notch_score(const pc__img *im, const pc_point *z, int n, int k, pc_real lw,
+                               const pc_point *ray, pc_point *nrm)
+{
+    pc_point t = pc__normal_at(z, n, k, 2), tg;
+    pc_real r0 = PC__MUL(lw, PC_RQ(16, 10)), r1 = PC__MUL(lw, PC_RI(5)) + PC_RI(2), side[2][2];
+    int j, s;
+    if (t.x == 0 && t.y == 0) return 0;
+    tg.x = t.y; tg.y = -t.x; /* the outline's direction (normal_at turns it by +90) */
+    *nrm = t;
+    if (r0 < PC_RI(2)) r0 = PC_RI(2);
+    pc_real at[PC__NOTCH_RAYS], lo[2], hi[2];
+    int na = 0;
+    for (s = 0; s < 2; s++) side[s][0] = side[s][1] = PC_RI(2);
+    for (j = 0; j < PC__NOTCH_RAYS; j++) {
+        pc_real c = PC__MUL(ray[j].x, tg.x) + PC__MUL(ray[j].y, tg.y), best = 0, bestr = r0, rr;
+        pc_real on = PC__MUL(ray[j].x, t.x) + PC__MUL(ray[j].y, t.y);
+        if (pc_r_abs(c) > PC_RQ(766, 1000)) continue; /* within 40 degrees of the outline */
+        for (rr = r0; rr <= r1; rr += PC_RQ(1, 2)) {
+            pc_real d = pc__profile(im, z[k], ray[j], rr);
+            if (d > best) { best = d; bestr = rr; }
+        }
+        at[na++] = bestr;
+        s = on > 0;
+        if (best < side[s][0]) { side[s][1] = side[s][0]; side[s][0] = best; }
+        else if (best < side[s][1]) side[s][1] = best;
+    }
+    if (side[0][1] > PC_RI(1) || side[1][1] > PC_RI(1) || na < 6) return 0;
+    /* a ring: every ray meets the ink at about the same radius (text and
+       crossing strokes at any); the spread of the radii without the two
+       extremes each way must stay within 2 px */
+    lo[0] = lo[1] = r1 + PC_RI(1); hi[0] = hi[1] = 0;
+    for (j = 0; j < na; j++) {
+        if (at[j] < lo[0]) { lo[1] = lo[0]; lo[0] = at[j]; } else if (at[j] < lo[1]) lo[1] = at[j];
+        if (at[j] > hi[0]) { hi[1] = hi[0]; hi[0] = at[j]; } else if (at[j] > hi[1]) hi[1] = at[j];
+    }
+    if (hi[1] - lo[1] > PC_RI(2)) return 0;
+    return side[0][1] < side[1][1] ? side[0][1] : side[1][1];
+}
+
+/* Notches along the outline z, at most max: the scores' peaks that are the
+   largest within a ring's reach either side. *found is how many. */
+static pc_status pc__find_notches(pc__mem *m, const pc__img *im, const pc_point *z, int n, pc_real lw,
+                                  pc_notch *out, int max, int *found)
+{
+    pc_point ray[PC__NOTCH_RAYS];
+    pc_point *nrm = NULL;
+    pc_real *sc = NULL;
+    int i, k, gap = pc_r_round(PC__MUL(lw, PC_RI(5))) + 2;
+    *found = 0;
+    if (im->kind != PC_EDGE_LINE || n < 4 * gap + 8) return PC_OK;
+    sc = (pc_real *)pc__alloc_n(m, (size_t)n, sizeof *sc);
+    nrm = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *nrm);
+    if (!sc || !nrm) { pc__free(m, nrm); pc__free(m, sc); return PC_ERR_NOMEM; }
+    for (i = 0; i < PC__NOTCH_RAYS; i++) {
+        ray[i].x = pc__cos_deg(PC_RI(i * 360 / PC__NOTCH_RAYS));
+        ray[i].y = pc__cos_deg(PC_RI(90 - i * 360 / PC__NOTCH_RAYS));
+    }
+    for (k = 0; k < n; k++) {
+        nrm[k].x = nrm[k].y = 0;
+        sc[k] = pc__notch_score(im, z, n, k, lw, ray, &nrm[k]);
+    }
+    for (k = 0; k < n && *found < max; k++) {
+        int j, kc = k, peak = sc[k] >= PC__NOTCH_MIN;
+        for (j = 1; j <= gap && peak; j++) {
+            pc_real a = sc[(k - j + n) % n], b = sc[(k + j) % n];
+            if (a > sc[k] || b >= sc[k]) peak = 0; /* ties: the first of them */
+        }
+        if (!peak) continue;
+        {   /* the centre: the middle of the stretch scoring half the peak */
+            int a = 0, b = 0;
+            while (a < gap && sc[(k - a - 1 + n) % n] * 2 >= sc[k]) a++;
+            while (b < gap && sc[(k + b + 1) % n] * 2 >= sc[k]) b++;
+            kc = (k + (b - a) / 2 + n) % n;
+        }
+        out[*found].at = z[kc];
+        /* into the piece: the side whose point 2 px off the line is inside
+           (an even-odd test: no area sum to overflow Q16.16) */
+        out[*found].dir = pc__inside(z, n, pc_point_make(z[kc].x + 2 * nrm[kc].x, z[kc].y + 2 * nrm[kc].y))
+                              ? nrm[kc] : pc_point_make(-nrm[kc].x, -nrm[kc].y);
+        (*found)++;
+    }
+    pc__free(m, nrm);
+    pc__free(m, sc);
+    return PC_OK;
+}
+
 /* ---- notches (beyond the paper) ----
    A notch drawn as a ring (or a dot) centred on the outline makes the trace
    go round its outer half. Where the path between two points is more than
@@ -4545,9 +4643,10 @@ PCDEF void pc_panel_free(pc_panel *panel)
     m = pc__mem_make(&panel->alloc, 0);
     if (panel->segments) m.a.free(m.a.user, panel->segments);
     if (panel->darts) m.a.free(m.a.user, panel->darts);
+    if (panel->notches) m.a.free(m.a.user, panel->notches);
     if (panel->boundary) m.a.free(m.a.user, panel->boundary);
-    panel->segments = NULL; panel->darts = NULL; panel->boundary = NULL;
-    panel->n_segments = panel->n_darts = panel->n_boundary = 0;
+    panel->segments = NULL; panel->darts = NULL; panel->notches = NULL; panel->boundary = NULL;
+    panel->n_segments = panel->n_darts = panel->n_notches = panel->n_boundary = 0;
 }
 
 /* Edge map f over the region (Sec. 2: f normalised to [0, 1]), written on
@@ -4673,6 +4772,8 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     pc__cornerset cs;
     pc__img im;
     pc__band band;
+    pc_notch notch[PC__MAX_NOTCHES];
+    int n_notch = 0;
 
     if (!out) return PC_ERR_ARG;
     memset(out, 0, sizeof *out);
@@ -4792,6 +4893,9 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
         if (st != PC_OK) goto fail;
     }
 
+    st = pc__find_notches(&m, &im, c.pts, c.n, r.line_w, notch, PC__MAX_NOTCHES, &n_notch);
+    if (st != PC_OK) goto fail;
+
     /* Stage 6: Bezier fit */
     if ((st = pc__progress(&p, PC_STAGE_BEZIER, 0, 1)) != PC_OK) goto fail;
     st = pc__fit_panel(&m, out, c.pts, c.n, &cs, p.err_max);
@@ -4811,6 +4915,12 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
                 out->n_darts++;
             }
         }
+    }
+    if (n_notch) {
+        out->notches = (pc_notch *)pc__alloc_out(&m, (size_t)n_notch, sizeof *out->notches);
+        if (!out->notches) { st = PC_ERR_NOMEM; goto fail; }
+        memcpy(out->notches, notch, (size_t)n_notch * sizeof *notch);
+        out->n_notches = n_notch;
     }
     out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)c.n, sizeof *out->boundary);
     if (!out->boundary) { st = PC_ERR_NOMEM; goto fail; }
@@ -5455,6 +5565,15 @@ static pc_status pc__tf_outline(const pc_panel *in, const pc_allocator *a, const
     return PC_OK;
 }
 
+/* A notch's direction after a map: the image of a point 4 px inward, from
+   the notch's image, made a unit vector again. */
+static pc_point pc__notch_dir(pc_point at2, pc_point tip2, pc_point fallback)
+{
+    pc_real dx = pc_r_sub(tip2.x, at2.x), dy = pc_r_sub(tip2.y, at2.y), l = pc__hypot(dx, dy);
+    if (!(l > 0)) return fallback;
+    return pc_point_make(PC__DIV(dx, l), PC__DIV(dy, l));
+}
+
 PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc_real err_max,
                                    const pc_allocator *a, pc_panel *out)
 {
@@ -5478,6 +5597,17 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
             out->darts[i].legs[1] = pc_transform_apply(t, in->darts[i].legs[1]);
         }
         out->n_darts = in->n_darts;
+    }
+    if (in->n_notches > 0 && in->notches) {
+        out->notches = (pc_notch *)pc__alloc_out(&m, (size_t)in->n_notches, sizeof *out->notches);
+        if (!out->notches) { pc_panel_free(out); return PC_ERR_NOMEM; }
+        for (i = 0; i < in->n_notches; i++) {
+            const pc_notch *q = &in->notches[i];
+            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            out->notches[i].at = pc_transform_apply(t, q->at);
+            out->notches[i].dir = pc__notch_dir(out->notches[i].at, pc_transform_apply(t, tip), q->dir);
+        }
+        out->n_notches = in->n_notches;
     }
     if (t->kind != PC_TRANSFORM_PROJECTIVE) {
         refl = pc__tf_reflects_affine(t);
@@ -5740,6 +5870,19 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
             brk[nb++] = k0; brk[nb++] = k1; brk[nb++] = ka;
         }
         out->n_darts = in->n_darts;
+    }
+    if (in->n_notches > 0 && in->notches) {
+        out->notches = (pc_notch *)pc__alloc_out(&m, (size_t)in->n_notches, sizeof *out->notches);
+        if (!out->notches) { st = PC_ERR_NOMEM; goto fail; }
+        for (i = 0; i < in->n_notches; i++) {
+            const pc_notch *q = &in->notches[i];
+            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            int kq = pc__tf_nearest(pts, np, q->at, NULL);
+            out->notches[i].at = out->boundary[kq];
+            out->notches[i].dir = have_tps ? pc__notch_dir(pc_warp_apply(&tps, q->at), pc_warp_apply(&tps, tip), q->dir)
+                                           : q->dir;
+        }
+        out->n_notches = in->n_notches;
     }
     st = pc__tf_refit(out, a, brk, nb, err_max);
     if (st != PC_OK) goto fail;
@@ -7027,6 +7170,16 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
             pc__out_jpt(&o, p->darts[j].legs[1]);
             pc__out_str(&o, "]}");
         }
+        pc__out_str(&o, "],\n   \"notches\": [");
+        for (j = 0; j < p->n_notches && p->notches && !o.failed; j++) {
+            pc__out_str(&o, j ? ", {\"at\": " : "{\"at\": ");
+            pc__out_jpt(&o, p->notches[j].at);
+            pc__out_str(&o, ", \"dir\": [");
+            pc__out_real(&o, p->notches[j].dir.x, 4, "0");
+            pc__out_str(&o, ", ");
+            pc__out_real(&o, p->notches[j].dir.y, 4, "0");
+            pc__out_str(&o, "]}");
+        }
         pc__out_str(&o, "],\n   \"area_px\": ");
         pc__out_real(&o, p->area, 2, "null");
         pc__out_str(&o, ", \"perimeter_px\": ");
@@ -7035,6 +7188,18 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
     }
     pc__out_str(&o, n_panels ? "]}\n" : "]}\n");
     return pc__out_end(&o);
+}
+
+/* A notch as a line from the cutting line into the panel: 5 mm (12 px
+   without a scale), as the SVG and DXF writers draw it. */
+static pc_real pc__notch_len(const pc_sheet_info *sheet)
+{
+    return sheet->px_per_mm > 0 ? PC__MUL(sheet->px_per_mm, PC_RI(5)) : PC_RI(12);
+}
+
+static pc_point pc__notch_tip(const pc_notch *q, pc_real len)
+{
+    return pc_point_make(pc_r_add(q->at.x, PC__MUL(len, q->dir.x)), pc_r_add(q->at.y, PC__MUL(len, q->dir.y)));
 }
 
 /* SVG: px user units (3 decimals in mm) */
@@ -7136,6 +7301,18 @@ PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels,
             pc__svg_pt(&g, p->darts[j].apex);
             pc__out_str(&g.o, " L ");
             pc__svg_pt(&g, p->darts[j].legs[1]);
+            pc__out_str(&g.o, "\"/>\n");
+        }
+        for (j = 0; j < p->n_notches && p->notches && !g.o.failed; j++) {
+            pc_real len = pc__notch_len(sheet);
+            pc__out_str(&g.o, "<path id=\"panel-");
+            pc__out_int(&g.o, i);
+            pc__out_str(&g.o, "-notch-");
+            pc__out_int(&g.o, j);
+            pc__out_str(&g.o, "\" class=\"notch\" stroke=\"#2ca02c\" d=\"M ");
+            pc__svg_pt(&g, p->notches[j].at);
+            pc__out_str(&g.o, " L ");
+            pc__svg_pt(&g, pc__notch_tip(&p->notches[j], len));
             pc__out_str(&g.o, "\"/>\n");
         }
     }
@@ -7367,6 +7544,14 @@ static void pc__dxf_block(pc__dxf *d, const pc_panel *p, int id)
             pc__dxf_xy(d, 11, p->darts[j].apex);
         }
     }
+    /* layer 4: notches, from the cutting line into the piece */
+    for (j = 0; j < p->n_notches && p->notches && !d->o.failed; j++) {
+        pc_real len = d->mm ? PC__MUL(d->scale, PC_RI(5)) : PC_RI(12);
+        pc__dxf_str(d, 0, "LINE");
+        pc__dxf_str(d, 8, "4");
+        pc__dxf_xy(d, 10, p->notches[j].at);
+        pc__dxf_xy(d, 11, pc__notch_tip(&p->notches[j], len));
+    }
     /* layer 1: piece name and quantity, at the middle of the piece */
     if (pc__dxf_bbox(p, &lo, &hi)) {
         pc_real h = d->mm ? PC_RI(5) : PC_RI(10);
@@ -7438,11 +7623,12 @@ PCDEF pc_status pc_write_dxf(const pc_sheet_info *sheet, const pc_panel *panels,
     pc__dxf_str(&d, 0, "ENDTAB");
     pc__dxf_str(&d, 0, "TABLE");
     pc__dxf_str(&d, 2, "LAYER");
-    pc__dxf_int(&d, 70, 5);
+    pc__dxf_int(&d, 70, 6);
     pc__dxf_layer(&d, "0", 7);
     pc__dxf_layer(&d, "1", 7);
     pc__dxf_layer(&d, "2", 1);
     pc__dxf_layer(&d, "3", 3);
+    pc__dxf_layer(&d, "4", 2);
     pc__dxf_layer(&d, "8", 5);
     pc__dxf_str(&d, 0, "ENDTAB");
     pc__dxf_str(&d, 0, "TABLE");

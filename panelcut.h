@@ -370,6 +370,9 @@ typedef enum pc_edge_kind { PC_EDGE_AUTO = 0, PC_EDGE_LINE, PC_EDGE_FILL } pc_ed
 
 typedef struct pc_bezier { pc_point p[4]; } pc_bezier;
 typedef struct pc_dart { pc_point apex; pc_point legs[2]; } pc_dart;
+/* A notch: where a ring (or dot) drawn on the cutting line marks a match
+   point. at is on the cutting line, dir the unit normal into the panel. */
+typedef struct pc_notch { pc_point at; pc_point dir; } pc_notch;
 
 typedef struct pc_extract_params {
     pc_edge_kind edge;        /* 0 = decide from the image */
@@ -410,6 +413,7 @@ typedef struct pc_panel {
     pc_point click;
     pc_bezier *segments; int n_segments;  /* closed chain: seg[i].p[3] == seg[i+1].p[0] */
     pc_dart *darts; int n_darts;
+    pc_notch *notches; int n_notches;     /* line mode: ring notches cut from the outline */
     pc_point *boundary; int n_boundary;   /* dense boundary z, closed, clockwise */
     pc_real area, perimeter;              /* px^2, px, of the fitted curves */
     pc_extract_diag diag;
@@ -778,7 +782,9 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
                               pc_write_fn write, void *user);
 /* SVG: one <path> per panel from its cubic segments (M ... C ... Z; with no
    segments, its dense boundary as M ... L ... Z), id "panel-N"; each dart a
-   polyline leg -> apex -> leg as its own <path>, id "panel-N-dart-M". Units:
+   polyline leg -> apex -> leg as its own <path>, id "panel-N-dart-M"; each
+   notch a line from the cutting line 5 mm (12 px without a scale) into the
+   piece, id "panel-N-notch-M" (JSON: "notches": [{"at", "dir"}]). Units:
    px with width/height = the image size and viewBox "-0.5 -0.5 W H" (so the
    image's pixel squares are the user space); when px_per_mm > 0, mm (every
    coordinate divided by px_per_mm) with width/height in mm.
@@ -817,7 +823,8 @@ PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels,
                       tangents differ by more than ~8 degrees),
                       dart apexes and dart leg ends
        3    POINT     curve points: smooth segment joins          yes
-       4    LINE      notches                                    no (not in pc_panel)
+       4    LINE      notches: from the cutting line 5 mm (12 px  yes (pc_panel.notches)
+                      without a scale) into the piece
        7    LINE      grain line                                 no (not known)
        8    LINE      internal lines: dart legs (leg end -> apex) yes
       13    POINT     drill holes                                no

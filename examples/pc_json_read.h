@@ -12,7 +12,7 @@
      if (!pcj_read_panels(text, len, &sheet, &panels, &n, err, sizeof err)) fail(err);
      ... pcj_free_panels(panels, n);
 
-   Each panel gets its segments, darts and click, and its "outline" as the
+   Each panel gets its segments, darts, notches and click, and its "outline" as the
    dense boundary (what a projective transform maps and refits); area and
    perimeter as written. The arrays are malloc'd with the panel's allocator
    left zero, so pc_panel_free (malloc/free) frees them. Coordinates must be
@@ -297,7 +297,7 @@ static void pcj_free_panels(pc_panel *panels, int n)
 static int pcj_panel(const pcj_val *v, int i, pc_panel *p, char *err, size_t cap)
 {
     const pcj_val *segs = pcj_get(v, "segments"), *out = pcj_get(v, "outline"), *darts = pcj_get(v, "darts");
-    const pcj_val *click = pcj_get(v, "click"), *x;
+    const pcj_val *click = pcj_get(v, "click"), *notches = pcj_get(v, "notches"), *x;
     int j, k;
     memset(p, 0, sizeof *p);
     if (!v || v->type != PCJ_OBJ) return pcj_err(err, cap, "panels[%d]: want an object", i);
@@ -363,6 +363,22 @@ static int pcj_panel(const pcj_val *v, int i, pc_panel *p, char *err, size_t cap
             }
         }
         p->n_darts = darts->n;
+    }
+    if (notches && notches->type == PCJ_ARR && notches->n > 0) {
+        if (notches->n > PCJ_MAX_ITEMS) { pc_panel_free(p); return pcj_err(err, cap, "panels[%d]: too many items", i); }
+        p->notches = (pc_notch *)calloc((size_t)notches->n, sizeof *p->notches);
+        if (!p->notches) { pc_panel_free(p); return pcj_err(err, cap, "out of memory"); }
+        for (j = 0; j < notches->n; j++) {
+            const pcj_val *q = &notches->items[j];
+            if (!pcj_point(pcj_get(q, "at"), &p->notches[j].at) || !pcj_point(pcj_get(q, "dir"), &p->notches[j].dir)) {
+                pc_panel_free(p);
+                return pcj_err(err, cap, "panels[%d].notches[%d]: want {\"at\": [x, y], \"dir\": [dx, dy]}", i, j);
+            }
+        }
+        p->n_notches = notches->n;
+    } else if (notches && notches->type != PCJ_ARR) {
+        pc_panel_free(p);
+        return pcj_err(err, cap, "panels[%d].notches: want an array", i);
     }
     x = pcj_get(v, "area_px");
     if (x && x->type == PCJ_NUM) p->area = pc_cli_real(x->num);

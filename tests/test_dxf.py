@@ -45,11 +45,18 @@ def main():
     ents = list(doc.modelspace())
     check("dxf_entities_only_inserts", all(e.dxftype() == "INSERT" for e in ents)
           and [e.dxf.name for e in ents] == names, "%d entities" % len(ents))
-    allowed = {("POLYLINE", "1"), ("TEXT", "1"), ("POINT", "2"), ("POINT", "3"), ("LINE", "8")}
+    allowed = {("POLYLINE", "1"), ("TEXT", "1"), ("POINT", "2"), ("POINT", "3"), ("LINE", "4"), ("LINE", "8")}
     worst = 0.0
     for p, b in zip(panels, blocks):
         kinds = {(e.dxftype(), e.dxf.layer) for e in b}
         check("dxf_%s_layers" % b.name, kinds <= allowed, str(sorted(kinds)))
+        # layer 4: one LINE per JSON notch, starting at its "at"
+        n4 = [e for e in b if e.dxftype() == "LINE" and e.dxf.layer == "4"]
+        want = [((x / s), (h - 1 - y) / s) for x, y in (q["at"] for q in p.get("notches", []))]
+        got = sorted((e.dxf.start.x, e.dxf.start.y) for e in n4)
+        check("dxf_%s_notch_lines" % b.name, len(got) == len(want) and
+              all(abs(a[0] - c[0]) < 0.01 and abs(a[1] - c[1]) < 0.01 for a, c in zip(got, sorted(want))),
+              "%d lines, %d notches" % (len(got), len(want)))
         polys = [e for e in b if e.dxftype() == "POLYLINE"]
         ok = len(polys) == 1 and polys[0].is_closed
         check("dxf_%s_one_closed_polyline" % b.name, ok)

@@ -964,8 +964,8 @@ TEST(dxf_structure_blocks_inserts_layers)
     CHECK(r.insunits == 4, "$INSUNITS 4 (mm), got %d", r.insunits);
     CHECK(r.sections_ok, "sections HEADER TABLES BLOCKS ENTITIES in order");
     CHECK(r.eof, "ends with EOF");
-    CHECK(r.n_layers == 5 && r.layers[0] == 0 && r.layers[1] == 1 && r.layers[2] == 2 && r.layers[3] == 3 &&
-          r.layers[4] == 8, "layer table 0 1 2 3 8 (%d layers)", r.n_layers);
+    CHECK(r.n_layers == 6 && r.layers[0] == 0 && r.layers[1] == 1 && r.layers[2] == 2 && r.layers[3] == 3 &&
+          r.layers[4] == 4 && r.layers[5] == 8, "layer table 0 1 2 3 4 8 (%d layers)", r.n_layers);
     CHECK(r.blocks_only && r.nb == 2, "BLOCKS holds exactly 2 BLOCKs (%d, only %d)", r.nb, r.blocks_only);
     CHECK(r.ni == 2 && r.insert_other == 0, "ENTITIES holds exactly 2 INSERTs at 0,0 (%d, %d others)", r.ni, r.insert_other);
     for (i = 0; i < r.nb && i < 2; i++) {

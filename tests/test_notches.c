@@ -1,0 +1,208 @@
+/* test_notches.c - ring notches: found where the ground truth of the
+   patterns-dev line sheets names a notch, lying on the cutting line with
+   their direction into the piece, carried through a transform, and written
+   by the JSON and DXF writers. */
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+#include "panelcut.h"
+#include "pc_test.h"
+#include "pct_eval.h"
+#include <math.h>
+
+#ifdef PANELCUT_FIXED
+static double D(pc_real r) { return r / 65536.0; }
+static pc_real R(double v) { return (pc_real)llround(v * 65536.0); }
+#else
+static double D(pc_real r) { return (double)r; }
+static pc_real R(double v) { return (pc_real)v; }
+#endif
+
+/* a ground-truth landmark that is a notch (not "crotchSeamCurveStart") */
+static int is_notch_name(const char *s) { return strstr(s, "Notch") != NULL || strncmp(s, "notch", 5) == 0; }
+
+/* even-odd test on the panel's dense boundary */
+static int inside(const pc_panel *p, double x, double y)
+{
+    int i, j, in = 0;
+    for (i = 0, j = p->n_boundary - 1; i < p->n_boundary; j = i++) {
+        double xi = D(p->boundary[i].x), yi = D(p->boundary[i].y), xj = D(p->boundary[j].x), yj = D(p->boundary[j].y);
+        if ((yi > y) != (yj > y) && x < xi + (y - yi) / (yj - yi) * (xj - xi)) in = !in;
+    }
+    return in;
+}
+
+static double dist_to_boundary(const pc_panel *p, double x, double y)
+{
+    int i;
+    double best = 1e18;
+    for (i = 0; i < p->n_boundary; i++) {
+        const pc_point a = p->boundary[i], b = p->boundary[(i + 1) % p->n_boundary];
+        double ax = D(a.x), ay = D(a.y), dx = D(b.x) - ax, dy = D(b.y) - ay, L = dx * dx + dy * dy, t, ex, ey;
+        t = L > 0 ? ((x - ax) * dx + (y - ay) * dy) / L : 0;
+        if (t < 0) t = 0;
+        if (t > 1) t = 1;
+        ex = ax + t * dx - x; ey = ay + t * dy - y;
+        if (ex * ex + ey * ey < best) best = ex * ex + ey * ey;
+    }
+    return sqrt(best);
+}
+
+/* every line sheet whose truth names notches */
+static const char *sheets[] = {"breanna-f32-1", "breanna-f40-1", "brian-m36-1", "brian-m44-1",
+                               "charlie-m36-1", "charlie-m36-2", "charlie-m36-3", "charlie-m36-multi1",
+                               "charlie-m44-1", "charlie-m44-2", "charlie-m44-4"};
+
+TEST(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in)
+{
+    int s, truth = 0, found = 0, detected = 0, off_line = 0, outward = 0, panels = 0;
+    double worst_pos = 0;
+    for (s = 0; s < (int)(sizeof sheets / sizeof *sheets); s++) {
+        char path[512], err[256];
+        pct_sheet sh;
+        unsigned char *px;
+        int w, h, c, i;
+        snprintf(path, sizeof path, PCT_FIXTURES "patterns-dev/%s.json", sheets[s]);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); continue; }
+        snprintf(path, sizeof path, PCT_FIXTURES "patterns-dev/%s.png", sheets[s]);
+        px = stbi_load(path, &w, &h, &c, 1);
+        CHECK(px != NULL, "%s", path);
+        if (!px) { pct_sheet_free(&sh); continue; }
+        for (i = 0; i < sh.n_panels; i++) {
+            pc_image img;
+            pc_extract_params p;
+            pc_panel pn;
+            int k, j, nt = 0;
+            for (k = 0; k < sh.panels[i].n_landmarks; k++) nt += is_notch_name(sh.panels[i].landmarks[k].name);
+            if (!nt) continue; /* only the panels whose notches the truth names */
+            img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
+            memset(&p, 0, sizeof p);
+            p.px_per_mm = R(sh.px_per_mm);
+            if (pc_extract_panel(&img, pc_point_make(R(sh.panels[i].click.x), R(sh.panels[i].click.y)), &p, NULL, &pn) != PC_OK) {
+                CHECK(0, "%s %s: extraction failed", sheets[s], sh.panels[i].name);
+                continue;
+            }
+            panels++;
+            for (k = 0; k < sh.panels[i].n_landmarks; k++) {
+                double best = 1e18;
+                if (!is_notch_name(sh.panels[i].landmarks[k].name)) continue;
+                truth++;
+                for (j = 0; j < pn.n_notches; j++) {
+                    double dx = D(pn.notches[j].at.x) - sh.panels[i].landmarks[k].p.x;
+                    double dy = D(pn.notches[j].at.y) - sh.panels[i].landmarks[k].p.y;
+                    if (dx * dx + dy * dy < best) best = dx * dx + dy * dy;
+                }
+                if (best <= 9) { found++; if (sqrt(best) > worst_pos) worst_pos = sqrt(best); }
+            }
+            for (j = 0; j < pn.n_notches; j++) {
+                double x = D(pn.notches[j].at.x), y = D(pn.notches[j].at.y);
+                double dx = D(pn.notches[j].dir.x), dy = D(pn.notches[j].dir.y);
+                detected++;
+                if (dist_to_boundary(&pn, x, y) > 1.0) off_line++;
+                if (!inside(&pn, x + 4 * dx, y + 4 * dy) || inside(&pn, x - 4 * dx, y - 4 * dy) ||
+                    fabs(dx * dx + dy * dy - 1) > 0.01) outward++;
+            }
+            pc_panel_free(&pn);
+        }
+        stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+    NOTE("%d panels: %d of %d named notches found within 3 px (worst %.2f px); %d notches detected, "
+         "%d more than 1 px off the boundary, %d not pointing into the piece", panels, found, truth, worst_pos,
+         detected, off_line, outward);
+    CHECK(truth >= 22, "truth %d", truth);
+    CHECK(found * 100 >= truth * 85, "found %d of %d", found, truth);
+    CHECK(off_line == 0 && outward == 0, "off the line %d, outward %d", off_line, outward);
+}
+
+/* a hand-built panel: a 100 x 60 rectangle (clockwise as seen) with one notch */
+static void rect_panel(pc_panel *p, pc_point *bd, pc_notch *nt)
+{
+    int i, k = 0;
+    memset(p, 0, sizeof *p);
+    for (i = 0; i < 100; i++) bd[k++] = pc_point_make(R(10 + i), R(10));
+    for (i = 0; i < 60; i++) bd[k++] = pc_point_make(R(110), R(10 + i));
+    for (i = 0; i < 100; i++) bd[k++] = pc_point_make(R(110 - i), R(70));
+    for (i = 0; i < 60; i++) bd[k++] = pc_point_make(R(10), R(70 - i));
+    p->boundary = bd; p->n_boundary = k;
+    nt->at = pc_point_make(R(60), R(10)); nt->dir = pc_point_make(0, R(1));
+    p->notches = nt; p->n_notches = 1;
+}
+
+TEST(a_transform_moves_a_notch_and_turns_its_direction)
+{
+    pc_point bd[320];
+    pc_notch nt;
+    pc_panel in, out;
+    pc_transform t;
+    pc_status st;
+    rect_panel(&in, bd, &nt);
+    /* rotation by 90 degrees and scale 2 about the origin, then (5, 7) */
+    st = pc_transform_similarity_2pt(pc_point_make(0, 0), pc_point_make(R(1), 0),
+                                     pc_point_make(R(5), R(7)), pc_point_make(R(5), R(9)), &t);
+    CHECK(st == PC_OK, "%s", pc_status_str(st));
+    st = pc_panel_transform(&in, &t, 0, NULL, &out);
+    CHECK(st == PC_OK, "%s", pc_status_str(st));
+    if (st != PC_OK) return;
+    CHECK(out.n_notches == 1, "%d", out.n_notches);
+    if (out.n_notches == 1) {
+        /* (60, 10) -> (5 - 2*10, 7 + 2*60) = (-15, 127); dir (0, 1) -> (-1, 0) */
+        double ax = D(out.notches[0].at.x), ay = D(out.notches[0].at.y), dx = D(out.notches[0].dir.x), dy = D(out.notches[0].dir.y);
+        NOTE("notch at (%.4f, %.4f) dir (%.4f, %.4f)", ax, ay, dx, dy);
+        CHECK(fabs(ax + 15) < 0.01 && fabs(ay - 127) < 0.01, "at %.4f %.4f", ax, ay);
+        CHECK(fabs(dx + 1) < 0.001 && fabs(dy) < 0.001, "dir %.4f %.4f", dx, dy);
+    }
+    pc_panel_free(&out);
+}
+
+typedef struct buf { char *p; size_t n, cap; } buf;
+static int buf_write(void *user, const void *data, size_t n)
+{
+    buf *b = (buf *)user;
+    if (b->n + n + 1 > b->cap) { b->cap = (b->n + n + 1) * 2; b->p = (char *)realloc(b->p, b->cap); }
+    memcpy(b->p + b->n, data, n); b->n += n; b->p[b->n] = 0;
+    return 1;
+}
+
+TEST(json_and_dxf_carry_the_notch)
+{
+    pc_point bd[320];
+    pc_notch nt;
+    pc_panel p;
+    pc_sheet_info si;
+    buf b = {NULL, 0, 0};
+    const char *q;
+    int lines4 = 0;
+    double x0, y0, x1, y1;
+    rect_panel(&p, bd, &nt);
+    memset(&si, 0, sizeof si);
+    si.width = 200; si.height = 100;
+    CHECK(pc_write_json(&si, &p, 1, buf_write, &b) == PC_OK, "json");
+    q = b.p ? strstr(b.p, "\"notches\": [{\"at\": [") : NULL;
+    CHECK(q != NULL, "no notches array");
+    if (q) {
+        int got = sscanf(q, "\"notches\": [{\"at\": [%lf, %lf], \"dir\": [%lf, %lf]", &x0, &y0, &x1, &y1);
+        CHECK(got == 4 && fabs(x0 - 60) < 0.006 && fabs(y0 - 10) < 0.006 && fabs(x1) < 1e-4 && fabs(y1 - 1) < 1e-4,
+              "read %d: %g %g %g %g", got, x0, y0, x1, y1);
+    }
+    b.n = 0;
+    CHECK(pc_write_dxf(&si, &p, 1, buf_write, &b) == PC_OK, "dxf");
+    /* LINE on layer 4 from (60, H-1-10) to 12 px into the piece (y down in
+       the image is y up in the DXF: (60, 89) -> (60, 77)) */
+    for (q = b.p; q && (q = strstr(q, "LINE\r\n  8\r\n4\r\n")) != NULL; q++) {
+        lines4++;
+        CHECK(sscanf(q, "LINE\r\n  8\r\n4\r\n 10\r\n%lf\r\n 20\r\n%lf\r\n 30\r\n%*f\r\n 11\r\n%lf\r\n 21\r\n%lf", &x0, &y0, &x1, &y1) == 4 &&
+              fabs(x0 - 60) < 1e-3 && fabs(y0 - 89) < 1e-3 && fabs(x1 - 60) < 1e-3 && fabs(y1 - 77) < 1e-3,
+              "layer-4 line %g %g -> %g %g", x0, y0, x1, y1);
+    }
+    NOTE("layer-4 LINEs: %d", lines4);
+    CHECK(lines4 == 1, "%d", lines4);
+    free(b.p);
+}
+
+int main(void)
+{
+    RUN(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in);
+    RUN(a_transform_moves_a_notch_and_turns_its_direction);
+    RUN(json_and_dxf_carry_the_notch);
+    return TEST_SUMMARY();
+}
