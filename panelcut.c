@@ -1944,6 +1944,40 @@ static pc_real pc__stroke_width(const unsigned char *lab, int w, int h, int seed
 }
 
 
+/* The stroke width at the seed, unless a mark there (a notch ring, text
+   touching the line) makes it an outlier: then the median of the widths at
+   32 points spread down the component (its leftmost pixel on 32 rows). A
+   click beside a notch measured a width twice the line's and every radius
+   derived from it followed. */
+static pc_real pc__stroke_width_robust(const unsigned char *lab, int w, int h, int seed, unsigned char v)
+{
+    pc_real local = pc__stroke_width(lab, w, h, seed, v), est[32], med;
+    int y0 = -1, y1 = -1, x, y, k, j, ne = 0;
+    for (y = 0; y < h; y++) {
+        const unsigned char *row = lab + (size_t)y * w;
+        for (x = 0; x < w && row[x] != v; x++) {}
+        if (x < w) { if (y0 < 0) y0 = y; y1 = y; }
+    }
+    if (y0 < 0) return local;
+    for (k = 0; k < 32; k++) {
+        const unsigned char *row;
+        y = y0 + (int)((int64_t)(y1 - y0) * (2 * k + 1) / 64);
+        row = lab + (size_t)y * w;
+        for (x = 0; x < w && row[x] != v; x++) {}
+        if (x < w) est[ne++] = pc__stroke_width(lab, w, h, y * w + x, v);
+    }
+    if (ne < 8) return local;
+    for (k = 1; k < ne; k++) { /* insertion sort */
+        pc_real t = est[k];
+        for (j = k; j > 0 && est[j - 1] > t; j--) est[j] = est[j - 1];
+        est[j] = t;
+    }
+    med = est[ne / 2];
+    if (PC__MUL(local, PC_RI(10)) > PC__MUL(med, PC_RI(13)) || PC__MUL(local, PC_RI(13)) < PC__MUL(med, PC_RI(10)))
+        return med;
+    return local;
+}
+
 /* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
    the panel reaches the window edge (grow and retry), or an error. */
 static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
@@ -2079,7 +2113,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         for (k = 0; k < n; k++) if (lab[k] != PC__L_BG) area_f++;
         if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
             /* line mode: the stroke's width; fill mode: the edge's blur scale */
-            lw = r->kind == PC_EDGE_LINE ? pc__stroke_width(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
+            lw = r->kind == PC_EDGE_LINE ? pc__stroke_width_robust(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
             for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG ? 0 : 1;
             break;
         }

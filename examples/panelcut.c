@@ -386,6 +386,11 @@ static int write_png(const char *path, const unsigned char *grey, int w, int h,
                 line(&c, pc_cli_double(d->legs[k].x), pc_cli_double(d->legs[k].y), ax, ay, r, COL_GREEN);
             plot(&c, ax, ay, r + 3, COL_GREEN);
         }
+        for (s = 0; s < pn->n_notches && pn->notches; s++) { /* a notch: 10 px into the piece */
+            double nx = pc_cli_double(pn->notches[s].at.x), ny = pc_cli_double(pn->notches[s].at.y);
+            double dx = pc_cli_double(pn->notches[s].dir.x), dy = pc_cli_double(pn->notches[s].dir.y);
+            line(&c, nx, ny, nx + (10 + 2 * r) / f * dx, ny + (10 + 2 * r) / f * dy, r, COL_GREEN);
+        }
         if (!plain) {
             double cx = pc_cli_double(pn->click.x), cy = pc_cli_double(pn->click.y);
             double a = (4 + 2 * r) / f;

@@ -114,6 +114,43 @@ TEST(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_
     CHECK(off_line == 0 && outward == 0, "off the line %d, outward %d", off_line, outward);
 }
 
+/* A click 7 px beside a notch ring (brian-m36-1 sleeve, frontNotch at
+   802.0, 192.8) once measured the stroke there: twice the line's width, and
+   every radius derived from it (no notch was found, the outline moved). */
+TEST(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click)
+{
+    char err[256];
+    pct_sheet sh;
+    unsigned char *px;
+    int w, h, c, k, same = 1;
+    pc_panel a, b;
+    pc_image img;
+    pc_extract_params p;
+    if (pct_sheet_load(PCT_FIXTURES "patterns-dev/brian-m36-1.json", &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = stbi_load(PCT_FIXTURES "patterns-dev/brian-m36-1.png", &w, &h, &c, 1);
+    CHECK(px != NULL, "png");
+    if (!px) { pct_sheet_free(&sh); return; }
+    img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
+    memset(&p, 0, sizeof p);
+    p.px_per_mm = R(sh.px_per_mm);
+    CHECK(pc_extract_panel(&img, pc_point_make(R(sh.panels[0].click.x), R(sh.panels[0].click.y)), &p, NULL, &a) == PC_OK, "truth click");
+    CHECK(pc_extract_panel(&img, pc_point_make(R(802), R(199)), &p, NULL, &b) == PC_OK, "click beside the notch");
+    NOTE("truth click: %d notches, area %.1f, perimeter %.2f; beside the notch: %d notches, area %.1f, perimeter %.2f",
+         a.n_notches, D(a.area), D(a.perimeter), b.n_notches, D(b.area), D(b.perimeter));
+    CHECK(a.n_notches == 2 && b.n_notches == 2, "%d %d", a.n_notches, b.n_notches);
+    for (k = 0; k < a.n_notches && k < b.n_notches; k++) {
+        int j, hit = 0;
+        for (j = 0; j < b.n_notches; j++)
+            if (hypot(D(a.notches[k].at.x) - D(b.notches[j].at.x), D(a.notches[k].at.y) - D(b.notches[j].at.y)) < 1.0) hit = 1;
+        same &= hit;
+    }
+    CHECK(same, "notches within 1 px of each other");
+    CHECK(fabs(D(a.perimeter) - D(b.perimeter)) < 0.002 * D(a.perimeter), "perimeters %.2f %.2f", D(a.perimeter), D(b.perimeter));
+    pc_panel_free(&a); pc_panel_free(&b);
+    stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
 /* a hand-built panel: a 100 x 60 rectangle (clockwise as seen) with one notch */
 static void rect_panel(pc_panel *p, pc_point *bd, pc_notch *nt)
 {
@@ -202,6 +239,7 @@ TEST(json_and_dxf_carry_the_notch)
 int main(void)
 {
     RUN(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in);
+    RUN(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click);
     RUN(a_transform_moves_a_notch_and_turns_its_direction);
     RUN(json_and_dxf_carry_the_notch);
     return TEST_SUMMARY();
