@@ -296,20 +296,6 @@ static int64_t pc__div_round(int64_t n, int64_t d)
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
 }
 
-/* round(sqrt(n)) for n < 2^22, branch-free (vectorises). */
-static uint32_t pc__rsqrt32(uint32_t n)
-{
-    uint32_t r = 0, b = 1u << 20;
-    int i;
-    for (i = 0; i < 11; i++) {
-        uint32_t t = r + b, ge = 0u - (uint32_t)(n >= t);
-        n -= t & ge;
-        r = (r >> 1) + (b & ge);
-        b >>= 2;
-    }
-    return r + (uint32_t)(n > r);
-}
-
 /* round(sqrt(n)) for any 32-bit n, branch-free. */
 static uint32_t pc__rsqrt32w(uint32_t n)
 {
@@ -336,6 +322,58 @@ static uint32_t pc__rsqrt64(uint64_t n)
         b >>= 2;
     }
     return (uint32_t)(r + (uint64_t)(n > r));
+}
+
+/* round(sqrt(n)) for n < 2^22 in 16-bit lanes (vectorises 16 wide): the
+   top 7 bits s = floor(sqrt(n >> 8)) bit by bit (t^2 < 2^14), then the low 4
+   bits d of floor(sqrt(n)) = 16 s + d from e = n - 256 s^2 < 256 (2 s + 1)
+   <= 65280, testing 32 s t + t^2 <= e (< 2^16 for t <= 15), then the
+   rounding: + 1 when n - r^2 > r. Equal to the 11-step bitwise square root
+   it replaces (checked for every n < 2^22). */
+static uint16_t pc__rsqrt22(uint32_t n)
+{
+    uint16_t q = (uint16_t)(n >> 8), e = (uint16_t)n, s = 0, d = 0, s32, r, rem;
+    int k;
+    for (k = 6; k >= 0; k--) {
+        uint16_t t = (uint16_t)(s | (1u << k));
+        s = (uint16_t)(t * t) <= q ? t : s;
+    }
+    e = (uint16_t)(e - (uint16_t)((uint32_t)s * s << 8));
+    s32 = (uint16_t)(s << 5);
+    for (k = 3; k >= 0; k--) {
+        uint16_t t = (uint16_t)(d | (1u << k));
+        d = (uint16_t)(t * (uint16_t)(s32 + t)) <= e ? t : d;
+    }
+    r = (uint16_t)((s << 4) + d);
+    rem = (uint16_t)(e - (uint16_t)(d * (uint16_t)(s32 + d)));
+    return (uint16_t)(r + (rem > r));
+}
+
+/* Sobel of u8 rows a, b, c (y-1, y, y+1, clamped) at columns x0..x0+n-1
+   (n <= PC__CH) in 16-bit lanes: per column S = a + 2b + c and D = c - a
+   (columns x0-1..x0+n, clamped), then gx = S[x+1] - S[x-1],
+   gy = D[x-1] + 2 D[x] + D[x+1] and round(|grad|). */
+static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char *PC__RESTRICT b,
+                        const unsigned char *PC__RESTRICT c, int w, int x0, int n,
+                        int16_t *PC__RESTRICT gx, int16_t *PC__RESTRICT gy, uint16_t *PC__RESTRICT mag)
+{
+    int16_t S[PC__CH + 2], D[PC__CH + 2];
+    int i, l = x0 > 0 ? x0 - 1 : 0, rr = x0 + n < w ? x0 + n : w - 1;
+    const unsigned char *pa = a + x0, *pb = b + x0, *pc = c + x0;
+    for (i = 0; i < n; i++) {
+        S[i + 1] = (int16_t)(pa[i] + 2 * pb[i] + pc[i]);
+        D[i + 1] = (int16_t)(pc[i] - pa[i]);
+    }
+    S[0] = (int16_t)(a[l] + 2 * b[l] + c[l]);
+    D[0] = (int16_t)(c[l] - a[l]);
+    S[n + 1] = (int16_t)(a[rr] + 2 * b[rr] + c[rr]);
+    D[n + 1] = (int16_t)(c[rr] - a[rr]);
+    for (i = 0; i < n; i++) {
+        int16_t x = (int16_t)(S[i + 2] - S[i]), y = (int16_t)(D[i] + 2 * D[i + 1] + D[i + 2]);
+        gx[i] = x;
+        gy[i] = y;
+        mag[i] = pc__rsqrt22((uint32_t)(x * x + y * y));
+    }
 }
 
 /* o[i] = row[clamp(x0 - 1 + i)] for i = 0..n+1 (row of u8 or u16). */
@@ -376,13 +414,26 @@ static void pc__grad_row(const void *src, int is16, int w, int h, size_t stride,
                          int32_t *gx, int32_t *gy, uint32_t *mag)
 {
     int x0, x;
-    for (x0 = 0; x0 < w; x0 += PC__CH) {
-        int n = w - x0 < PC__CH ? w - x0 : PC__CH;
-        pc__sobel_chunk(src, is16, w, h, stride, y, x0, n, gx + x0, gy + x0);
-    }
     if (!is16) {
-        for (x = 0; x < w; x++) mag[x] = pc__rsqrt32((uint32_t)(gx[x] * gx[x] + gy[x] * gy[x]));
+        const unsigned char *s8 = (const unsigned char *)src;
+        const unsigned char *a = s8 + stride * (size_t)(y > 0 ? y - 1 : 0), *b = s8 + stride * (size_t)y;
+        const unsigned char *c = s8 + stride * (size_t)(y + 1 < h ? y + 1 : h - 1);
+        int16_t bx[PC__CH], by[PC__CH];
+        uint16_t bm[PC__CH];
+        for (x0 = 0; x0 < w; x0 += PC__CH) {
+            int n = w - x0 < PC__CH ? w - x0 : PC__CH;
+            pc__sobel16(a, b, c, w, x0, n, bx, by, bm);
+            for (x = 0; x < n; x++) {
+                gx[x0 + x] = bx[x];
+                gy[x0 + x] = by[x];
+                mag[x0 + x] = bm[x];
+            }
+        }
     } else {
+        for (x0 = 0; x0 < w; x0 += PC__CH) {
+            int n = w - x0 < PC__CH ? w - x0 : PC__CH;
+            pc__sobel_chunk(src, is16, w, h, stride, y, x0, n, gx + x0, gy + x0);
+        }
         int32_t big = 0;
         for (x = 0; x < w; x++) {
             int32_t ax = gx[x] < 0 ? -gx[x] : gx[x], ay = gy[x] < 0 ? -gy[x] : gy[x];
@@ -779,22 +830,22 @@ PCDEF pc_status pc_gaussian_u16(const uint16_t *src, int w, int h, int src_strid
 PCDEF pc_status pc_gradient(const unsigned char *src, int w, int h, int stride,
                             int16_t *gx, int16_t *gy, uint16_t *mag, int out_stride)
 {
-    int32_t bx[PC__CH], by[PC__CH];
-    int x0, x, y;
+    int16_t bx[PC__CH], by[PC__CH];
+    uint16_t bm[PC__CH];
+    int x0, y;
     if (!src) return PC_ERR_ARG;
     if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
     if ((gx || gy || mag) && !pc__plane_ok(w, h, out_stride)) return PC_ERR_SIZE;
     if (!gx && !gy && !mag) return PC_OK;
     for (y = 0; y < h; y++) {
         size_t o = (size_t)y * (size_t)out_stride;
+        const unsigned char *a = src + (size_t)stride * (size_t)(y > 0 ? y - 1 : 0);
+        const unsigned char *b = src + (size_t)stride * (size_t)y;
+        const unsigned char *c = src + (size_t)stride * (size_t)(y + 1 < h ? y + 1 : h - 1);
         for (x0 = 0; x0 < w; x0 += PC__CH) {
             int n = w - x0 < PC__CH ? w - x0 : PC__CH;
-            pc__sobel_chunk(src, 0, w, h, (size_t)stride, y, x0, n, bx, by);
-            if (gx) for (x = 0; x < n; x++) gx[o + (size_t)(x0 + x)] = (int16_t)bx[x];
-            if (gy) for (x = 0; x < n; x++) gy[o + (size_t)(x0 + x)] = (int16_t)by[x];
-            if (mag)
-                for (x = 0; x < n; x++)
-                    mag[o + (size_t)(x0 + x)] = (uint16_t)pc__rsqrt32((uint32_t)(bx[x] * bx[x] + by[x] * by[x]));
+            size_t off = o + (size_t)x0;
+            pc__sobel16(a, b, c, w, x0, n, gx ? gx + off : bx, gy ? gy + off : by, mag ? mag + off : bm);
         }
     }
     return PC_OK;
