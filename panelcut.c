@@ -349,6 +349,19 @@ static uint16_t pc__rsqrt22(uint32_t n)
     return (uint16_t)(r + (rem > r));
 }
 
+/* round(sqrt(n)) for 0 <= n < 2^14, all in 16-bit lanes (7 steps): the
+   common case of small gradients. Equal to pc__rsqrt22 there. */
+static int16_t pc__rsqrt14(int16_t n)
+{
+    int16_t s = 0;
+    int k;
+    for (k = 6; k >= 0; k--) {
+        int16_t t = (int16_t)(s | (1 << k));
+        s = (int16_t)(t * t) <= n ? t : s;
+    }
+    return (int16_t)(s + ((int16_t)(n - s * s) > s));
+}
+
 /* Sobel of u8 rows a, b, c (y-1, y, y+1, clamped) at columns x0..x0+n-1
    (n <= PC__CH) in 16-bit lanes: per column S = a + 2b + c and D = c - a
    (columns x0-1..x0+n, clamped), then gx = S[x+1] - S[x-1],
@@ -369,10 +382,24 @@ static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char
     S[n + 1] = (int16_t)(a[rr] + 2 * b[rr] + c[rr]);
     D[n + 1] = (int16_t)(c[rr] - a[rr]);
     for (i = 0; i < n; i++) {
-        int16_t x = (int16_t)(S[i + 2] - S[i]), y = (int16_t)(D[i] + 2 * D[i + 1] + D[i + 2]);
-        gx[i] = x;
-        gy[i] = y;
-        mag[i] = pc__rsqrt22((uint32_t)(x * x + y * y));
+        gx[i] = (int16_t)(S[i + 2] - S[i]);
+        gy[i] = (int16_t)(D[i] + 2 * D[i + 1] + D[i + 2]);
+    }
+    /* magnitudes in blocks of 32: |gx|, |gy| <= 90 (gx^2 + gy^2 < 2^14)
+       take the short square root */
+    for (i = 0; i < n; i += 32) {
+        int e = n - i < 32 ? n - i : 32, j, big = 0;
+        const int16_t *bx = gx + i, *by = gy + i;
+        uint16_t *bm = mag + i;
+        for (j = 0; j < e; j++) {
+            int ax = bx[j] < 0 ? -bx[j] : bx[j], ay = by[j] < 0 ? -by[j] : by[j];
+            big = ax > big ? ax : big;
+            big = ay > big ? ay : big;
+        }
+        if (big <= 90)
+            for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt14((int16_t)(bx[j] * bx[j] + by[j] * by[j]));
+        else
+            for (j = 0; j < e; j++) bm[j] = pc__rsqrt22((uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
     }
 }
 
