@@ -385,10 +385,10 @@ static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char
         gx[i] = (int16_t)(S[i + 2] - S[i]);
         gy[i] = (int16_t)(D[i] + 2 * D[i + 1] + D[i + 2]);
     }
-    /* magnitudes in blocks of 32: |gx|, |gy| <= 90 (gx^2 + gy^2 < 2^14)
+    /* magnitudes in blocks of 16: |gx|, |gy| <= 90 (gx^2 + gy^2 < 2^14)
        take the short square root */
-    for (i = 0; i < n; i += 32) {
-        int e = n - i < 32 ? n - i : 32, j, big = 0;
+    for (i = 0; i < n; i += 16) {
+        int e = n - i < 16 ? n - i : 16, j, big = 0;
         const int16_t *bx = gx + i, *by = gy + i;
         uint16_t *bm = mag + i;
         for (j = 0; j < e; j++) {
