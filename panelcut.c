@@ -913,20 +913,29 @@ static size_t pc__canny_nms_row(const uint32_t *mp, const uint32_t *mc, const ui
                                 uint32_t lo, uint32_t hi, unsigned char *er)
 {
     size_t count = 0;
-    int x;
-    for (x = 0; x < w; x++) {
-        uint32_t mv = mc[x + 1];
-        unsigned char e = 0;
-        if (mv >= lo) {
-            int64_t ax = gx[x] < 0 ? -(int64_t)gx[x] : gx[x], ay = gy[x] < 0 ? -(int64_t)gy[x] : gy[x];
-            uint32_t n1, n2;
-            if (ay * 32768 < ax * 13573) { n1 = mc[x]; n2 = mc[x + 2]; }
-            else if (ay * 32768 > ax * 79109) { n1 = mp[x + 1]; n2 = mn[x + 1]; }
-            else if ((gx[x] < 0) == (gy[x] < 0)) { n1 = mp[x]; n2 = mn[x + 2]; }
-            else { n1 = mp[x + 2]; n2 = mn[x]; }
-            if (mv > n1 && mv >= n2) { e = mv >= hi ? 2 : 1; count++; }
+    int x, x0;
+    for (x0 = 0; x0 < w; x0 += 16) {
+        int xe = w - x0 < 16 ? w : x0 + 16;
+        uint32_t big = 0;
+        for (x = x0; x < xe; x++) big = mc[x + 1] > big ? mc[x + 1] : big;
+        if (big < lo) { /* the common case: a run below the low threshold */
+            for (x = x0; x < xe; x++) er[x] = 0;
+            continue;
         }
-        er[x] = e;
+        for (x = x0; x < xe; x++) {
+            uint32_t mv = mc[x + 1];
+            unsigned char e = 0;
+            if (mv >= lo) {
+                int64_t ax = gx[x] < 0 ? -(int64_t)gx[x] : gx[x], ay = gy[x] < 0 ? -(int64_t)gy[x] : gy[x];
+                uint32_t n1, n2;
+                if (ay * 32768 < ax * 13573) { n1 = mc[x]; n2 = mc[x + 2]; }
+                else if (ay * 32768 > ax * 79109) { n1 = mp[x + 1]; n2 = mn[x + 1]; }
+                else if ((gx[x] < 0) == (gy[x] < 0)) { n1 = mp[x]; n2 = mn[x + 2]; }
+                else { n1 = mp[x + 2]; n2 = mn[x]; }
+                if (mv > n1 && mv >= n2) { e = mv >= hi ? 2 : 1; count++; }
+            }
+            er[x] = e;
+        }
     }
     return count;
 }
@@ -1012,20 +1021,41 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
     pc__free(m, gyr); gyr = NULL;
     pc__free(m, gxr); gxr = NULL;
 
-    /* hysteresis: flood 8-connected weak pixels from strong ones */
+    /* hysteresis: flood 8-connected weak pixels from strong ones (the
+       result is the set reachable from a strong pixel, whatever the order);
+       the stack holds (x, y) pairs, each pixel is pushed at most once */
     if (cand > 0) {
-        stack = (uint32_t *)pc__alloc_n(m, cand, sizeof(uint32_t));
+        stack = (uint32_t *)pc__alloc_n(m, cand, 2 * sizeof(uint32_t));
         if (!stack) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
             unsigned char *er = edges + (size_t)y * es;
             for (x = 0; x < w; x++) {
+                if (x + 8 <= w) { /* skip 8 empty pixels at once */
+                    uint64_t z;
+                    memcpy(&z, er + x, 8);
+                    if (z == 0) { x += 7; continue; }
+                }
                 if (er[x] != 2) continue;
                 er[x] = 255;
                 sp = 0;
-                stack[sp++] = (uint32_t)((size_t)y * (size_t)w + (size_t)x);
+                stack[sp++] = (uint32_t)x;
+                stack[sp++] = (uint32_t)y;
                 while (sp > 0) {
-                    size_t p = stack[--sp];
-                    int px = (int)(p % (size_t)w), py = (int)(p / (size_t)w), dx, dy;
+                    int py = (int)stack[--sp], px = (int)stack[--sp], dx, dy;
+                    unsigned char *c = edges + (size_t)py * es + (size_t)px;
+                    if (px > 0 && px + 1 < w && py > 0 && py + 1 < h) {
+                        for (dy = -1; dy <= 1; dy++) {
+                            unsigned char *q = dy < 0 ? c - es : dy > 0 ? c + es : c;
+                            for (dx = -1; dx <= 1; dx++) {
+                                if ((unsigned)(q[dx] - 1) < 2u) {
+                                    q[dx] = 255;
+                                    stack[sp++] = (uint32_t)(px + dx);
+                                    stack[sp++] = (uint32_t)(py + dy);
+                                }
+                            }
+                        }
+                        continue;
+                    }
                     for (dy = -1; dy <= 1; dy++) {
                         int ny = py + dy;
                         if (ny < 0 || ny >= h) continue;
@@ -1036,7 +1066,8 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
                             q = edges + (size_t)ny * es + (size_t)nx;
                             if (*q == 1 || *q == 2) {
                                 *q = 255;
-                                stack[sp++] = (uint32_t)((size_t)ny * (size_t)w + (size_t)nx);
+                                stack[sp++] = (uint32_t)nx;
+                                stack[sp++] = (uint32_t)ny;
                             }
                         }
                     }
