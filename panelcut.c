@@ -679,23 +679,30 @@ static int pc__box_need(const pc__boxpipe *p, int s)
 static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
 {
     pc__vstage *v = &p->st[s];
-    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi;
-    uint64_t half = (uint64_t)1 << (v->sh - 1);
+    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
+    uint64_t half = (uint64_t)1 << (sh - 1), recip = v->recip;
+    uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
+    uint16_t *PC__RESTRICT o = dst;
     const uint16_t *a, *b;
     if (y == 0) {
-        for (x = 0; x < w; x++) v->acc[x] = 0;
+        for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
             int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
             const uint16_t *q = v->ring + (size_t)(yy % v->L) * (size_t)w;
-            for (x = 0; x < w; x++) v->acc[x] += q[x];
+            for (x = 0; x < w; x++) acc[x] += q[x];
         }
     }
-    for (x = 0; x < w; x++) dst[x] = (uint16_t)(((uint64_t)v->acc[x] * v->recip + half) >> v->sh);
+    if (sh == 32) {
+        uint32_t rc = (uint32_t)recip; /* recip < 2^24 */
+        for (x = 0; x < w; x++) o[x] = (uint16_t)(((uint64_t)acc[x] * rc + half) >> 32);
+    } else {
+        for (x = 0; x < w; x++) o[x] = (uint16_t)(((uint64_t)acc[x] * recip + half) >> sh);
+    }
     hi = pc__box_need(p, s);
     lo = y - r < 0 ? 0 : y - r;
     a = v->ring + (size_t)(hi % v->L) * (size_t)w;
     b = v->ring + (size_t)(lo % v->L) * (size_t)w;
-    for (x = 0; x < w; x++) v->acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
+    for (x = 0; x < w; x++) acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
     v->out++;
 }
 
