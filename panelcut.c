@@ -324,33 +324,36 @@ static uint32_t pc__rsqrt64(uint64_t n)
     return (uint32_t)(r + (uint64_t)(n > r));
 }
 
-/* round(sqrt(n)) for n < 2^22 in 16-bit lanes (vectorises 16 wide): the
-   top 7 bits s = floor(sqrt(n >> 8)) bit by bit (t^2 < 2^14), then the low 4
-   bits d of floor(sqrt(n)) = 16 s + d from e = n - 256 s^2 < 256 (2 s + 1)
-   <= 65280, testing 32 s t + t^2 <= e (< 2^16 for t <= 15), then the
-   rounding: + 1 when n - r^2 > r. Equal to the 11-step bitwise square root
-   it replaces (checked for every n < 2^22). */
-static uint16_t pc__rsqrt22(uint32_t n)
+/* round(sqrt(n)) for n < 2^21 (u8 Sobel: n <= 2 * 1020^2) in 16-bit lanes
+   (vectorises 16 wide): the top 7 bits s = floor(sqrt(n >> 8)) bit by bit
+   (signed: t^2 < 2^14, q < 2^13), then the low 4 bits d of floor(sqrt(n))
+   = 16 s + d from e = n - 256 s^2 < 256 (2 s + 1) < 2^16, testing
+   32 s t + t^2 <= e (< 2^16 for t <= 15), then the rounding: + 1 when
+   n - r^2 > r. Equal to the 11-step bitwise square root it replaces
+   (checked for every n < 2^21). */
+static uint16_t pc__rsqrt21(uint32_t n)
 {
-    uint16_t q = (uint16_t)(n >> 8), e = (uint16_t)n, s = 0, d = 0, s32, r, rem;
+    int16_t q = (int16_t)(n >> 8), s = 0;
+    uint16_t e = (uint16_t)n, d = 0, us, s32, r, rem;
     int k;
     for (k = 6; k >= 0; k--) {
-        uint16_t t = (uint16_t)(s | (1u << k));
-        s = (uint16_t)(t * t) <= q ? t : s;
+        int16_t t = (int16_t)(s | (1 << k));
+        s = (int16_t)(t * t) <= q ? t : s;
     }
-    e = (uint16_t)(e - (uint16_t)((uint32_t)s * s << 8));
-    s32 = (uint16_t)(s << 5);
+    us = (uint16_t)s;
+    e = (uint16_t)(e - (uint16_t)((uint32_t)us * us << 8));
+    s32 = (uint16_t)(us << 5);
     for (k = 3; k >= 0; k--) {
         uint16_t t = (uint16_t)(d | (1u << k));
         d = (uint16_t)(t * (uint16_t)(s32 + t)) <= e ? t : d;
     }
-    r = (uint16_t)((s << 4) + d);
+    r = (uint16_t)((us << 4) + d);
     rem = (uint16_t)(e - (uint16_t)(d * (uint16_t)(s32 + d)));
     return (uint16_t)(r + (rem > r));
 }
 
 /* round(sqrt(n)) for 0 <= n < 2^14, all in 16-bit lanes (7 steps): the
-   common case of small gradients. Equal to pc__rsqrt22 there. */
+   common case of small gradients. Equal to pc__rsqrt21 there. */
 static int16_t pc__rsqrt14(int16_t n)
 {
     int16_t s = 0;
@@ -399,7 +402,7 @@ static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char
         if (big <= 90)
             for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt14((int16_t)(bx[j] * bx[j] + by[j] * by[j]));
         else
-            for (j = 0; j < e; j++) bm[j] = pc__rsqrt22((uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
+            for (j = 0; j < e; j++) bm[j] = pc__rsqrt21((uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
     }
 }
 
