@@ -365,17 +365,56 @@ static int16_t pc__rsqrt14(int16_t n)
     return (int16_t)(s + ((int16_t)(n - s * s) > s));
 }
 
+#ifndef PANELCUT_FIXED
+#define PC__SQT (2048 + 2046)
+/* Square-root table for pc__rsqrt_tab (16 KB on pc_gradient's stack, so
+   only in the default build; fixed-point builds, for small stacks, keep
+   pc__rsqrt21, which gives the same results): entries 0..2047 floor(sqrt(n)) << 4;
+   entry 2046 + j (j = 2..2047, n in [1024 j, 1024 j + 1023]) the Q4 root
+   b = floor(512 sqrt(j)) of the bucket's start and, << 16, the step to the
+   next bucket's. */
+static void pc__sqrt_table(int32_t *tab)
+{
+    uint32_t j, r = 0, b = 0, bn = 0;
+    for (j = 0; j < 2048; j++) {
+        while ((r + 1) * (r + 1) <= j) r++;
+        tab[j] = (int32_t)(r << 4);
+    }
+    while ((b + 1) * (b + 1) <= 2u * 262144u) b++;
+    for (j = 2; j < 2048; j++) {
+        bn = b;
+        while ((bn + 1) * (bn + 1) <= 262144u * (j + 1)) bn++;
+        tab[2046 + j] = (int32_t)(b | ((bn - b) << 16));
+        b = bn;
+    }
+}
+
+/* round(sqrt(n)), n < 2^21: the table's interpolated estimate is at most 1
+   below floor(sqrt(n)) (checked for every n < 2^21), one correction, the
+   rounding. */
+static uint32_t pc__rsqrt_tab(const int32_t *tab, uint32_t n)
+{
+    uint32_t idx = n < 2048 ? n : (n >> 10) + 2046, fr = n < 2048 ? 0 : n & 1023;
+    uint32_t e = (uint32_t)tab[idx];
+    uint32_t f = ((e & 0xffffu) + ((fr * (e >> 16)) >> 10)) >> 4;
+    f += (f + 1) * (f + 1) <= n;
+    return f + (n > f * f + f);
+}
+#endif
+
 /* Sobel of u8 rows a, b, c (y-1, y, y+1, clamped) at columns x0..x0+n-1
    (n <= PC__CH) in 16-bit lanes: per column S = a + 2b + c and D = c - a
    (columns x0-1..x0+n, clamped), then gx = S[x+1] - S[x-1],
    gy = D[x-1] + 2 D[x] + D[x+1] and round(|grad|). */
 static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char *PC__RESTRICT b,
                         const unsigned char *PC__RESTRICT c, int w, int x0, int n,
-                        int16_t *PC__RESTRICT gx, int16_t *PC__RESTRICT gy, uint16_t *PC__RESTRICT mag)
+                        int16_t *PC__RESTRICT gx, int16_t *PC__RESTRICT gy, uint16_t *PC__RESTRICT mag,
+                        const int32_t *tab)
 {
     int16_t S[PC__CH + 2], D[PC__CH + 2];
     int i, l = x0 > 0 ? x0 - 1 : 0, rr = x0 + n < w ? x0 + n : w - 1;
     const unsigned char *pa = a + x0, *pb = b + x0, *pc = c + x0;
+    (void)tab; /* NULL: pc__rsqrt21 */
     for (i = 0; i < n; i++) {
         S[i + 1] = (int16_t)(pa[i] + 2 * pb[i] + pc[i]);
         D[i + 1] = (int16_t)(pc[i] - pa[i]);
@@ -401,6 +440,10 @@ static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char
         }
         if (big <= 90)
             for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt14((int16_t)(bx[j] * bx[j] + by[j] * by[j]));
+#ifndef PANELCUT_FIXED
+        else if (tab)
+            for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt_tab(tab, (uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
+#endif
         else
             for (j = 0; j < e; j++) bm[j] = pc__rsqrt21((uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
     }
@@ -452,7 +495,7 @@ static void pc__grad_row(const void *src, int is16, int w, int h, size_t stride,
         uint16_t bm[PC__CH];
         for (x0 = 0; x0 < w; x0 += PC__CH) {
             int n = w - x0 < PC__CH ? w - x0 : PC__CH;
-            pc__sobel16(a, b, c, w, x0, n, bx, by, bm);
+            pc__sobel16(a, b, c, w, x0, n, bx, by, bm, NULL);
             for (x = 0; x < n; x++) {
                 gx[x0 + x] = bx[x];
                 gy[x0 + x] = by[x];
@@ -869,11 +912,19 @@ PCDEF pc_status pc_gradient(const unsigned char *src, int w, int h, int stride,
 {
     int16_t bx[PC__CH], by[PC__CH];
     uint16_t bm[PC__CH];
+#ifndef PANELCUT_FIXED
+    int32_t tab[PC__SQT];
+#else
+    const int32_t *tab = NULL;
+#endif
     int x0, y;
     if (!src) return PC_ERR_ARG;
     if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
     if ((gx || gy || mag) && !pc__plane_ok(w, h, out_stride)) return PC_ERR_SIZE;
     if (!gx && !gy && !mag) return PC_OK;
+#ifndef PANELCUT_FIXED
+    pc__sqrt_table(tab);
+#endif
     for (y = 0; y < h; y++) {
         size_t o = (size_t)y * (size_t)out_stride;
         const unsigned char *a = src + (size_t)stride * (size_t)(y > 0 ? y - 1 : 0);
@@ -882,7 +933,7 @@ PCDEF pc_status pc_gradient(const unsigned char *src, int w, int h, int stride,
         for (x0 = 0; x0 < w; x0 += PC__CH) {
             int n = w - x0 < PC__CH ? w - x0 : PC__CH;
             size_t off = o + (size_t)x0;
-            pc__sobel16(a, b, c, w, x0, n, gx ? gx + off : bx, gy ? gy + off : by, mag ? mag + off : bm);
+            pc__sobel16(a, b, c, w, x0, n, gx ? gx + off : bx, gy ? gy + off : by, mag ? mag + off : bm, tab);
         }
     }
     return PC_OK;
