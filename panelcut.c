@@ -663,16 +663,39 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
     for (i = 0; i <= r; i++) p[w + i] = p[w - 1];
 }
 
-/* Running-sum box of width 2r+1 over a padded row, normalised (Q24 reciprocal). */
-static void pc__box_row(const uint16_t *pad, int w, int r, uint16_t *out)
+/* Box of width 2r+1 (r <= PC__GAUSS_RMAX) over a padded row, normalised with
+   the Q24 reciprocal: out = (s * recip + 2^23) >> 24, s the sum of the
+   width pixels. Per chunk of PC__CH columns: a prefix sum P (the only
+   serial loop, one add a pixel; uint32 wraps, the differences are exact),
+   s = P[x + width] - P[x] and the product in three 32-bit pieces (recip <
+   2^24 = r2 2^16 + r1 2^8 + r0, s < 2^24): floor((a 2^16 + b 2^8 + c) /
+   2^24) = floor((a + floor((b + floor(c / 2^8)) / 2^8)) / 2^8), every term
+   < 2^32. Both vectorise. */
+static void pc__box_row(const uint16_t *PC__RESTRICT pad, int w, int r, uint16_t *PC__RESTRICT out)
 {
-    int width = 2 * r + 1, i, x;
-    uint64_t recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
-    uint32_t s = 0;
-    for (i = 0; i < width; i++) s += pad[i];
-    for (x = 0; x < w; x++) {
-        out[x] = (uint16_t)(((uint64_t)s * recip + ((uint64_t)1 << 23)) >> 24);
-        s += (uint32_t)pad[x + width] - (uint32_t)pad[x];
+    int width = 2 * r + 1, i, x, x0;
+    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
+    uint32_t r0 = recip & 255u, r1 = (recip >> 8) & 255u, r2 = recip >> 16;
+    uint32_t P[PC__CH + 2 * PC__GAUSS_RMAX + 2];
+    for (x0 = 0; x0 < w; x0 += PC__CH) {
+        int n = w - x0 < PC__CH ? w - x0 : PC__CH, m = n + width - 1;
+        const uint16_t *p = pad + x0;
+        uint32_t acc = 0;
+        P[0] = 0;
+        for (i = 0; i + 4 <= m; i += 4) { /* the serial chain: one add per 4 px */
+            uint32_t a1 = (uint32_t)p[i] + p[i + 1], a2 = a1 + p[i + 2], a3 = a2 + p[i + 3];
+            P[i + 1] = acc + p[i]; P[i + 2] = acc + a1; P[i + 3] = acc + a2;
+            acc += a3;
+            P[i + 4] = acc;
+        }
+        for (; i < m; i++) { acc += p[i]; P[i + 1] = acc; }
+        for (x = 0; x < n; x++) {
+            uint32_t sx = P[x + width] - P[x];
+            uint32_t t = sx * r0 + (1u << 23);
+            t = sx * r1 + (t >> 8);
+            t = sx * r2 + (t >> 8);
+            out[x0 + x] = (uint16_t)(t >> 8);
+        }
     }
 }
 
