@@ -761,11 +761,17 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
             for (x = 0; x < w; x++) acc[x] += q[x];
         }
     }
-    if (sh == 32) {
-        uint32_t rc = (uint32_t)recip; /* recip < 2^24 */
-        for (x = 0; x < w; x++) o[x] = (uint16_t)(((uint64_t)acc[x] * rc + half) >> 32);
-    } else {
-        for (x = 0; x < w; x++) o[x] = (uint16_t)(((uint64_t)acc[x] * recip + half) >> sh);
+    { /* (acc * recip + 2^(sh-1)) >> sh in three 32-bit products, as in
+         pc__box_row (acc < 2^24, recip < 2^24, sh = 24 or 32) */
+        uint32_t r0 = (uint32_t)recip & 255u, r1 = ((uint32_t)recip >> 8) & 255u, r2 = (uint32_t)(recip >> 16);
+        uint32_t hf = (uint32_t)half;
+        int s3 = sh - 16;
+        for (x = 0; x < w; x++) {
+            uint32_t sx = acc[x], t = sx * r0 + hf;
+            t = sx * r1 + (t >> 8);
+            t = sx * r2 + (t >> 8);
+            o[x] = (uint16_t)(t >> s3);
+        }
     }
     hi = pc__box_need(p, s);
     lo = y - r < 0 ? 0 : y - r;
