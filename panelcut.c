@@ -296,20 +296,6 @@ static int64_t pc__div_round(int64_t n, int64_t d)
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
 }
 
-/* round(sqrt(n)) for n < 2^22, branch-free (vectorises). */
-static uint32_t pc__rsqrt32(uint32_t n)
-{
-    uint32_t r = 0, b = 1u << 20;
-    int i;
-    for (i = 0; i < 11; i++) {
-        uint32_t t = r + b, ge = 0u - (uint32_t)(n >= t);
-        n -= t & ge;
-        r = (r >> 1) + (b & ge);
-        b >>= 2;
-    }
-    return r + (uint32_t)(n > r);
-}
-
 /* round(sqrt(n)) for any 32-bit n, branch-free. */
 static uint32_t pc__rsqrt32w(uint32_t n)
 {
@@ -336,6 +322,131 @@ static uint32_t pc__rsqrt64(uint64_t n)
         b >>= 2;
     }
     return (uint32_t)(r + (uint64_t)(n > r));
+}
+
+/* round(sqrt(n)) for n < 2^21 (u8 Sobel: n <= 2 * 1020^2) in 16-bit lanes
+   (vectorises 16 wide): the top 7 bits s = floor(sqrt(n >> 8)) bit by bit
+   (signed: t^2 < 2^14, q < 2^13), then the low 4 bits d of floor(sqrt(n))
+   = 16 s + d from e = n - 256 s^2 < 256 (2 s + 1) < 2^16, testing
+   32 s t + t^2 <= e (< 2^16 for t <= 15), then the rounding: + 1 when
+   n - r^2 > r. Equal to the 11-step bitwise square root it replaces
+   (checked for every n < 2^21). */
+static uint16_t pc__rsqrt21(uint32_t n)
+{
+    int16_t q = (int16_t)(n >> 8), s = 0;
+    uint16_t e = (uint16_t)n, d = 0, us, s32, r, rem;
+    int k;
+    for (k = 6; k >= 0; k--) {
+        int16_t t = (int16_t)(s | (1 << k));
+        s = (int16_t)(t * t) <= q ? t : s;
+    }
+    us = (uint16_t)s;
+    e = (uint16_t)(e - (uint16_t)((uint32_t)us * us << 8));
+    s32 = (uint16_t)(us << 5);
+    for (k = 3; k >= 0; k--) {
+        uint16_t t = (uint16_t)(d | (1u << k));
+        d = (uint16_t)(t * (uint16_t)(s32 + t)) <= e ? t : d;
+    }
+    r = (uint16_t)((us << 4) + d);
+    rem = (uint16_t)(e - (uint16_t)(d * (uint16_t)(s32 + d)));
+    return (uint16_t)(r + (rem > r));
+}
+
+/* round(sqrt(n)) for 0 <= n < 2^14, all in 16-bit lanes (7 steps): the
+   common case of small gradients. Equal to pc__rsqrt21 there. */
+static int16_t pc__rsqrt14(int16_t n)
+{
+    int16_t s = 0;
+    int k;
+    for (k = 6; k >= 0; k--) {
+        int16_t t = (int16_t)(s | (1 << k));
+        s = (int16_t)(t * t) <= n ? t : s;
+    }
+    return (int16_t)(s + ((int16_t)(n - s * s) > s));
+}
+
+#ifndef PANELCUT_FIXED
+#define PC__SQT (2048 + 2046)
+/* Square-root table for pc__rsqrt_tab (16 KB on pc_gradient's stack, so
+   only in the default build; fixed-point builds, for small stacks, keep
+   pc__rsqrt21, which gives the same results): entries 0..2047 floor(sqrt(n)) << 4;
+   entry 2046 + j (j = 2..2047, n in [1024 j, 1024 j + 1023]) the Q4 root
+   b = floor(512 sqrt(j)) of the bucket's start and, << 16, the step to the
+   next bucket's. */
+static void pc__sqrt_table(int32_t *tab)
+{
+    uint32_t j, r = 0, b = 0, bn = 0;
+    for (j = 0; j < 2048; j++) {
+        while ((r + 1) * (r + 1) <= j) r++;
+        tab[j] = (int32_t)(r << 4);
+    }
+    while ((b + 1) * (b + 1) <= 2u * 262144u) b++;
+    for (j = 2; j < 2048; j++) {
+        bn = b;
+        while ((bn + 1) * (bn + 1) <= 262144u * (j + 1)) bn++;
+        tab[2046 + j] = (int32_t)(b | ((bn - b) << 16));
+        b = bn;
+    }
+}
+
+/* round(sqrt(n)), n < 2^21: the table's interpolated estimate is at most 1
+   below floor(sqrt(n)) (checked for every n < 2^21), one correction, the
+   rounding. */
+static uint32_t pc__rsqrt_tab(const int32_t *tab, uint32_t n)
+{
+    uint32_t idx = n < 2048 ? n : (n >> 10) + 2046, fr = n < 2048 ? 0 : n & 1023;
+    uint32_t e = (uint32_t)tab[idx];
+    uint32_t f = ((e & 0xffffu) + ((fr * (e >> 16)) >> 10)) >> 4;
+    f += (f + 1) * (f + 1) <= n;
+    return f + (n > f * f + f);
+}
+#endif
+
+/* Sobel of u8 rows a, b, c (y-1, y, y+1, clamped) at columns x0..x0+n-1
+   (n <= PC__CH) in 16-bit lanes: per column S = a + 2b + c and D = c - a
+   (columns x0-1..x0+n, clamped), then gx = S[x+1] - S[x-1],
+   gy = D[x-1] + 2 D[x] + D[x+1] and round(|grad|). */
+static void pc__sobel16(const unsigned char *PC__RESTRICT a, const unsigned char *PC__RESTRICT b,
+                        const unsigned char *PC__RESTRICT c, int w, int x0, int n,
+                        int16_t *PC__RESTRICT gx, int16_t *PC__RESTRICT gy, uint16_t *PC__RESTRICT mag,
+                        const int32_t *tab)
+{
+    int16_t S[PC__CH + 2], D[PC__CH + 2];
+    int i, l = x0 > 0 ? x0 - 1 : 0, rr = x0 + n < w ? x0 + n : w - 1;
+    const unsigned char *pa = a + x0, *pb = b + x0, *pc = c + x0;
+    (void)tab; /* NULL: pc__rsqrt21 */
+    for (i = 0; i < n; i++) {
+        S[i + 1] = (int16_t)(pa[i] + 2 * pb[i] + pc[i]);
+        D[i + 1] = (int16_t)(pc[i] - pa[i]);
+    }
+    S[0] = (int16_t)(a[l] + 2 * b[l] + c[l]);
+    D[0] = (int16_t)(c[l] - a[l]);
+    S[n + 1] = (int16_t)(a[rr] + 2 * b[rr] + c[rr]);
+    D[n + 1] = (int16_t)(c[rr] - a[rr]);
+    for (i = 0; i < n; i++) {
+        gx[i] = (int16_t)(S[i + 2] - S[i]);
+        gy[i] = (int16_t)(D[i] + 2 * D[i + 1] + D[i + 2]);
+    }
+    /* magnitudes in blocks of 16: |gx|, |gy| <= 90 (gx^2 + gy^2 < 2^14)
+       take the short square root */
+    for (i = 0; i < n; i += 16) {
+        int e = n - i < 16 ? n - i : 16, j, big = 0;
+        const int16_t *bx = gx + i, *by = gy + i;
+        uint16_t *bm = mag + i;
+        for (j = 0; j < e; j++) {
+            int ax = bx[j] < 0 ? -bx[j] : bx[j], ay = by[j] < 0 ? -by[j] : by[j];
+            big = ax > big ? ax : big;
+            big = ay > big ? ay : big;
+        }
+        if (big <= 90)
+            for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt14((int16_t)(bx[j] * bx[j] + by[j] * by[j]));
+#ifndef PANELCUT_FIXED
+        else if (tab)
+            for (j = 0; j < e; j++) bm[j] = (uint16_t)pc__rsqrt_tab(tab, (uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
+#endif
+        else
+            for (j = 0; j < e; j++) bm[j] = pc__rsqrt21((uint32_t)(bx[j] * bx[j] + by[j] * by[j]));
+    }
 }
 
 /* o[i] = row[clamp(x0 - 1 + i)] for i = 0..n+1 (row of u8 or u16). */
@@ -376,13 +487,26 @@ static void pc__grad_row(const void *src, int is16, int w, int h, size_t stride,
                          int32_t *gx, int32_t *gy, uint32_t *mag)
 {
     int x0, x;
-    for (x0 = 0; x0 < w; x0 += PC__CH) {
-        int n = w - x0 < PC__CH ? w - x0 : PC__CH;
-        pc__sobel_chunk(src, is16, w, h, stride, y, x0, n, gx + x0, gy + x0);
-    }
     if (!is16) {
-        for (x = 0; x < w; x++) mag[x] = pc__rsqrt32((uint32_t)(gx[x] * gx[x] + gy[x] * gy[x]));
+        const unsigned char *s8 = (const unsigned char *)src;
+        const unsigned char *a = s8 + stride * (size_t)(y > 0 ? y - 1 : 0), *b = s8 + stride * (size_t)y;
+        const unsigned char *c = s8 + stride * (size_t)(y + 1 < h ? y + 1 : h - 1);
+        int16_t bx[PC__CH], by[PC__CH];
+        uint16_t bm[PC__CH];
+        for (x0 = 0; x0 < w; x0 += PC__CH) {
+            int n = w - x0 < PC__CH ? w - x0 : PC__CH;
+            pc__sobel16(a, b, c, w, x0, n, bx, by, bm, NULL);
+            for (x = 0; x < n; x++) {
+                gx[x0 + x] = bx[x];
+                gy[x0 + x] = by[x];
+                mag[x0 + x] = bm[x];
+            }
+        }
     } else {
+        for (x0 = 0; x0 < w; x0 += PC__CH) {
+            int n = w - x0 < PC__CH ? w - x0 : PC__CH;
+            pc__sobel_chunk(src, is16, w, h, stride, y, x0, n, gx + x0, gy + x0);
+        }
         int32_t big = 0;
         for (x = 0; x < w; x++) {
             int32_t ax = gx[x] < 0 ? -gx[x] : gx[x], ay = gy[x] < 0 ? -gy[x] : gy[x];
@@ -539,16 +663,39 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
     for (i = 0; i <= r; i++) p[w + i] = p[w - 1];
 }
 
-/* Running-sum box of width 2r+1 over a padded row, normalised (Q24 reciprocal). */
-static void pc__box_row(const uint16_t *pad, int w, int r, uint16_t *out)
+/* Box of width 2r+1 (r <= PC__GAUSS_RMAX) over a padded row, normalised with
+   the Q24 reciprocal: out = (s * recip + 2^23) >> 24, s the sum of the
+   width pixels. Per chunk of PC__CH columns: a prefix sum P (the only
+   serial loop, one add a pixel; uint32 wraps, the differences are exact),
+   s = P[x + width] - P[x] and the product in three 32-bit pieces (recip <
+   2^24 = r2 2^16 + r1 2^8 + r0, s < 2^24): floor((a 2^16 + b 2^8 + c) /
+   2^24) = floor((a + floor((b + floor(c / 2^8)) / 2^8)) / 2^8), every term
+   < 2^32. Both vectorise. */
+static void pc__box_row(const uint16_t *PC__RESTRICT pad, int w, int r, uint16_t *PC__RESTRICT out)
 {
-    int width = 2 * r + 1, i, x;
-    uint64_t recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
-    uint32_t s = 0;
-    for (i = 0; i < width; i++) s += pad[i];
-    for (x = 0; x < w; x++) {
-        out[x] = (uint16_t)(((uint64_t)s * recip + ((uint64_t)1 << 23)) >> 24);
-        s += (uint32_t)pad[x + width] - (uint32_t)pad[x];
+    int width = 2 * r + 1, i, x, x0;
+    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
+    uint32_t r0 = recip & 255u, r1 = (recip >> 8) & 255u, r2 = recip >> 16;
+    uint32_t P[PC__CH + 2 * PC__GAUSS_RMAX + 2];
+    for (x0 = 0; x0 < w; x0 += PC__CH) {
+        int n = w - x0 < PC__CH ? w - x0 : PC__CH, m = n + width - 1;
+        const uint16_t *p = pad + x0;
+        uint32_t acc = 0;
+        P[0] = 0;
+        for (i = 0; i + 4 <= m; i += 4) { /* the serial chain: one add per 4 px */
+            uint32_t a1 = (uint32_t)p[i] + p[i + 1], a2 = a1 + p[i + 2], a3 = a2 + p[i + 3];
+            P[i + 1] = acc + p[i]; P[i + 2] = acc + a1; P[i + 3] = acc + a2;
+            acc += a3;
+            P[i + 4] = acc;
+        }
+        for (; i < m; i++) { acc += p[i]; P[i + 1] = acc; }
+        for (x = 0; x < n; x++) {
+            uint32_t sx = P[x + width] - P[x];
+            uint32_t t = sx * r0 + (1u << 23);
+            t = sx * r1 + (t >> 8);
+            t = sx * r2 + (t >> 8);
+            out[x0 + x] = (uint16_t)(t >> 8);
+        }
     }
 }
 
@@ -601,23 +748,36 @@ static int pc__box_need(const pc__boxpipe *p, int s)
 static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
 {
     pc__vstage *v = &p->st[s];
-    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi;
-    uint64_t half = (uint64_t)1 << (v->sh - 1);
+    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
+    uint64_t half = (uint64_t)1 << (sh - 1), recip = v->recip;
+    uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
+    uint16_t *PC__RESTRICT o = dst;
     const uint16_t *a, *b;
     if (y == 0) {
-        for (x = 0; x < w; x++) v->acc[x] = 0;
+        for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
             int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
             const uint16_t *q = v->ring + (size_t)(yy % v->L) * (size_t)w;
-            for (x = 0; x < w; x++) v->acc[x] += q[x];
+            for (x = 0; x < w; x++) acc[x] += q[x];
         }
     }
-    for (x = 0; x < w; x++) dst[x] = (uint16_t)(((uint64_t)v->acc[x] * v->recip + half) >> v->sh);
+    { /* (acc * recip + 2^(sh-1)) >> sh in three 32-bit products, as in
+         pc__box_row (acc < 2^24, recip < 2^24, sh = 24 or 32) */
+        uint32_t r0 = (uint32_t)recip & 255u, r1 = ((uint32_t)recip >> 8) & 255u, r2 = (uint32_t)(recip >> 16);
+        uint32_t hf = (uint32_t)half;
+        int s3 = sh - 16;
+        for (x = 0; x < w; x++) {
+            uint32_t sx = acc[x], t = sx * r0 + hf;
+            t = sx * r1 + (t >> 8);
+            t = sx * r2 + (t >> 8);
+            o[x] = (uint16_t)(t >> s3);
+        }
+    }
     hi = pc__box_need(p, s);
     lo = y - r < 0 ? 0 : y - r;
     a = v->ring + (size_t)(hi % v->L) * (size_t)w;
     b = v->ring + (size_t)(lo % v->L) * (size_t)w;
-    for (x = 0; x < w; x++) v->acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
+    for (x = 0; x < w; x++) acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
     v->out++;
 }
 
@@ -779,22 +939,30 @@ PCDEF pc_status pc_gaussian_u16(const uint16_t *src, int w, int h, int src_strid
 PCDEF pc_status pc_gradient(const unsigned char *src, int w, int h, int stride,
                             int16_t *gx, int16_t *gy, uint16_t *mag, int out_stride)
 {
-    int32_t bx[PC__CH], by[PC__CH];
-    int x0, x, y;
+    int16_t bx[PC__CH], by[PC__CH];
+    uint16_t bm[PC__CH];
+#ifndef PANELCUT_FIXED
+    int32_t tab[PC__SQT];
+#else
+    const int32_t *tab = NULL;
+#endif
+    int x0, y;
     if (!src) return PC_ERR_ARG;
     if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
     if ((gx || gy || mag) && !pc__plane_ok(w, h, out_stride)) return PC_ERR_SIZE;
     if (!gx && !gy && !mag) return PC_OK;
+#ifndef PANELCUT_FIXED
+    pc__sqrt_table(tab);
+#endif
     for (y = 0; y < h; y++) {
         size_t o = (size_t)y * (size_t)out_stride;
+        const unsigned char *a = src + (size_t)stride * (size_t)(y > 0 ? y - 1 : 0);
+        const unsigned char *b = src + (size_t)stride * (size_t)y;
+        const unsigned char *c = src + (size_t)stride * (size_t)(y + 1 < h ? y + 1 : h - 1);
         for (x0 = 0; x0 < w; x0 += PC__CH) {
             int n = w - x0 < PC__CH ? w - x0 : PC__CH;
-            pc__sobel_chunk(src, 0, w, h, (size_t)stride, y, x0, n, bx, by);
-            if (gx) for (x = 0; x < n; x++) gx[o + (size_t)(x0 + x)] = (int16_t)bx[x];
-            if (gy) for (x = 0; x < n; x++) gy[o + (size_t)(x0 + x)] = (int16_t)by[x];
-            if (mag)
-                for (x = 0; x < n; x++)
-                    mag[o + (size_t)(x0 + x)] = (uint16_t)pc__rsqrt32((uint32_t)(bx[x] * bx[x] + by[x] * by[x]));
+            size_t off = o + (size_t)x0;
+            pc__sobel16(a, b, c, w, x0, n, gx ? gx + off : bx, gy ? gy + off : by, mag ? mag + off : bm, tab);
         }
     }
     return PC_OK;
@@ -835,20 +1003,29 @@ static size_t pc__canny_nms_row(const uint32_t *mp, const uint32_t *mc, const ui
                                 uint32_t lo, uint32_t hi, unsigned char *er)
 {
     size_t count = 0;
-    int x;
-    for (x = 0; x < w; x++) {
-        uint32_t mv = mc[x + 1];
-        unsigned char e = 0;
-        if (mv >= lo) {
-            int64_t ax = gx[x] < 0 ? -(int64_t)gx[x] : gx[x], ay = gy[x] < 0 ? -(int64_t)gy[x] : gy[x];
-            uint32_t n1, n2;
-            if (ay * 32768 < ax * 13573) { n1 = mc[x]; n2 = mc[x + 2]; }
-            else if (ay * 32768 > ax * 79109) { n1 = mp[x + 1]; n2 = mn[x + 1]; }
-            else if ((gx[x] < 0) == (gy[x] < 0)) { n1 = mp[x]; n2 = mn[x + 2]; }
-            else { n1 = mp[x + 2]; n2 = mn[x]; }
-            if (mv > n1 && mv >= n2) { e = mv >= hi ? 2 : 1; count++; }
+    int x, x0;
+    for (x0 = 0; x0 < w; x0 += 16) {
+        int xe = w - x0 < 16 ? w : x0 + 16;
+        uint32_t big = 0;
+        for (x = x0; x < xe; x++) big = mc[x + 1] > big ? mc[x + 1] : big;
+        if (big < lo) { /* the common case: a run below the low threshold */
+            for (x = x0; x < xe; x++) er[x] = 0;
+            continue;
         }
-        er[x] = e;
+        for (x = x0; x < xe; x++) {
+            uint32_t mv = mc[x + 1];
+            unsigned char e = 0;
+            if (mv >= lo) {
+                int64_t ax = gx[x] < 0 ? -(int64_t)gx[x] : gx[x], ay = gy[x] < 0 ? -(int64_t)gy[x] : gy[x];
+                uint32_t n1, n2;
+                if (ay * 32768 < ax * 13573) { n1 = mc[x]; n2 = mc[x + 2]; }
+                else if (ay * 32768 > ax * 79109) { n1 = mp[x + 1]; n2 = mn[x + 1]; }
+                else if ((gx[x] < 0) == (gy[x] < 0)) { n1 = mp[x]; n2 = mn[x + 2]; }
+                else { n1 = mp[x + 2]; n2 = mn[x]; }
+                if (mv > n1 && mv >= n2) { e = mv >= hi ? 2 : 1; count++; }
+            }
+            er[x] = e;
+        }
     }
     return count;
 }
@@ -934,20 +1111,41 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
     pc__free(m, gyr); gyr = NULL;
     pc__free(m, gxr); gxr = NULL;
 
-    /* hysteresis: flood 8-connected weak pixels from strong ones */
+    /* hysteresis: flood 8-connected weak pixels from strong ones (the
+       result is the set reachable from a strong pixel, whatever the order);
+       the stack holds (x, y) pairs, each pixel is pushed at most once */
     if (cand > 0) {
-        stack = (uint32_t *)pc__alloc_n(m, cand, sizeof(uint32_t));
+        stack = (uint32_t *)pc__alloc_n(m, cand, 2 * sizeof(uint32_t));
         if (!stack) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
             unsigned char *er = edges + (size_t)y * es;
             for (x = 0; x < w; x++) {
+                if (x + 8 <= w) { /* skip 8 empty pixels at once */
+                    uint64_t z;
+                    memcpy(&z, er + x, 8);
+                    if (z == 0) { x += 7; continue; }
+                }
                 if (er[x] != 2) continue;
                 er[x] = 255;
                 sp = 0;
-                stack[sp++] = (uint32_t)((size_t)y * (size_t)w + (size_t)x);
+                stack[sp++] = (uint32_t)x;
+                stack[sp++] = (uint32_t)y;
                 while (sp > 0) {
-                    size_t p = stack[--sp];
-                    int px = (int)(p % (size_t)w), py = (int)(p / (size_t)w), dx, dy;
+                    int py = (int)stack[--sp], px = (int)stack[--sp], dx, dy;
+                    unsigned char *c = edges + (size_t)py * es + (size_t)px;
+                    if (px > 0 && px + 1 < w && py > 0 && py + 1 < h) {
+                        for (dy = -1; dy <= 1; dy++) {
+                            unsigned char *q = dy < 0 ? c - es : dy > 0 ? c + es : c;
+                            for (dx = -1; dx <= 1; dx++) {
+                                if ((unsigned)(q[dx] - 1) < 2u) {
+                                    q[dx] = 255;
+                                    stack[sp++] = (uint32_t)(px + dx);
+                                    stack[sp++] = (uint32_t)(py + dy);
+                                }
+                            }
+                        }
+                        continue;
+                    }
                     for (dy = -1; dy <= 1; dy++) {
                         int ny = py + dy;
                         if (ny < 0 || ny >= h) continue;
@@ -958,7 +1156,8 @@ static pc_status pc__canny(pc__mem *m, const void *src, int is16, int w, int h, 
                             q = edges + (size_t)ny * es + (size_t)nx;
                             if (*q == 1 || *q == 2) {
                                 *q = 255;
-                                stack[sp++] = (uint32_t)((size_t)ny * (size_t)w + (size_t)nx);
+                                stack[sp++] = (uint32_t)nx;
+                                stack[sp++] = (uint32_t)ny;
                             }
                         }
                     }
