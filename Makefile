@@ -22,7 +22,7 @@ LDLIBS  = -lm
 TEST_SRC = $(wildcard tests/test_*.c)
 TESTS    = $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
 TESTS_SAN = $(patsubst tests/%.c,$(B)/tests-san/%,$(TEST_SRC))
-TEST_DEPS = $(wildcard tests/*.h)
+TEST_DEPS = $(wildcard tests/*.h tests/fuzz/*.h tests/fuzz/*.c examples/*.h)
 EXAMPLES = $(B)/panelcut $(B)/demo_kernels $(B)/stages
 
 .PHONY: all lib examples test test-plain test-san test-cli demo demo-kernels eval bench clean check-stb

@@ -7224,6 +7224,7 @@ static pc_real pc__wr_len(pc_point a, pc_point b)
 }
 
 #define PC__WR_MAX_STEPS (1 << 20)
+#define PC__WR_MAX_PANEL (1 << 20) /* fine outline samples per panel */
 
 /* Steps k with len * mult / k <= 0.95 px. */
 static int pc__wr_steps(pc_real len, int mult)
@@ -7336,10 +7337,22 @@ static pc_status pc__wr_check(const pc_sheet_info *sheet, const pc_panel *panels
     if (sheet->width < 0 || sheet->height < 0) return PC_ERR_ARG;
     for (i = 0; i < n_panels; i++) {
         const pc_panel *p = &panels[i];
+        int64_t steps = 0;
+        int j;
         if (p->n_segments < 0 || p->n_darts < 0 || p->n_boundary < 0) return PC_ERR_ARG;
         if ((p->n_segments > 0 && !p->segments) || (p->n_darts > 0 && !p->darts) ||
             (p->n_segments == 0 && p->n_boundary > 0 && !p->boundary))
             return PC_ERR_ARG;
+        if (p->n_notches < 0 || (p->n_notches > 0 && !p->notches)) return PC_ERR_ARG;
+        /* bounded output: a panel's outline takes at most PC__WR_MAX_PANEL
+           fine samples (a perimeter of about 330 000 px), checked before
+           anything is written; a few wild control points cannot make
+           gigabytes */
+        for (j = 0; j < p->n_segments && steps <= PC__WR_MAX_PANEL; j++) steps += pc__wr_seg_steps(&p->segments[j]);
+        if (p->n_segments == 0)
+            for (j = 0; j < p->n_boundary && steps <= PC__WR_MAX_PANEL; j++)
+                steps += pc__wr_steps(pc__wr_len(p->boundary[j], p->boundary[(j + 1) % p->n_boundary]), 1);
+        if (steps > PC__WR_MAX_PANEL) return PC_ERR_LIMIT;
     }
     return PC_OK;
 }

@@ -794,6 +794,9 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
    "outline" is the curves sampled at most 0.95 px apart (a panel with no
    segments: its boundary, densified to the same spacing). Nothing is
    allocated; output goes through write in chunks of at most 512 bytes.
+   PC_ERR_LIMIT, before anything is written, when a panel's outline would
+   take more than 2^20 fine samples (a perimeter of about 330 000 px: wild
+   control points, not a real panel).
    PC_ERR_ARG for NULL sheet/write/panels or negative counts, PC_ERR_WRITE
    when write returns 0 (nothing more is written after that). */
 PCDEF pc_status pc_write_svg(const pc_sheet_info *sheet, const pc_panel *panels, int n_panels,

@@ -44,12 +44,18 @@ static void pct_fuzz_check_panel(const char *h, const pc_panel *pn, int w, int h
         PCT_FUZZ_REQUIRE(h, pn->segments[i].p[3].x == pn->segments[i + 1].p[0].x &&
                             pn->segments[i].p[3].y == pn->segments[i + 1].p[0].y);
     sh.width = w; sh.height = hgt; sh.px_per_mm = ppm;
-    memset(&sk, 0, sizeof sk);
-    PCT_FUZZ_REQUIRE(h, pc_write_json(&sh, pn, 1, pct_sink_write, &sk) == PC_OK);
-    memset(&sk, 0, sizeof sk);
-    PCT_FUZZ_REQUIRE(h, pc_write_svg(&sh, pn, 1, pct_sink_write, &sk) == PC_OK);
-    memset(&sk, 0, sizeof sk);
-    PCT_FUZZ_REQUIRE(h, pc_write_dxf(&sh, pn, 1, pct_sink_write, &sk) == PC_OK);
+    /* each writer succeeds, or refuses an outline too long to write
+       (PC_ERR_LIMIT) before writing anything */
+    {
+        int wr;
+        for (wr = 0; wr < 3; wr++) {
+            pc_status ws;
+            memset(&sk, 0, sizeof sk);
+            ws = wr == 0 ? pc_write_json(&sh, pn, 1, pct_sink_write, &sk)
+               : wr == 1 ? pc_write_svg(&sh, pn, 1, pct_sink_write, &sk) : pc_write_dxf(&sh, pn, 1, pct_sink_write, &sk);
+            PCT_FUZZ_REQUIRE(h, ws == PC_OK || (ws == PC_ERR_LIMIT && sk.calls == 0));
+        }
+    }
     if (full && pn->n_segments > 0) {
         pc_point *pts = NULL;
         int n = 0;
