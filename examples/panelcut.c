@@ -36,6 +36,7 @@
 #include "pc_json_read.h"
 #include "pc_obj.h"
 #include "pc_png.h"
+#include "pc_jpeg.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -570,6 +571,11 @@ static unsigned char *load_grey(const char *cmd, const char *image, int *w, int 
     }
     if (pc_png_phys((const unsigned char *)bytes, len, &ppx, &ppy, &unit))
         pc_png_phys_px_per_mm(ppx, ppy, unit, phys_ppm);
+    if (!pc_jpeg_dht_ok((const unsigned char *)bytes, len)) {
+        free(bytes);
+        fprintf(stderr, "panelcut: %s: %s: cannot read image: bad JPEG Huffman table\n", cmd, image);
+        return NULL;
+    }
     pixels = len <= 0x7fffffff ? stbi_load_from_memory((const unsigned char *)bytes, (int)len, w, h, &ch, 0) : NULL;
     free(bytes);
     if (!pixels) {

@@ -374,6 +374,12 @@ if command -v python3 >/dev/null 2>&1; then
   check overlay_phys_scale  test "$(img_field "$TMP/out" px_per_mm)_$(img_field "$TMP/out" px_per_mm_source)" = '2.000000_"png-phys"'
   check overlay_small       test "$(wc -c <"$TMP/full.png")" -lt 300000
 fi
+# JPEG input: a baseline JPEG of the demo sheet reads; a JPEG whose Huffman
+# table would overflow stb_image's (tests/regress/stb/) is refused before
+# stb_image sees it (examples/pc_jpeg.h)
+run jpeg_reads               0 '' -- extract fixtures/demo-sheet.jpg --at "$C1" --quiet -o "$TMP/j.json"
+check jpeg_one_panel         test "$(grep -o '"id": [0-9]*' "$TMP/j.json" | wc -l)" -eq 1
+run jpeg_bad_huffman_refused 1 'bad JPEG Huffman table' -- extract tests/regress/stb/huffman-count-overflow.jpg --at 10,10
 run bad_png_scale           2 '--png-scale wants' -- auto "$SHEET" --png-scale 0 -o "$TMP/x.png"
 run bad_png_scale_extract   2 '--png-scale wants' -- extract "$SHEET" --at "$C1" --png-scale 1.5 -o "$TMP/x.png"
 run auto_no_scale           0 'scale unknown' -- auto "$SHEET" -o "$TMP/an.json"

@@ -9,6 +9,7 @@
 #include "panelcut.h"
 #include "pc_test.h"
 #include "../examples/pc_png.h"
+#include "../examples/pc_jpeg.h"
 
 static size_t put32(unsigned char *p, uint32_t v)
 {
@@ -147,6 +148,47 @@ TEST(mutations_are_safe)
     NOTE("20000 mutated heads read without a fault; %d still gave a pHYs", hits);
 }
 
+/* pc_jpeg_dht_ok on a minimal JPEG skeleton: SOI, one DHT table, SOS, data, EOI */
+static size_t jpeg_with_dht(unsigned char *b, unsigned total)
+{
+    size_t n = 0;
+    unsigned k, len = 2 + 17 + (total > 256 ? 256 : total);
+    b[n++] = 0xFF; b[n++] = 0xD8;
+    b[n++] = 0xFF; b[n++] = 0xC4; b[n++] = (unsigned char)(len >> 8); b[n++] = (unsigned char)len;
+    b[n++] = 0x00;
+    for (k = 0; k < 16; k++) b[n++] = (unsigned char)(k < 15 ? (total / 16 > 255 ? 255 : total / 16) : total - 15 * (total / 16));
+    for (k = 0; k + 19 < len; k++) b[n++] = (unsigned char)k;
+    b[n++] = 0xFF; b[n++] = 0xDA; b[n++] = 0; b[n++] = 2; /* SOS, then entropy data with a stuffed FF */
+    b[n++] = 0x12; b[n++] = 0xFF; b[n++] = 0x00; b[n++] = 0x34;
+    b[n++] = 0xFF; b[n++] = 0xD9;
+    return n;
+}
+
+TEST(jpeg_huffman_precheck_refuses_only_overflowing_tables)
+{
+    unsigned char b[600];
+    size_t n, cut;
+    unsigned t;
+    int ok_256, ok_257, prefixes = 0;
+    n = jpeg_with_dht(b, 256); ok_256 = pc_jpeg_dht_ok(b, n);
+    n = jpeg_with_dht(b, 257); ok_257 = pc_jpeg_dht_ok(b, n);
+    NOTE("counts summing to 256: %s; to 257: %s", ok_256 ? "accepted" : "refused", ok_257 ? "accepted" : "refused");
+    CHECK(ok_256 == 1 && ok_257 == 0, "%d %d", ok_256, ok_257);
+    CHECK(pc_jpeg_dht_ok((const unsigned char *)"\x89PNG", 4) == 1, "not a JPEG is not refused");
+    /* every prefix of each, in a buffer of exactly its size (ASan sees any overread) */
+    for (t = 250; t <= 260; t++) {
+        n = jpeg_with_dht(b, t);
+        for (cut = 0; cut <= n; cut++) {
+            unsigned char *q = (unsigned char *)malloc(cut ? cut : 1);
+            memcpy(q, b, cut);
+            (void)pc_jpeg_dht_ok(q, cut);
+            free(q);
+            prefixes++;
+        }
+    }
+    NOTE("%d prefixes checked", prefixes);
+}
+
 int main(void)
 {
     RUN(crc_is_pngs);
@@ -154,5 +196,6 @@ int main(void)
     RUN(ignores_bad_phys);
     RUN(every_prefix_is_safe);
     RUN(mutations_are_safe);
+    RUN(jpeg_huffman_precheck_refuses_only_overflowing_tables);
     return TEST_SUMMARY();
 }

@@ -16,6 +16,7 @@
 #include <stb_image.h>
 #include "fuzz_common.h"
 #include "../../examples/pc_png.h"
+#include "../../examples/pc_jpeg.h"
 
 #ifndef PCT_FUZZ_ENTRY
 #define PCT_FUZZ_ENTRY LLVMFuzzerTestOneInput
@@ -37,6 +38,7 @@ int PCT_FUZZ_ENTRY(const uint8_t *d, size_t n)
         if (pc_png_phys(d, n, &ppx, &ppy, &unit) && pc_png_phys_px_per_mm(ppx, ppy, unit, &ppm))
             PCT_FUZZ_REQUIRE(H, ppm >= PC_PNG_PPM_MIN && ppm <= PC_PNG_PPM_MAX);
     }
+    if (!pc_jpeg_dht_ok(d, n)) return 0; /* the CLI refuses it before stb_image */
     if (!stbi_info_from_memory(d, (int)n, &w, &h, &ch)) return 0;
     if (w < 1 || h < 1 || (double)w * h > (double)(1 << 22)) return 0;
     px = stbi_load_from_memory(d, (int)n, &w, &h, &ch, 0);
