@@ -4737,12 +4737,13 @@ PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spac
 
 static pc__w pc__wp_cross(pc__wp a, pc__wp b) { return pc__w_mul(a.x, b.y) - pc__w_mul(a.y, b.x); }
 
-PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n)
+/* The chain's signed area in the wide type (Q32.32 in the fixed build: no
+   saturation below 2^31 px^2). */
+static pc__w pc__bz_chain_area_w(const pc_bezier *segs, int n)
 {
     pc__wp o, c[4];
     pc__w ext = 0, lim = (pc__w)4096 * PC__W_ONE, sum = 0, s;
     int i, j, k = 0;
-    if (!segs || n < 1) return 0;
     o = pc__wp_of(segs[0].p[0]);
     for (i = 0; i < n; i++)
         for (j = 0; j < 4; j++) {
@@ -4759,7 +4760,13 @@ PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n)
             3 * pc__wp_cross(c[1], c[2]) + 3 * pc__wp_cross(c[1], c[3]) + 6 * pc__wp_cross(c[2], c[3]);
         sum += s / 20;
     }
-    return pc__w_to_r(pc__w_ldexp(sum, 2 * k));
+    return pc__w_ldexp(sum, 2 * k);
+}
+
+PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n)
+{
+    if (!segs || n < 1) return 0;
+    return pc__w_to_r(pc__bz_chain_area_w(segs, n));
 }
 
 /* Arc length of cubic c by adaptive subdivision: (chord + control polygon)
@@ -7177,6 +7184,24 @@ static void pc__out_int(pc__out *o, long v)
     pc__out_mem(o, s, pc__fmt_scaled((int64_t)v, 0, s));
 }
 
+/* area_px: pc_panel.area, except in the fixed build where Q16.16 has
+   saturated it (panels over 32767 px^2): the curves' area from its 64-bit
+   sum, to 2 decimals (rounded half away from zero). */
+static void pc__out_area(pc__out *o, const pc_panel *p)
+{
+#ifdef PANELCUT_FIXED
+    if (p->n_segments > 0 && p->segments && (p->area >= PC_REAL_MAX || p->area <= -PC_REAL_MAX)) {
+        char s[40];
+        pc__w a = pc__bz_chain_area_w(p->segments, p->n_segments);
+        int neg = a < 0;
+        uint64_t u = neg ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
+        uint64_t q = (u >> 32) * 100 + (((u & 0xffffffffu) * 100 + ((uint64_t)1 << 31)) >> 32);
+        if (q < ((uint64_t)1 << 62)) { pc__out_mem(o, s, pc__fmt_scaled(neg ? -(int64_t)q : (int64_t)q, 2, s)); return; }
+    }
+#endif
+    pc__out_real(o, p->area, 2, "null");
+}
+
 /* JSON "[x, y]" at 2 decimals. */
 static void pc__out_jpt(pc__out *o, pc_point p)
 {
@@ -7427,7 +7452,7 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
             pc__out_str(&o, "]}");
         }
         pc__out_str(&o, "],\n   \"area_px\": ");
-        pc__out_real(&o, p->area, 2, "null");
+        pc__out_area(&o, p);
         pc__out_str(&o, ", \"perimeter_px\": ");
         pc__out_real(&o, p->perimeter, 2, "null");
         pc__out_str(&o, "}");

@@ -507,7 +507,8 @@ PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spac
                                  const pc_allocator *a, pc_point **pts, int *n);
 /* Exact signed area (px^2) of the closed chain by Green's theorem on the
    cubics: positive for clockwise on screen (y down). In the fixed build
-   the result saturates at PC_REAL_MAX (~32767 px^2). 0 for NULL / n < 1. */
+   the result saturates at PC_REAL_MAX (~32767 px^2; pc_write_json then
+   writes the curves' exact area from the 64-bit sum). 0 for NULL / n < 1. */
 PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n);
 /* Arc length (px) of the chain by adaptive subdivision (Gravesen's
    chord/polygon estimate, relative accuracy far below 1e-4). Saturates at

@@ -1138,6 +1138,32 @@ TEST(dxf_empty_boundary_only_and_errors)
     free(s.buf);
 }
 
+/* area_px of a 400 x 300 px panel: 120 000 px^2 in both builds (the fixed
+   build's Q16.16 pc_panel.area saturates at 32 767; the writer takes the
+   curves' 64-bit area then) */
+TEST(json_area_of_a_large_panel_is_exact_in_both_builds)
+{
+    pc_bezier seg[4];
+    pc_panel p;
+    pc_sheet_info si;
+    sink k;
+    const char *q;
+    double a = -1;
+    seg[0] = line_seg(10, 10, 410, 10); seg[1] = line_seg(410, 10, 410, 310);
+    seg[2] = line_seg(410, 310, 10, 310); seg[3] = line_seg(10, 310, 10, 10);
+    memset(&p, 0, sizeof p);
+    p.segments = seg; p.n_segments = 4;
+    p.area = pc_bezier_chain_area(seg, 4);
+    memset(&si, 0, sizeof si); si.width = 420; si.height = 320;
+    memset(&k, 0, sizeof k);
+    CHECK(pc_write_json(&si, &p, 1, sink_write, &k) == PC_OK, "json");
+    q = k.buf ? strstr(k.buf, "\"area_px\": ") : NULL;
+    if (q) a = atof(q + 11);
+    NOTE("pc_panel.area %.2f, JSON area_px %.2f", D(p.area), a);
+    CHECK(fabs(fabs(a) - 120000.0) < 0.01, "area_px %.2f", a);
+    free(k.buf);
+}
+
 int main(void)
 {
     RUN(json_schema_top_level_fields);
@@ -1161,6 +1187,7 @@ int main(void)
     RUN(svg_mm_when_scale_known);
     RUN(svg_write_failure_gives_err_write);
     RUN(dxf_structure_blocks_inserts_layers);
+    RUN(json_area_of_a_large_panel_is_exact_in_both_builds);
     RUN(dxf_polyline_on_curves_mm_and_json_outline);
     RUN(dxf_turn_curve_points_and_dart_legs);
     RUN(dxf_px_when_scale_unknown);
