@@ -88,6 +88,20 @@ run unreadable_image        1 'bad.png: cannot read image' -- extract "$TMP/bad.
 run click_outside           1 'click 1 (-40,10): point outside the image' -- extract "$SHEET" --at -40,10
 run click_on_blank_paper    1 'click 2 (800,500)' -- extract "$SHEET" --at "$C1" --at 800,500 -o "$TMP/blank.json"
 check blank_writes_nothing  test ! -e "$TMP/blank.json"
+# malformed images (issue 7): each ends with exit 1 and a one-line message
+head -c 3000 "$SHEET" >"$TMP/trunc.png"
+: >"$TMP/zero.png"
+mkdir -p "$TMP/adir.png"
+python3 -c '
+import struct, sys, zlib
+def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+sys.stdout.buffer.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 0, 0, 0, 0))
+                        + chunk(b"IDAT", zlib.compress(b"\x00" * 100)) + chunk(b"IEND", b""))' >"$TMP/huge.png"
+run truncated_png           1 'trunc.png: cannot read image' -- extract "$TMP/trunc.png" --at "$C1"
+run zero_byte_file          1 'zero.png: cannot read image' -- extract "$TMP/zero.png" --at "$C1"
+run directory_as_image      1 'adir.png: cannot read image' -- extract "$TMP/adir.png" --at "$C1"
+run header_100000_square    1 'huge.png: cannot read image' -- extract "$TMP/huge.png" --at "$C1"
+check malformed_one_line    test "$(wc -l <"$TMP/err")" -eq 1
 run unwritable_output       1 'cannot\|No such file' -- extract "$SHEET" --at "$C1" -o "$TMP/no/such/dir/x.json"
 
 run json_to_stdout          0 '' -- extract "$SHEET" --at "$C1" --at "$C2" --at "$C3" --px-per-mm 2 -q
