@@ -10,72 +10,13 @@
 #include <string.h>
 #include <math.h>
 #include <time.h>
-
-static uint32_t rs = 2024u;
-static uint32_t rnd(void) { rs ^= rs << 13; rs ^= rs >> 17; rs ^= rs << 5; return rs; }
-static double frand(void) { return (rnd() & 0xffffff) / (double)0x1000000; }
+#include "bench_sheet_gen.h"
 
 static double now_ms(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-/* darkens pixels near segment (ax,ay)-(bx,by), half width hw, anti-aliased */
-static void seg(unsigned char *img, int w, int h, double ax, double ay, double bx, double by, double hw, int ink)
-{
-    int x0 = (int)floor(fmin(ax, bx) - hw - 2), x1 = (int)ceil(fmax(ax, bx) + hw + 2);
-    int y0 = (int)floor(fmin(ay, by) - hw - 2), y1 = (int)ceil(fmax(ay, by) + hw + 2), x, y;
-    double vx = bx - ax, vy = by - ay, l2 = vx * vx + vy * vy + 1e-12;
-    if (x0 < 0) x0 = 0;
-    if (y0 < 0) y0 = 0;
-    if (x1 > w - 1) x1 = w - 1;
-    if (y1 > h - 1) y1 = h - 1;
-    for (y = y0; y <= y1; y++)
-        for (x = x0; x <= x1; x++) {
-            double t = ((x - ax) * vx + (y - ay) * vy) / l2, d, cov;
-            unsigned char *p = img + (size_t)y * w + x;
-            int v;
-            if (t < 0) t = 0;
-            if (t > 1) t = 1;
-            d = hypot(x - ax - t * vx, y - ay - t * vy);
-            cov = hw + 0.5 - d;
-            if (cov <= 0) continue;
-            if (cov > 1) cov = 1;
-            v = (int)(225 - cov * (225 - ink) + 0.5);
-            if (v < *p) *p = (unsigned char)v;
-        }
-}
-
-static void make_sheet(unsigned char *img, int w, int h)
-{
-    int i, k, n = (int)((double)w * h / 40000);
-    for (i = 0; i < w * h; i++) img[i] = (unsigned char)(215 + rnd() % 21);
-    for (k = 0; k < n / 4 + 4; k++) { /* polylines (panel outlines) */
-        double x = frand() * w, y = frand() * h;
-        int m = 3 + (int)(rnd() % 8);
-        for (i = 0; i < m; i++) {
-            double nx = x + (frand() - 0.5) * w * 0.3, ny = y + (frand() - 0.5) * h * 0.3;
-            seg(img, w, h, x, y, nx, ny, 1.0 + frand() * 0.5, 40);
-            x = nx; y = ny;
-        }
-    }
-    for (k = 0; k < n / 8 + 2; k++) { /* curves */
-        double cx = frand() * w, cy = frand() * h, r = 30 + frand() * w * 0.15, a0 = frand() * 6.28, da = 0.6 + frand() * 4;
-        for (i = 0; i < 64; i++) {
-            double a = a0 + da * i / 64, b = a0 + da * (i + 1) / 64;
-            seg(img, w, h, cx + r * cos(a), cy + 0.7 * r * sin(a), cx + r * cos(b), cy + 0.7 * r * sin(b), 1.0, 50);
-        }
-    }
-    for (k = 0; k < n * 4; k++) { /* text-like blobs: short strokes in a row */
-        double x = frand() * w, y = frand() * h;
-        for (i = 0; i < 6; i++) {
-            double sx = x + i * 7;
-            seg(img, w, h, sx, y, sx + (frand() - 0.5) * 4, y + 8, 0.8, 60);
-            if (rnd() & 1) seg(img, w, h, sx, y + 4, sx + 4, y + 4, 0.8, 60);
-        }
-    }
 }
 
 static int cmpd(const void *a, const void *b)
