@@ -43,6 +43,8 @@ $(B)/libpanelcut.a: $(B)/panelcut.o
 examples: check-stb $(EXAMPLES)
 $(B)/%: examples/%.c $(B)/libpanelcut.a $(wildcard examples/*.h)
 	$(CC) $(APPFLAGS) $< $(B)/libpanelcut.a $(LDLIBS) -o $@
+# the tool runs clicks and whole-sheet panels on threads (pc_parallel)
+$(B)/panelcut: LDLIBS += -pthread
 
 $(B)/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(B)/tests

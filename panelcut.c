@@ -1912,6 +1912,22 @@ static void pc__rough_free(pc__mem *m, pc__rough *r)
     pc__free(m, r->gs); r->gs = NULL;
 }
 
+/* Histogram of n bytes into hist[256] (cleared here). Four tables: paper is
+   one grey level over most of a sheet, and one table would make every
+   increment wait for the previous one's store (about 5x slower). */
+static void pc__hist_u8(const unsigned char *a, size_t n, uint32_t *hist)
+{
+    uint32_t h4[4][256];
+    size_t k;
+    int i;
+    memset(h4, 0, sizeof h4);
+    for (k = 0; k + 4 <= n; k += 4) {
+        h4[0][a[k]]++; h4[1][a[k + 1]]++; h4[2][a[k + 2]]++; h4[3][a[k + 3]]++;
+    }
+    for (; k < n; k++) h4[0][a[k]]++;
+    for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
+}
+
 static int pc__otsu(const uint32_t *hist, uint32_t total)
 {
     uint64_t sum = 0, sum_b = 0, w_b = 0;
@@ -2179,12 +2195,54 @@ static pc_real pc__stroke_width_robust(const unsigned char *lab, int w, int h, i
 
 /* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
    the panel reaches the window edge (grow and retry), or an error. */
+/* The sigma-1 grey of the window (r->x0, y0, w, h) for its histogram, kept
+   only on the crop (r->crop), which then becomes the window: strips of
+   PC__LEVEL_STRIP rows, each smoothed with PC__LEVEL_HALO rows of its
+   neighbours (more than the kernel's radius, so each row equals the whole
+   window's), instead of a window-sized buffer that is mostly thrown away
+   (on a 300-dpi sheet that buffer is the whole sheet: its first touch cost
+   more than the smoothing). */
+#define PC__LEVEL_STRIP 256
+#define PC__LEVEL_HALO 12
+static pc_status pc__rough_levels_crop(pc__mem *m, const unsigned char *grey, int gstride,
+                                       pc__rough *r, uint32_t *hist)
+{
+    int w = r->w, h = r->h, ys, i;
+    int ox = r->crop[0] - r->x0, oy = r->crop[1] - r->y0, cw = r->crop[2], ch = r->crop[3];
+    size_t rows = PC__LEVEL_STRIP + 2 * PC__LEVEL_HALO;
+    unsigned char *strip = (unsigned char *)pc__alloc_n(m, rows, (size_t)w);
+    uint32_t part[256];
+    pc_status st = PC_OK;
+    pc_allocator ma = pc__mem_view(m);
+    memset(hist, 0, 256 * sizeof *hist);
+    r->gs = (unsigned char *)pc__alloc_n(m, (size_t)cw, (size_t)ch);
+    if (!strip || !r->gs) { st = PC_ERR_NOMEM; goto done; }
+    for (ys = 0; ys < h; ys += PC__LEVEL_STRIP) {
+        int ye = ys + PC__LEVEL_STRIP < h ? ys + PC__LEVEL_STRIP : h, y;
+        int a = ys - PC__LEVEL_HALO > 0 ? ys - PC__LEVEL_HALO : 0;
+        int b = ye + PC__LEVEL_HALO < h ? ye + PC__LEVEL_HALO : h;
+        st = pc_gaussian_u8(grey + (size_t)(r->y0 + a) * gstride + r->x0, w, b - a, gstride, strip, w,
+                            PC_RI(1), &ma);
+        if (st != PC_OK) goto done;
+        pc__hist_u8(strip + (size_t)(ys - a) * w, (size_t)(ye - ys) * w, part);
+        for (i = 0; i < 256; i++) hist[i] += part[i];
+        for (y = ys > oy ? ys : oy; y < ye && y < oy + ch; y++)
+            memcpy(r->gs + (size_t)(y - oy) * cw, strip + (size_t)(y - a) * w + ox, (size_t)cw);
+    }
+    r->x0 = r->crop[0]; r->y0 = r->crop[1];
+    r->w = cw; r->h = ch;
+done:
+    pc__free(m, strip);
+    if (st != PC_OK) { pc__free(m, r->gs); r->gs = NULL; }
+    return st;
+}
+
 static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
                                   int W, int H, pc_point click, const pc_extract_params *p,
                                   pc__rough *r, int dilate)
 {
     int w = r->w, h = r->h, x, y, i, cx, cy, radius, best_seed = -1, attempts;
-    size_t n = (size_t)w * h, k;
+    size_t n = (size_t)w * h, k, nwin = n;
     unsigned char *lab = NULL;
     int32_t *stack = NULL;
     uint16_t *dist = NULL, *crow = NULL;
@@ -2194,14 +2252,21 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     int thr = 0, touch_img = 0;
     pc_real lw = PC_RI(2);
 
-    r->gs = (unsigned char *)pc__alloc(m, n);
-    if (!r->gs) { st = PC_ERR_NOMEM; goto done; }
-    { pc_allocator ma = pc__mem_view(m);
-      st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma); }
-    if (st != PC_OK) goto done;
-
-    memset(hist, 0, sizeof hist);
-    for (k = 0; k < n; k++) hist[r->gs[k]]++;
+    if (r->kind == PC_EDGE_LINE && r->crop[2] > 0) {
+        /* the window's levels, the crop's grey (the same pixels, so the
+           same result as smoothing the whole window) */
+        st = pc__rough_levels_crop(m, grey, gstride, r, hist);
+        if (st != PC_OK) goto done;
+        w = r->w; h = r->h;
+        n = (size_t)w * h;   /* the histogram still counts nwin pixels */
+    } else {
+        r->gs = (unsigned char *)pc__alloc(m, n);
+        if (!r->gs) { st = PC_ERR_NOMEM; goto done; }
+        { pc_allocator ma = pc__mem_view(m);
+          st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma); }
+        if (st != PC_OK) goto done;
+        pc__hist_u8(r->gs, n, hist);
+    }
     cx = pc_r_round(click.x) - r->x0;
     cy = pc_r_round(click.y) - r->y0;
     radius = p->search_radius;
@@ -2209,7 +2274,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     if (r->kind == PC_EDGE_LINE) {
         uint32_t acc = 0;
         int med = 255, mn = 255;
-        for (i = 0; i < 256; i++) { acc += hist[i]; if (acc * 2 >= n) { med = i; break; } }
+        for (i = 0; i < 256; i++) { acc += hist[i]; if (acc * 2 >= nwin) { med = i; break; } }
         for (y = cy - radius; y <= cy + radius; y++)
             for (x = cx - radius; x <= cx + radius; x++) {
                 if (x < 0 || y < 0 || x >= w || y >= h) continue;
@@ -2219,19 +2284,6 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         r->paper = med; r->ink = mn;
         if (med - mn < 24) { st = PC_ERR_NO_EDGE; goto done; }
         thr = (med + mn + 1) / 2;
-        if (r->crop[2] > 0) {
-            /* the levels are the window's; the rest needs only the part that
-               holds the line (the same pixels, so the same result) */
-            int ox = r->crop[0] - r->x0, oy = r->crop[1] - r->y0;
-            size_t cw = (size_t)r->crop[2];
-            for (y = 0; y < r->crop[3]; y++)
-                memmove(r->gs + (size_t)y * cw, r->gs + (size_t)(oy + y) * w + ox, cw);
-            r->x0 = r->crop[0]; r->y0 = r->crop[1];
-            w = r->w = r->crop[2]; h = r->h = r->crop[3];
-            n = (size_t)w * h;
-            cx = pc_r_round(click.x) - r->x0;
-            cy = pc_r_round(click.y) - r->y0;
-        }
     }
     /* the work buffers: window (or crop) size */
     lab = (unsigned char *)pc__alloc(m, n);
@@ -6764,6 +6816,79 @@ PCDEF void pc_sheet_free(pc_panel *panels, int n_panels, pc_sheet_result *info)
     info->boxes = NULL;
 }
 
+/* One seed's extraction, a job of pc_find_panels: clicks at up to ten
+   places on the seed until one gives the same panel as the seed (inside its
+   box, covering half its sides). Writes only slot i (pans, boxes, st). */
+typedef struct pc__sheet_job {
+    const pc_image *img;
+    const pc__sheet *s;
+    const pc__seed *sd;
+    int fill, max_run, seeds_only, n, stop;
+    pc_extract_params ep;
+    const pc_allocator *al;
+    pc_allocator out_alloc;
+    pc_panel *pans;
+    pc_sheet_box *boxes;
+    pc_status *st;
+} pc__sheet_job;
+
+static void pc__sheet_job_run(void *ctx, int i)
+{
+    pc__sheet_job *J = (pc__sheet_job *)ctx;
+    const pc__seed *q;
+    pc_sheet_box *bx;
+    pc_status last = PC_ERR_NO_EDGE;
+    int tries;
+    if (i < 0 || i >= J->n) return;
+    q = &J->sd[i];
+    bx = &J->boxes[i];
+    memset(bx, 0, sizeof *bx);
+    memset(&J->pans[i], 0, sizeof J->pans[i]);
+    if (J->ep.progress && J->ep.progress(J->ep.progress_user, PC_STAGE_SHEET, i, J->n)) {
+        J->st[i] = PC_ERR_CANCELLED; J->stop = 1; return;
+    }
+    for (tries = 0; tries < 10; tries++) {
+        pc_point ck;
+        pc_panel pn;
+        int j;
+        pc_real bx0, by0, bx1, by1;
+        if (!pc__sheet_click(J->s, q->c, J->fill, tries, J->max_run, &ck)) continue;
+        bx->click = ck;
+        bx->seed_x0 = q->x0; bx->seed_y0 = q->y0; bx->seed_x1 = q->x1; bx->seed_y1 = q->y1;
+        bx->status = PC_OK;
+        if (J->seeds_only) {
+            bx->x0 = PC_RI(q->x0); bx->y0 = PC_RI(q->y0); bx->x1 = PC_RI(q->x1); bx->y1 = PC_RI(q->y1);
+            memset(&pn, 0, sizeof pn);
+            pn.click = ck; pn.alloc = J->out_alloc;
+            J->pans[i] = pn;
+            J->st[i] = PC_OK;
+            return;
+        }
+        last = pc_extract_panel(J->img, ck, &J->ep, J->al, &pn);
+        if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { J->st[i] = last; J->stop = 1; return; }
+        if (last != PC_OK) continue;
+        bx0 = bx1 = pn.boundary[0].x; by0 = by1 = pn.boundary[0].y;
+        for (j = 1; j < pn.n_boundary; j++) {
+            if (pn.boundary[j].x < bx0) bx0 = pn.boundary[j].x;
+            if (pn.boundary[j].x > bx1) bx1 = pn.boundary[j].x;
+            if (pn.boundary[j].y < by0) by0 = pn.boundary[j].y;
+            if (pn.boundary[j].y > by1) by1 = pn.boundary[j].y;
+        }
+        if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 > PC_RI(q->x1 + 4) ||
+            by1 > PC_RI(q->y1 + 4) || (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) ||
+            (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
+            pc_panel_free(&pn);
+            continue;
+        }
+        bx->x0 = bx0; bx->y0 = by0; bx->x1 = bx1; bx->y1 = by1;
+        J->pans[i] = pn;
+        J->st[i] = PC_OK;
+        return;
+    }
+    memset(bx, 0, sizeof *bx);
+    J->st[i] = last == PC_OK ? PC_ERR_OPEN_TRACE : last;
+}
+
 PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *params, const pc_allocator *al,
                                pc_panel **panels_out, int *n_out, pc_sheet_result *info)
 {
@@ -6828,8 +6953,7 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
     if (st != PC_OK) goto fail;
 
     /* levels and mode */
-    memset(hist, 0, sizeof hist);
-    for (k = 0; k < W * H; k++) hist[sm[k]]++;   /* W * H < 2^30 by PC_MAX_SIDE */
+    pc__hist_u8(sm, (size_t)W * H, hist);   /* W * H < 2^30 by PC_MAX_SIDE */
     {
         uint32_t acc = 0, n = (uint32_t)W * (uint32_t)H, dark = 0;
         int med = 255, p02 = 0, lo, hi, t;
@@ -6984,58 +7108,35 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
         memset(pans, 0, (size_t)nseed * sizeof *pans);
         memset(boxes, 0, (size_t)nseed * sizeof *boxes);
     }
-    for (i = 0; i < nseed; i++) {
-        pc__seed *q = &sd[i];
-        pc_extract_params ep = p.extract;
-        pc_status last = PC_ERR_NO_EDGE;
-        int tries, got = 0;
-        pc_sheet_box *bx = &boxes[npan];
-        if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, i, nseed))
-            { st = PC_ERR_CANCELLED; goto fail; }
-        ep.px_per_mm = scale;
-        ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
-        for (tries = 0; tries < 10 && !got; tries++) {
-            pc_point ck;
-            pc_panel pn;
-            int j;
-            pc_real bx0, by0, bx1, by1;
-            if (!pc__sheet_click(&s, q->c, fill, tries, max_run, &ck)) continue;
-            bx->click = ck;
-            if (p.seeds_only) {
-                bx->x0 = PC_RI(q->x0); bx->y0 = PC_RI(q->y0); bx->x1 = PC_RI(q->x1); bx->y1 = PC_RI(q->y1);
-                memset(&pn, 0, sizeof pn);
-                pn.click = ck; pn.alloc = m.a;
-                pans[npan] = pn;
-                got = 1;
-                break;
-            }
-            last = pc_extract_panel(img, ck, &ep, al, &pn);
-            if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { st = last; goto fail; }
-            if (last != PC_OK) continue;
-            bx0 = bx1 = pn.boundary[0].x; by0 = by1 = pn.boundary[0].y;
-            for (j = 1; j < pn.n_boundary; j++) {
-                if (pn.boundary[j].x < bx0) bx0 = pn.boundary[j].x;
-                if (pn.boundary[j].x > bx1) bx1 = pn.boundary[j].x;
-                if (pn.boundary[j].y < by0) by0 = pn.boundary[j].y;
-                if (pn.boundary[j].y > by1) by1 = pn.boundary[j].y;
-            }
-            /* the same panel as the seed: inside its box, covering half its sides */
-            if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 > PC_RI(q->x1 + 4) ||
-                by1 > PC_RI(q->y1 + 4) || (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) ||
-                (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
-                pc_panel_free(&pn);
-                last = PC_ERR_OPEN_TRACE;
-                continue;
-            }
-            bx->x0 = bx0; bx->y0 = by0; bx->x1 = bx1; bx->y1 = by1;
-            pans[npan] = pn;
-            got = 1;
+    if (nseed) {   /* one job per seed (pc__sheet_job), then the panels in order */
+        pc__sheet_job job;
+        job.img = img; job.s = &s; job.sd = sd; job.fill = fill; job.max_run = max_run;
+        job.ep = p.extract;
+        job.ep.px_per_mm = scale;
+        job.ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
+        job.al = al; job.out_alloc = m.a; job.seeds_only = p.seeds_only; job.n = nseed;
+        job.pans = pans; job.boxes = boxes; job.stop = 0;
+        job.st = (pc_status *)pc__alloc_n(&m, (size_t)nseed, sizeof *job.st);
+        if (!job.st) { st = PC_ERR_NOMEM; goto fail; }
+        for (i = 0; i < nseed; i++) job.st[i] = PC_ERR_CANCELLED;   /* not run */
+        if (p.parallel.run) p.parallel.run(p.parallel.user, nseed, pc__sheet_job_run, &job);
+        else for (i = 0; i < nseed && !job.stop; i++) pc__sheet_job_run(&job, i);
+        for (i = 0; i < nseed; i++)   /* a cancel or no memory in any job fails the call */
+            if (job.st[i] == PC_ERR_CANCELLED || job.st[i] == PC_ERR_NOMEM) { st = job.st[i]; break; }
+        if (i < nseed) {
+            for (i = 0; i < nseed; i++) if (job.st[i] == PC_OK) pc_panel_free(&pans[i]);
+            pc__free(&m, job.st);
+            goto fail;
         }
-        if (!got) { info->failed++; memset(bx, 0, sizeof *bx); continue; }
-        bx->id = npan + 1;
-        bx->seed_x0 = q->x0; bx->seed_y0 = q->y0; bx->seed_x1 = q->x1; bx->seed_y1 = q->y1;
-        bx->status = PC_OK;
-        npan++;
+        for (i = 0; i < nseed; i++) {
+            if (job.st[i] != PC_OK) { info->failed++; continue; }
+            pans[npan] = pans[i];
+            boxes[npan] = boxes[i];
+            boxes[npan].id = npan + 1;
+            npan++;
+        }
+        for (i = npan; i < nseed; i++) { memset(&pans[i], 0, sizeof pans[i]); memset(&boxes[i], 0, sizeof boxes[i]); }
+        pc__free(&m, job.st);
     }
     if (p.extract.progress && p.extract.progress(p.extract.progress_user, PC_STAGE_SHEET, nseed, nseed))
         { st = PC_ERR_CANCELLED; goto fail; }

@@ -248,6 +248,23 @@ typedef enum pc_stage {
     PC_STAGE_DARTS, PC_STAGE_BEZIER, PC_STAGE_SHEET
 } pc_stage;
 
+/* ---- optional threads: a caller-supplied "parallel for" ------------------- */
+/* The library creates no threads. A call that has independent jobs (the
+   panels of pc_find_panels) hands them to run, which must call job(ctx, i)
+   once for every i in [0, n), on any threads in any order, and return when
+   all have returned. With run NULL the jobs run in turn on the calling
+   thread. The results do not depend on the order or the threads (each job
+   writes only its own slot). While run is set, the allocator and the
+   progress callback are called from those threads, possibly at once: both
+   must be thread-safe (the C library's malloc is; pc_block_allocator is
+   not); each job's working memory is capped on its own (max_memory), so the
+   peak is up to the number of threads times one job's. */
+typedef void (*pc_job_fn)(void *ctx, int index);
+typedef struct pc_parallel {
+    void (*run)(void *user, int n, pc_job_fn job, void *ctx);
+    void *user;
+} pc_parallel;
+
 /* ---- images -------------------------------------------------------------- */
 typedef struct pc_image {
     int width, height;
@@ -735,6 +752,7 @@ typedef struct pc_sheet_params {
     int max_panels;             /* 0 = 256; more seeds: PC_ERR_LIMIT */
     int max_runs;               /* 0 = 1 << 23 (about 140 MB); more: PC_ERR_LIMIT */
     int seeds_only;             /* 1: no extraction (boxes and seeds only) */
+    pc_parallel parallel;       /* the panels' extractions as jobs; zero: in turn */
 } pc_sheet_params;
 
 /* Per panel, parallel to the panels array (index = id - 1). */

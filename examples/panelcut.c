@@ -2,9 +2,9 @@
 
      panelcut extract IMAGE --at X,Y [--at X,Y ...] [--dpi N | --px-per-mm S]
                       [--test-box W,H] [--edge line|fill|auto] [--err-max E]
-                      [--no-darts] [--quiet] [-o OUT]
+                      [--no-darts] [--jobs N] [--quiet] [-o OUT]
      panelcut auto IMAGE [--dpi N | --px-per-mm S] [--test-box W,H]
-                      [--edge line|fill|auto] [-q] [-o OUT]
+                      [--edge line|fill|auto] [--jobs N] [-q] [-o OUT]
      panelcut resize PANELS.json (--tape X1,Y1,X2,Y2:U1,V1,U2,V2 |
                       --pairs X,Y:U,V[;X,Y:U,V...] [--model similarity|affine|
                       projective|warp]) [--err-max E] [--size W,H]
@@ -31,7 +31,9 @@
    JSON with its own small readers, and writes files with stdio; everything
    else is the library. */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE   /* glibc: MAP_ANONYMOUS and MADV_HUGEPAGE (pc_cli_alloc.h) */
 #include "panelcut.h"
+#include "pc_cli_alloc.h"
 #include "pc_cli_util.h"
 #include "pc_json_read.h"
 #include "pc_obj.h"
@@ -42,12 +44,22 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <pthread.h>
+#define CLI_THREADS 1   /* elsewhere the jobs run in turn */
+#endif
 
 #define STB_IMAGE_IMPLEMENTATION
+#define STBI_MALLOC(n) cli_alloc(n)
+#define STBI_REALLOC(p, n) cli_realloc(p, n)
+#define STBI_FREE(p) cli_free(p)
 #define STBI_FAILURE_USERMSG
 #define STBI_MAX_DIMENSIONS PANELCUT_MAX_SIDE /* larger images are refused anyway */
 #include <stb_image.h>
 #define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBIW_MALLOC(n) cli_alloc(n)
+#define STBIW_REALLOC(p, n) cli_realloc(p, n)
+#define STBIW_FREE(p) cli_free(p)
 #include <stb_image_write.h>
 
 #define MAX_CLICKS 256
@@ -102,6 +114,9 @@ static const char *extract_help =
     "  --png-scale F     the PNG overlay at F times the scan's size (0.01..1,\n"
     "                    default 1)\n"
     "                    Default: JSON on standard output (also for OUT \"-\")\n"
+    "  -j, --jobs N      clicks extracted on N threads at once (1..64; default\n"
+    "                    the online processors, at most 8; the output is the\n"
+    "                    same for every N)\n"
     "  -q, --quiet       no progress bar (it is shown only when standard\n"
     "                    error is a terminal)\n"
     "  -h, --help        this text\n";
@@ -115,10 +130,84 @@ static int usage_error(const char *cmd, const char *msg, const char *arg)
     return EXIT_USAGE;
 }
 
+/* ---- jobs on threads: the library's pc_parallel "parallel for" ------------ */
+/* The library creates no threads; the tool hands it (and its own clicks)
+   this runner: `jobs` threads (the calling one included) take the job
+   indexes in turn. Results never depend on it (each job writes its own
+   slot). --jobs 1, a failed pthread_create or a system without pthreads:
+   the calling thread runs every job. */
+typedef struct cli_runner {
+    int jobs;
+#ifdef CLI_THREADS
+    pthread_mutex_t lock;
+#endif
+    int next, n;
+    pc_job_fn job;
+    void *ctx;
+} cli_runner;
+
+static int cli_runner_take(cli_runner *r)
+{
+    int i;
+#ifdef CLI_THREADS
+    pthread_mutex_lock(&r->lock);
+#endif
+    i = r->next < r->n ? r->next++ : -1;
+#ifdef CLI_THREADS
+    pthread_mutex_unlock(&r->lock);
+#endif
+    return i;
+}
+
+static void *cli_runner_worker(void *arg)
+{
+    cli_runner *r = (cli_runner *)arg;
+    int i;
+    while ((i = cli_runner_take(r)) >= 0) r->job(r->ctx, i);
+    return NULL;
+}
+
+static void cli_run(void *user, int n, pc_job_fn job, void *ctx)
+{
+    cli_runner *r = (cli_runner *)user;
+    r->next = 0; r->n = n; r->job = job; r->ctx = ctx;
+#ifdef CLI_THREADS
+    {
+        pthread_t th[63];
+        int k = 0, want = (r->jobs < n ? r->jobs : n) - 1;
+        if (want > 63) want = 63;
+        pthread_mutex_init(&r->lock, NULL);
+        while (k < want && pthread_create(&th[k], NULL, cli_runner_worker, r) == 0) k++;
+        cli_runner_worker(r);
+        while (k-- > 0) pthread_join(th[k], NULL);
+        pthread_mutex_destroy(&r->lock);
+    }
+#else
+    cli_runner_worker(r);
+#endif
+}
+
+/* --jobs N: 1..64; default the online processors (at most 8) */
+static int default_jobs(void)
+{
+#if defined(CLI_THREADS) && defined(_SC_NPROCESSORS_ONLN)
+    long c = sysconf(_SC_NPROCESSORS_ONLN);
+    return c < 1 ? 1 : c > 8 ? 8 : (int)c;
+#else
+    return 1;
+#endif
+}
+
 /* ---- progress bar on stderr ------------------------------------------------ */
 typedef struct progress {
     int enabled, click, n_clicks, last_stage, last_fill, drawn;
+#ifdef CLI_THREADS
+    pthread_mutex_t lock;   /* the callback comes from the runner's threads */
+#endif
 } progress;
+
+/* one click's job: its own context for the callback */
+typedef struct click_progress { progress *pr; int click; } click_progress;
 
 static const char *stage_name(int stage)
 {
@@ -137,7 +226,8 @@ static const char *stage_name(int stage)
 #define BAR 30
 static int progress_cb(void *user, int stage, int done, int total)
 {
-    progress *pr = (progress *)user;
+    click_progress *cp = (click_progress *)user;
+    progress *pr = cp->pr;
     char bar[BAR + 1];
     int fill, i;
     if (!pr->enabled) return 0;
@@ -145,14 +235,22 @@ static int progress_cb(void *user, int stage, int done, int total)
     if (done < 0) done = 0;
     if (done > total) done = total;
     fill = (int)((long long)done * BAR / total);
-    if (stage == pr->last_stage && fill == pr->last_fill) return 0;
-    pr->last_stage = stage;
-    pr->last_fill = fill;
-    for (i = 0; i < BAR; i++) bar[i] = i < fill ? '#' : '.';
-    bar[BAR] = 0;
-    fprintf(stderr, "\rclick %d/%d [%s] %-12s", pr->click, pr->n_clicks, bar, stage_name(stage));
-    fflush(stderr);
-    pr->drawn = 1;
+#ifdef CLI_THREADS
+    pthread_mutex_lock(&pr->lock);
+#endif
+    if (cp->click != pr->click || stage != pr->last_stage || fill != pr->last_fill) {
+        pr->click = cp->click;
+        pr->last_stage = stage;
+        pr->last_fill = fill;
+        for (i = 0; i < BAR; i++) bar[i] = i < fill ? '#' : '.';
+        bar[BAR] = 0;
+        fprintf(stderr, "\rclick %d/%d [%s] %-12s", pr->click, pr->n_clicks, bar, stage_name(stage));
+        fflush(stderr);
+        pr->drawn = 1;
+    }
+#ifdef CLI_THREADS
+    pthread_mutex_unlock(&pr->lock);
+#endif
     return 0;
 }
 
@@ -269,14 +367,14 @@ static int write_png_indexed(const char *path, const unsigned char *px, int w, i
     int y, zlen = 0, ok;
     FILE *f;
     if (w < 1 || h < 1 || n_pal < 1 || n_pal > 256 || (double)row * h > 2147483647.0) return 0;
-    raw = (unsigned char *)malloc(row * (size_t)h);
+    raw = (unsigned char *)cli_alloc(row * (size_t)h);
     if (!raw) return 0;
     for (y = 0; y < h; y++) {                  /* filter type 0 on every row (the best here) */
         raw[(size_t)y * row] = 0;
         memcpy(raw + (size_t)y * row + 1, px + (size_t)y * (size_t)w, (size_t)w);
     }
     z = stbi_zlib_compress(raw, (int)(row * (size_t)h), &zlen, 9);
-    free(raw);
+    cli_free(raw);
     if (!z) return 0;
     for (i = 0; i < 4; i++) {
         ihdr[i] = (unsigned char)((uint32_t)w >> (24 - 8 * i));
@@ -285,7 +383,7 @@ static int write_png_indexed(const char *path, const unsigned char *px, int w, i
     ihdr[8] = 8; ihdr[9] = 3; ihdr[10] = ihdr[11] = ihdr[12] = 0;
     memcpy(plte, pal, (size_t)n_pal * 3);
     f = fopen(path, "wb");
-    if (!f) { free(z); return 0; }
+    if (!f) { cli_free(z); return 0; }
     ok = fwrite(sig, 1, 8, f) == 8 && put_chunk(f, "IHDR", ihdr, 13) && put_chunk(f, "PLTE", plte, (size_t)n_pal * 3);
     if (ok && ppm > 0 && ppm * 1000 < 4e9) {
         uint32_t v = (uint32_t)(ppm * 1000 + 0.5);
@@ -294,7 +392,7 @@ static int write_png_indexed(const char *path, const unsigned char *px, int w, i
         ok = put_chunk(f, "pHYs", phys, 9);
     }
     ok = ok && put_chunk(f, "IDAT", z, (size_t)zlen) && put_chunk(f, "IEND", NULL, 0);
-    free(z);
+    cli_free(z);
     if (fclose(f) != 0) ok = 0;
     if (!ok) remove(path);
     return ok;
@@ -314,7 +412,7 @@ static int write_png(const char *path, const unsigned char *grey, int w, int h,
     if (ow < 1) ow = 1;
     if (oh < 1) oh = 1;
     npx = (size_t)ow * (size_t)oh;
-    c.px = (unsigned char *)malloc(npx);
+    c.px = (unsigned char *)cli_alloc(npx);
     if (!c.px) return 0;
     c.w = ow; c.h = oh; c.f = f;
     r = 1 + (ow > oh ? ow : oh) / 2000;
@@ -405,7 +503,7 @@ static int write_png(const char *path, const unsigned char *grey, int w, int h,
         plot(&c, o->tx1, o->ty1, r + 2, COL_MAGENTA);
     }
     ok = write_png_indexed(path, c.px, ow, oh, (const unsigned char (*)[3])pal, N_COLOURS, o ? o->ppm * f : 0);
-    free(c.px);
+    cli_free(c.px);
     return ok;
 }
 
@@ -590,7 +688,8 @@ static unsigned char *load_grey(const char *cmd, const char *image, int *w, int 
         stbi_image_free(pixels);
         return NULL;
     }
-    grey = (unsigned char *)malloc((size_t)*w * (size_t)*h);
+    if (ch == 1) return pixels;   /* already grey: no copy (cli_free frees it) */
+    grey = (unsigned char *)cli_alloc((size_t)*w * (size_t)*h);
     if (!grey) {
         fprintf(stderr, "panelcut: %s: %s: out of memory for a %dx%d image\n", cmd, image, *w, *h);
         stbi_image_free(pixels);
@@ -600,7 +699,7 @@ static unsigned char *load_grey(const char *cmd, const char *image, int *w, int 
     stbi_image_free(pixels);
     if (st != PC_OK) {
         fprintf(stderr, "panelcut: %s: %s: grey conversion: %s\n", cmd, image, pc_status_str(st));
-        free(grey);
+        cli_free(grey);
         return NULL;
     }
     return grey;
@@ -614,6 +713,7 @@ static int measure_test_box(const pc_image *view, pc_edge_kind edge, double bw, 
 {
     pc_sheet_params sp;
     pc_sheet_result info;
+    pc_allocator al = cli_allocator();
     pc_panel *none = NULL;
     int n_none = 0, found = 0, k;
     memset(&sp, 0, sizeof sp);
@@ -623,7 +723,7 @@ static int measure_test_box(const pc_image *view, pc_edge_kind edge, double bw, 
     sp.seeds_only = 1;
     sp.max_panels = 4096;      /* more closed marks: no box looked for */
     memset(&info, 0, sizeof info);
-    if (pc_find_panels(view, &sp, NULL, &none, &n_none, &info) != PC_OK) return 0;
+    if (pc_find_panels(view, &sp, &al, &none, &n_none, &info) != PC_OK) return 0;
     if (info.test_box_found) {
         found = 1;
         ov->n_box = 4;
@@ -655,6 +755,27 @@ static void phys_vs_box(const char *cmd, int quiet, double *ppm, int *src, doubl
     if (fabs(e) > 0.05) { *ppm = box_ppm; *src = SRC_TEST_BOX; }
 }
 
+/* A click's extraction, a job of cli_run: writes only its own slot. */
+typedef struct click_job {
+    const pc_image *view;
+    const click *clicks;
+    pc_extract_params p;
+    pc_panel *panels;
+    pc_status *st;
+    click_progress *cp;
+    pc_allocator al;
+} click_job;
+
+static void click_job_run(void *ctx, int i)
+{
+    click_job *cj = (click_job *)ctx;
+    pc_extract_params p = cj->p;
+    p.progress = progress_cb;
+    p.progress_user = &cj->cp[i];
+    cj->st[i] = pc_extract_panel(cj->view, pc_point_make(pc_cli_real(cj->clicks[i].x), pc_cli_real(cj->clicks[i].y)),
+                                 &p, &cj->al, &cj->panels[i]);
+}
+
 static int cmd_extract(int argc, char **argv)
 {
     static const char *cmd = "extract";
@@ -669,10 +790,12 @@ static int cmd_extract(int argc, char **argv)
     unsigned char *grey;
     int w, h;
     pc_image view;
-    pc_status st;
     pc_panel *panels;
     pc_sheet_info sheet;
     progress pr;
+    pc_status sts[MAX_CLICKS];
+    click_progress cps[MAX_CLICKS];
+    int jobs = default_jobs();
 
     memset(&ov, 0, sizeof ov);
     ov.f = 1;
@@ -722,6 +845,11 @@ static int cmd_extract(int argc, char **argv)
             if (!pc_cli_number(val, &v) || v <= 0 || v > 1000)
                 return usage_error(cmd, "--err-max wants a positive number of px, got", val);
             err_max = v;
+        } else if (is_opt(a, "--jobs", &val) || !strcmp(a, "-j")) {
+            NEED_VALUE("--jobs");
+            if (!pc_cli_number(val, &v) || v < 1 || v > 64 || v != (int)v)
+                return usage_error(cmd, "--jobs wants a whole number 1..64, got", val);
+            jobs = (int)v;
         } else if (!strcmp(a, "--no-darts")) no_darts = 1;
         else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) {
@@ -757,34 +885,41 @@ static int cmd_extract(int argc, char **argv)
         fprintf(stderr, "panelcut: %s: %.6f px/mm %s\n", cmd, px_per_mm, source_words(src));
 
     panels = (pc_panel *)calloc((size_t)n_clicks, sizeof *panels);
-    if (!panels) { free(grey); fprintf(stderr, "panelcut: %s: out of memory\n", cmd); return EXIT_BAD; }
+    if (!panels) { cli_free(grey); fprintf(stderr, "panelcut: %s: out of memory\n", cmd); return EXIT_BAD; }
     memset(&pr, 0, sizeof pr);
     pr.enabled = !quiet && isatty(fileno(stderr));
     pr.n_clicks = n_clicks;
     pr.last_stage = -1;
-    for (i = 0; i < n_clicks; i++) {
-        pc_extract_params p;
-        memset(&p, 0, sizeof p);
-        p.edge = edge;
-        p.px_per_mm = pc_cli_real(px_per_mm);
-        p.err_max = pc_cli_real(err_max);
-        p.no_darts = no_darts;
-        p.progress = progress_cb;
-        p.progress_user = &pr;
-        pr.click = i + 1;
-        pr.last_stage = -1;
-        st = pc_extract_panel(&view, pc_point_make(pc_cli_real(clicks[i].x), pc_cli_real(clicks[i].y)),
-                              &p, NULL, &panels[i]);
-        if (st != PC_OK) {
-            int j;
-            progress_clear(&pr);
-            fprintf(stderr, "panelcut: %s: %s: click %d (%s): %s\n", cmd, image, i + 1, clicks[i].text,
-                    pc_status_str(st));
-            for (j = 0; j < i; j++) pc_panel_free(&panels[j]);
-            free(panels);
-            free(grey);
-            return EXIT_BAD;
-        }
+#ifdef CLI_THREADS
+    pthread_mutex_init(&pr.lock, NULL);
+#endif
+    {   /* one job per click, on --jobs threads; the first failing click is reported */
+        click_job cj;
+        cli_runner run;
+        memset(&cj, 0, sizeof cj);
+        cj.al = cli_allocator();
+        cj.view = &view; cj.clicks = clicks; cj.panels = panels; cj.st = sts; cj.cp = cps;
+        cj.p.edge = edge;
+        cj.p.px_per_mm = pc_cli_real(px_per_mm);
+        cj.p.err_max = pc_cli_real(err_max);
+        cj.p.no_darts = no_darts;
+        for (i = 0; i < n_clicks; i++) { cps[i].pr = &pr; cps[i].click = i + 1; sts[i] = PC_ERR_CANCELLED; }
+        run.jobs = jobs;
+        cli_run(&run, n_clicks, click_job_run, &cj);
+    }
+#ifdef CLI_THREADS
+    pthread_mutex_destroy(&pr.lock);
+#endif
+    for (i = 0; i < n_clicks && sts[i] == PC_OK; i++) {}
+    if (i < n_clicks) {
+        int j;
+        progress_clear(&pr);
+        fprintf(stderr, "panelcut: %s: %s: click %d (%s): %s\n", cmd, image, i + 1, clicks[i].text,
+                pc_status_str(sts[i]));
+        for (j = 0; j < n_clicks; j++) if (sts[j] == PC_OK) pc_panel_free(&panels[j]);
+        free(panels);
+        cli_free(grey);
+        return EXIT_BAD;
     }
     progress_clear(&pr);
 
@@ -798,7 +933,7 @@ static int cmd_extract(int argc, char **argv)
         rc = emit_panels(cmd, out, fmt, grey, &sheet, panels, n_clicks, extra, &ov);
         for (i = 0; i < n_clicks; i++) pc_panel_free(&panels[i]);
         free(panels);
-        free(grey);
+        cli_free(grey);
         return rc;
     }
 }
@@ -806,7 +941,7 @@ static int cmd_extract(int argc, char **argv)
 /* ---- auto: every panel of a sheet, no clicks (pc_find_panels) ---------------- */
 static const char *auto_help =
     "usage: panelcut auto IMAGE [--dpi N | --px-per-mm S] [--edge line|fill|auto]\n"
-    "                     [--test-box W,H] [--png-scale F] [-q] [-o OUT]\n"
+    "                     [--test-box W,H] [--png-scale F] [-j N] [-q] [-o OUT]\n"
     "\n"
     "Finds every panel of a whole sheet (text, legends, arrows, the test box and\n"
     "small marks left out), in reading order. The scale is the one given, else\n"
@@ -817,7 +952,9 @@ static const char *auto_help =
     "null) and image.test_box_px gives the box's measured inner sides.\n"
     "OUT: .json (default: standard output), .svg, .dxf or .png (the overlay, as\n"
     "for extract, with the test box in cyan; --png-scale F draws it at F times\n"
-    "the sheet's size, 0.01..1).\n";
+    "the sheet's size, 0.01..1). -j, --jobs N: the panels extracted on N\n"
+    "threads at once (1..64; default the online processors, at most 8; the\n"
+    "output is the same for every N).\n";
 
 static int cmd_auto(int argc, char **argv)
 {
@@ -832,9 +969,12 @@ static int cmd_auto(int argc, char **argv)
     pc_image view;
     pc_sheet_params sp;
     pc_sheet_result info;
+    pc_allocator al = cli_allocator();
     pc_panel *panels = NULL;
     pc_sheet_info sheet;
     pc_status st;
+    cli_runner run;
+    int jobs = default_jobs();
     memset(&ov, 0, sizeof ov);
     ov.f = 1;
     for (i = 0; i < argc; i++) {
@@ -860,6 +1000,11 @@ static int cmd_auto(int argc, char **argv)
             if (!pc_cli_number(val, &v) || v < 0.01 || v > 1)
                 return usage_error(cmd, "--png-scale wants a number in 0.01..1, got", val);
             ov.f = v;
+        } else if (is_opt(a, "--jobs", &val) || !strcmp(a, "-j")) {
+            if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", a); val = argv[++i]; }
+            if (!pc_cli_number(val, &v) || v < 1 || v > 64 || v != (int)v)
+                return usage_error(cmd, "--jobs wants a whole number 1..64, got", val);
+            jobs = (int)v;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "-o") || is_opt(a, "--output", &val)) {
             if (!val) { if (i + 1 >= argc) return usage_error(cmd, "missing value after", "-o"); val = argv[++i]; }
@@ -896,10 +1041,13 @@ static int cmd_auto(int argc, char **argv)
     sp.test_box_w_mm = pc_cli_real(bw);
     sp.test_box_h_mm = pc_cli_real(bh);
     memset(&info, 0, sizeof info);
-    st = pc_find_panels(&view, &sp, NULL, &panels, &n, &info);
+    run.jobs = jobs;
+    sp.parallel.run = cli_run;   /* the panels' extractions on --jobs threads */
+    sp.parallel.user = &run;
+    st = pc_find_panels(&view, &sp, &al, &panels, &n, &info);
     if (st != PC_OK) {
         fprintf(stderr, "panelcut: %s: %s: %s\n", cmd, image, pc_status_str(st));
-        free(grey);
+        cli_free(grey);
         return EXIT_BAD;
     }
     src = info.scale_source == PC_SCALE_CALLER ? (px_per_mm > 0 ? SRC_CALLER : SRC_PHYS)
@@ -924,7 +1072,7 @@ static int cmd_auto(int argc, char **argv)
     }
     i = emit_panels(cmd, out, fmt, grey, &sheet, panels, n, extra, &ov); /* 0 or EXIT_BAD */
     pc_sheet_free(panels, n, &info);
-    free(grey);
+    cli_free(grey);
     return i;
 }
 

@@ -311,6 +311,19 @@ check auto_finds_4_panels   test "$(grep -o '"id": [0-9]*' "$TMP/auto.json" | wc
 run auto_missing_image      2 'missing IMAGE' -- auto
 run auto_bad_test_box       2 '--test-box' -- auto fixtures/gen-multi.png --test-box 0,5
 
+# --jobs: clicks (extract) and panels (auto) on threads; the bytes never change
+run extract_jobs_1          0 '' -- extract "$SHEET" --at $C1 --at $C2 --at $C3 -j 1 -q -o "$TMP/j1.json"
+run extract_jobs_3          0 '' -- extract "$SHEET" --at $C1 --at $C2 --at $C3 --jobs 3 -q -o "$TMP/j3.json"
+check extract_jobs_same_bytes cmp -s "$TMP/j1.json" "$TMP/j3.json"
+run auto_jobs_1             0 '' -- auto fixtures/gen-multi.png -j 1 -q -o "$TMP/aj1.json"
+run auto_jobs_2             0 '' -- auto fixtures/gen-multi.png --jobs=2 -q -o "$TMP/aj2.json"
+check auto_jobs_same_bytes  cmp -s "$TMP/aj1.json" "$TMP/aj2.json"
+check auto_jobs_default_same cmp -s "$TMP/aj1.json" "$TMP/auto.json"
+run extract_jobs_0          2 '--jobs wants' -- extract "$SHEET" --at $C1 -j 0
+run extract_jobs_not_whole  2 '--jobs wants' -- extract "$SHEET" --at $C1 --jobs 1.5
+run auto_jobs_too_many      2 '--jobs wants' -- auto fixtures/gen-multi.png --jobs 65
+run extract_jobs_fail_names_click 1 'click 2 (800,500)' -- extract "$SHEET" --at $C1 --at 800,500 --at $C3 -j 3
+
 # ---- scale from the PNG's pHYs chunk (issue 9) ------------------------------
 # phys_png IN OUT PX_PER_M_X PX_PER_M_Y UNIT [ok|badcrc|short|after]: IN with
 # a pHYs chunk put in after IHDR (after: after the first IDAT; badcrc: its

@@ -4,7 +4,9 @@
    is first run single-threaded; then PCT_THREADS threads run all jobs
    concurrently, in different orders, several rounds, and every result must
    equal the single-threaded one exactly: status, Bezier segments, dense
-   boundary, darts (memcmp) and the JSON bytes. `make tsan` builds this test
+   boundary, darts (memcmp) and the JSON bytes. pc_find_panels with a
+   pthreads "parallel for" (pc_parallel) must give the bytes of its run in
+   turn, whatever the order its jobs run in. `make tsan` builds this test
    with -fsanitize=thread and runs it. */
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
@@ -186,8 +188,187 @@ TEST(concurrent_extractions_equal_the_single_threaded_ones)
     for (i = 0; i < g_np; i++) free(g_pixels[i]);
 }
 
+/* ---- pc_parallel: a pthreads runner, a reversed one, a locked allocator ---- */
+typedef struct runner {
+    int threads, reverse, calls, n_seen;
+    pthread_mutex_t lock;
+    int next, n;
+    pc_job_fn job;
+    void *ctx;
+    int ran[256];
+} runner;
+
+static void *runner_thread(void *arg)
+{
+    runner *r = (runner *)arg;
+    for (;;) {
+        int i;
+        pthread_mutex_lock(&r->lock);
+        i = r->next < r->n ? r->next++ : -1;
+        if (i >= 0 && i < 256) r->ran[i]++;
+        pthread_mutex_unlock(&r->lock);
+        if (i < 0) return NULL;
+        r->job(r->ctx, r->reverse ? r->n - 1 - i : i);
+    }
+}
+
+static void runner_run(void *user, int n, pc_job_fn job, void *ctx)
+{
+    runner *r = (runner *)user;
+    pthread_t th[8];
+    int i, k = r->threads < 8 ? r->threads : 8;
+    r->calls++;
+    r->n_seen = n;
+    r->next = 0; r->n = n; r->job = job; r->ctx = ctx;
+    for (i = 0; i < k; i++) if (pthread_create(&th[i], NULL, runner_thread, r) != 0) break;
+    runner_thread(r);   /* the calling thread works too */
+    while (i-- > 0) pthread_join(th[i], NULL);
+}
+
+typedef struct locked_alloc { pthread_mutex_t lock; pct_falloc f; } locked_alloc;
+static void *locked_alloc_alloc(void *user, size_t n)
+{
+    locked_alloc *l = (locked_alloc *)user;
+    void *p;
+    pthread_mutex_lock(&l->lock);
+    p = pct_falloc_alloc(&l->f, n);
+    pthread_mutex_unlock(&l->lock);
+    return p;
+}
+static void locked_alloc_free(void *user, void *p)
+{
+    locked_alloc *l = (locked_alloc *)user;
+    pthread_mutex_lock(&l->lock);
+    pct_falloc_free(&l->f, p);
+    pthread_mutex_unlock(&l->lock);
+}
+
+typedef struct sheet_run { pc_status st; int n, failed; pct_buf json; } sheet_run;
+
+static void run_sheet(const pc_image *img, const pc_parallel *par, const pc_allocator *a,
+                      pc_progress_fn prog, void *prog_user, sheet_run *out)
+{
+    pc_sheet_params sp;
+    pc_sheet_result info;
+    pc_panel *pans = NULL;
+    pc_sheet_info sh;
+    int i;
+    memset(&sp, 0, sizeof sp);
+    memset(out, 0, sizeof *out);
+    if (par) sp.parallel = *par;
+    sp.extract.progress = prog;
+    sp.extract.progress_user = prog_user;
+    out->st = pc_find_panels(img, &sp, a, &pans, &out->n, &info);
+    if (out->st != PC_OK) return;
+    out->failed = info.failed;
+    sh.width = img->width; sh.height = img->height; sh.px_per_mm = info.px_per_mm;
+    if (pc_write_json(&sh, pans, out->n, pct_buf_write, &out->json) != PC_OK) out->st = PC_ERR_WRITE;
+    for (i = 0; i < out->n; i++) {   /* the boxes too: ids, clicks, seed boxes */
+        char line[200];
+        const pc_sheet_box *b = &info.boxes[i];
+        snprintf(line, sizeof line, "\nbox %d %.3f %.3f %d %d %d %d %.3f %.3f %.3f %.3f", b->id,
+                 (double)b->click.x, (double)b->click.y, b->seed_x0, b->seed_y0, b->seed_x1,
+                 b->seed_y1, (double)b->x0, (double)b->y0, (double)b->x1, (double)b->y1);
+        pct_buf_write(&out->json, line, strlen(line));
+    }
+    pc_sheet_free(pans, out->n, &info);
+}
+
+static unsigned char *load_fixture_png(const char *name, pc_image *img)
+{
+    char png[512];
+    int w, h, c;
+    unsigned char *px;
+    snprintf(png, sizeof png, PCT_FIXTURES "%s", name);
+    px = stbi_load(png, &w, &h, &c, 1);
+    if (!px) return NULL;
+    img->width = w; img->height = h; img->stride = w; img->channels = 1; img->data = px;
+    return px;
+}
+
+TEST(find_panels_with_a_parallel_runner_gives_the_bytes_of_the_run_in_turn)
+{
+    pc_image img;
+    unsigned char *px = load_fixture_png("gen-multi.png", &img);
+    sheet_run ref, par, rev;
+    runner r2, r1;
+    pc_parallel p2, p1;
+    locked_alloc la;
+    pc_allocator a;
+    int i, once = 1;
+    CHECK(px != NULL, "gen-multi.png");
+    if (!px) return;
+    run_sheet(&img, NULL, NULL, NULL, NULL, &ref);
+    CHECK(ref.st == PC_OK && ref.n == 4, "in turn: %s, %d panels (the fixture has 4)", pc_status_str(ref.st), ref.n);
+    memset(&r2, 0, sizeof r2); pthread_mutex_init(&r2.lock, NULL); r2.threads = PCT_THREADS - 1;
+    memset(&r1, 0, sizeof r1); pthread_mutex_init(&r1.lock, NULL); r1.threads = 0; r1.reverse = 1;
+    p2.run = runner_run; p2.user = &r2;
+    p1.run = runner_run; p1.user = &r1;
+    memset(&la, 0, sizeof la); pthread_mutex_init(&la.lock, NULL);
+    a.alloc = locked_alloc_alloc; a.free = locked_alloc_free; a.user = &la;
+    run_sheet(&img, &p2, &a, NULL, NULL, &par);
+    run_sheet(&img, &p1, NULL, NULL, NULL, &rev);
+    CHECK(r2.calls == 1 && r2.n_seen == ref.n + ref.failed, "runner called %d times with %d jobs (%d seeds)",
+          r2.calls, r2.n_seen, ref.n + ref.failed);
+    for (i = 0; i < r2.n_seen && i < 256; i++) once &= r2.ran[i] == 1;
+    CHECK(once, "every job index handed out exactly once");
+    CHECK(par.st == PC_OK && par.json.n == ref.json.n && !memcmp(par.json.p, ref.json.p, ref.json.n),
+          "%d threads: %s, %zu bytes vs %zu in turn", PCT_THREADS, pc_status_str(par.st), par.json.n, ref.json.n);
+    CHECK(rev.st == PC_OK && rev.json.n == ref.json.n && !memcmp(rev.json.p, ref.json.p, ref.json.n),
+          "jobs in reverse order: %s, %zu bytes", pc_status_str(rev.st), rev.json.n);
+    CHECK(la.f.live == 0 && la.f.bad_free == 0, "locked allocator: %ld live, %ld bad frees after %ld allocations",
+          la.f.live, la.f.bad_free, la.f.count);
+    NOTE("gen-multi: %d panels, %zu bytes of JSON + boxes, identical in turn, on %d threads and reversed; %ld allocations from the threads",
+         ref.n, ref.json.n, PCT_THREADS, la.f.count);
+    free(ref.json.p); free(par.json.p); free(rev.json.p);
+    pthread_mutex_destroy(&r2.lock); pthread_mutex_destroy(&r1.lock); pthread_mutex_destroy(&la.lock);
+    free(px);
+}
+
+/* cancelling from the progress callback in one job of a parallel run */
+typedef struct cancel_at { pthread_mutex_t lock; int sheet_calls, at; } cancel_at;
+static int cancel_progress(void *user, int stage, int done, int total)
+{
+    cancel_at *c = (cancel_at *)user;
+    int stop;
+    (void)done; (void)total;
+    if (stage != PC_STAGE_SHEET) return 0;
+    pthread_mutex_lock(&c->lock);
+    stop = ++c->sheet_calls >= c->at;
+    pthread_mutex_unlock(&c->lock);
+    return stop;
+}
+
+TEST(a_cancel_in_a_parallel_job_fails_the_call_and_frees_everything)
+{
+    pc_image img;
+    unsigned char *px = load_fixture_png("gen-multi.png", &img);
+    sheet_run out;
+    runner r2;
+    pc_parallel p2;
+    locked_alloc la;
+    pc_allocator a;
+    cancel_at c;
+    CHECK(px != NULL, "gen-multi.png");
+    if (!px) return;
+    memset(&r2, 0, sizeof r2); pthread_mutex_init(&r2.lock, NULL); r2.threads = 1;
+    p2.run = runner_run; p2.user = &r2;
+    memset(&la, 0, sizeof la); pthread_mutex_init(&la.lock, NULL);
+    a.alloc = locked_alloc_alloc; a.free = locked_alloc_free; a.user = &la;
+    memset(&c, 0, sizeof c); pthread_mutex_init(&c.lock, NULL); c.at = 3;
+    run_sheet(&img, &p2, &a, cancel_progress, &c, &out);
+    CHECK(out.st == PC_ERR_CANCELLED && out.n == 0, "%s, %d panels", pc_status_str(out.st), out.n);
+    CHECK(la.f.live == 0, "%ld allocations live after the cancel", la.f.live);
+    NOTE("cancelled at the 3rd job's start: %s; %ld allocations, none live", pc_status_str(out.st), la.f.count);
+    free(out.json.p);
+    pthread_mutex_destroy(&r2.lock); pthread_mutex_destroy(&la.lock); pthread_mutex_destroy(&c.lock);
+    free(px);
+}
+
 int main(void)
 {
     RUN(concurrent_extractions_equal_the_single_threaded_ones);
+    RUN(find_panels_with_a_parallel_runner_gives_the_bytes_of_the_run_in_turn);
+    RUN(a_cancel_in_a_parallel_job_fails_the_call_and_frees_everything);
     return TEST_SUMMARY();
 }
