@@ -3478,6 +3478,124 @@ static int pc__quad_meet(const pc__quad *qa, const pc__quad *qb, pc_point *x)
     return 1;
 }
 
+/* ---- fill mode: a dart's apex from the wedge's width (beyond the paper) ----
+   A dart cut into a piece is a wedge of table colour whose tip the snake
+   cannot follow (the rough region's closing fills it where it is narrower
+   than 2 PC__FILL_CLOSE, and the last pixels are sub-pixel wide). From the
+   traced tip q, along the legs' bisector u, the wedge's width at distance s
+   is its darkness integrated across it (blur keeps the integral), between
+   the piece's level at the window's ends and the table's level inside this
+   wedge; the window shrinks with the width, so a level error does not add
+   a constant. The width falls linearly to zero at the apex: fit w(s) =
+   a + b s where PC__WEDGE_LO <= w <= w(0) / 2 (the part nearest the apex,
+   which curved legs also fit) and extrapolate to w = 0. The walk stops
+   where the width has run out, or where it widens again past a minimum (a
+   printed line going on from the tip). 1 with *apex when the fit is a clear
+   taper that ends within 6 px of the walk, 0 otherwise. Measured on the 9
+   cut-piece darts of the fixtures and patterns-dev: 8 apexes within 1 px
+   (the ninth, a shoulder dart the snake never enters, has no tip to start
+   from). */
+#define PC__WEDGE_STEP PC_RQ(1, 2)
+#define PC__WEDGE_LO PC_RQ(1, 2)
+#define PC__WEDGE_MAX 512 /* samples along the axis (256 px) */
+#define PC__WEDGE_PROF 160 /* samples across it (hw up to 40 px) */
+static pc_real pc__wedge_width(const pc__img *im, pc_point c, pc_point v, pc_real hw, pc_real table,
+                               pc_real *centre)
+{
+    pc_real g[PC__WEDGE_PROF], t, sum = 0, mom = 0, lvl = 0, span;
+    int k, n = 0, ne = 0;
+    for (t = -hw; t <= hw && n < PC__WEDGE_PROF; t += PC_RQ(1, 2)) {
+        pc_real x = c.x + PC__MUL(t, v.x) - PC_RI(im->x0), y = c.y + PC__MUL(t, v.y) - PC_RI(im->y0);
+        g[n++] = pc__sample_u8(im->g, im->w, im->h, im->stride, x, y);
+    }
+    /* the piece's own level from both ends (light falls off across a table) */
+    for (k = 0; k < n; k++) if (k < 3 || k >= n - 3) { lvl += g[k]; ne++; }
+    lvl = ne ? lvl / ne : PC_RI(im->paper);
+    span = lvl - table;
+    if (span < PC_RI(8)) { *centre = 0; return 0; }
+    for (k = 0; k < n; k++) {
+        pc_real d = PC__DIV(lvl - g[k], span);
+        if (d < 0) d = 0;
+        if (d > PC_RI(1)) d = PC_RI(1);
+        sum += d / 2;
+        mom += PC__MUL(d / 2, PC__MUL(PC_RI(k), PC_RQ(1, 2)) - hw);
+    }
+    *centre = sum > PC_RQ(1, 8) ? PC__DIV(mom, sum) : 0;
+    return sum;
+}
+
+static int pc__fill_dart_apex(const pc__img *im, pc_point q, pc_point da, pc_point db, pc_real reach,
+                              pc_point *apex)
+{
+    pc_point u, v, c = q, at[PC__WEDGE_MAX];
+    pc_real wv[PC__WEDGE_MAX], l, w0, hw, cen, wmax = 0, wmin = PC_RI(1000), table = PC_RI(im->ink);
+    pc_real s0 = 0, s1 = 0, s2 = 0, r0 = 0, r1 = 0, det, a, b, sa;
+    int k, n = 0, low = 0, cnt = 0, kmax = pc_r_round(PC__DIV(reach, PC__WEDGE_STEP));
+    u.x = da.x - db.x; u.y = da.y - db.y;
+    l = pc__hypot(u.x, u.y);
+    if (l < PC_RQ(1, 10)) return 0;
+    u.x = PC__DIV(u.x, l); u.y = PC__DIV(u.y, l);
+    v.x = -u.y; v.y = u.x;
+    if (kmax > PC__WEDGE_MAX) kmax = PC__WEDGE_MAX;
+    w0 = pc__wedge_width(im, c, v, PC_RI(16), PC_RI(im->ink), &cen);
+    if (w0 < PC_RI(1)) return 0;
+    if (w0 > PC_RI(4)) {   /* the table's level inside this wedge, from its middle */
+        pc_real t, g = 0;
+        int ng = 0;
+        for (t = cen - w0 / 4; t <= cen + w0 / 4; t += PC_RQ(1, 2)) {
+            g += pc__sample_u8(im->g, im->w, im->h, im->stride, c.x + PC__MUL(t, v.x) - PC_RI(im->x0),
+                               c.y + PC__MUL(t, v.y) - PC_RI(im->y0));
+            ng++;
+        }
+        if (ng) table = g / ng;
+        w0 = pc__wedge_width(im, c, v, PC_RI(16), table, &cen);
+        if (w0 < PC_RI(1)) return 0;
+    }
+    hw = w0 + PC_RI(3);
+    if (hw > PC_RI(39)) hw = PC_RI(39);
+    for (k = 0; k < kmax; k++) {
+        pc_real w;
+        if (k > 0) {   /* the window follows the wedge's width: no level error grows with it */
+            hw = wv[n - 1] + PC_RI(3);
+            if (hw > PC_RI(39)) hw = PC_RI(39);
+        }
+        w = pc__wedge_width(im, c, v, hw, table, &cen);
+        c.x += PC__MUL(cen, v.x) / 2; c.y += PC__MUL(cen, v.y) / 2;   /* follow a curved leg */
+        at[n] = c; wv[n] = w; n++;
+        if (w > wmax) wmax = w;
+        if (w < wmin) wmin = w;
+        if (w < PC_RQ(1, 4) || w < w0 / 10) { if (++low >= 4) break; } else low = 0;
+        /* past the taper's end something else (a printed line) widens it again */
+        if (wmin < PC__MUL(w0, PC_RQ(3, 10)) && w > wmin + PC_RQ(1, 2) + w0 / 10) { n--; break; }
+        c.x += PC__MUL(PC__WEDGE_STEP, u.x); c.y += PC__MUL(PC__WEDGE_STEP, u.y);
+    }
+    /* the taper: least squares of w on s (s / 64, w / 16 keep sums in range) */
+    for (k = 0; k < n; k++) {
+        pc_real sv = PC__DIV(PC__MUL(PC_RI(k), PC__WEDGE_STEP), PC_RI(64)), w = wv[k] / 16;
+        if (wv[k] < PC__WEDGE_LO || wv[k] > w0 / 2) continue;
+        s0 += PC_RI(1); s1 += sv; s2 += PC__MUL(sv, sv); r0 += w; r1 += PC__MUL(sv, w);
+        cnt++;
+    }
+    if (cnt < 4) return 0;
+    det = PC__MUL(s0, s2) - PC__MUL(s1, s1);
+    if (det <= 0) return 0;
+    b = PC__DIV(PC__MUL(s0, r1) - PC__MUL(s1, r0), det);   /* (w/16) per (s/64) */
+    a = PC__DIV(r0 - PC__MUL(b, s1), s0);
+    if (b >= -PC_RQ(1, 20) || a <= 0) return 0;           /* no clear taper */
+    sa = PC__MUL(PC__DIV(a, -b), PC_RI(64));              /* px from q to the apex */
+    if (sa < 0 || sa > PC__MUL(PC_RI(n), PC__WEDGE_STEP) + PC_RI(6)) return 0;
+    k = pc_r_floor(PC__DIV(sa, PC__WEDGE_STEP));
+    if (k >= n - 1) {
+        pc_real e = sa - PC__MUL(PC_RI(n - 1), PC__WEDGE_STEP);
+        apex->x = at[n - 1].x + PC__MUL(e, u.x); apex->y = at[n - 1].y + PC__MUL(e, u.y);
+    } else {
+        pc_real f = PC__DIV(sa - PC__MUL(PC_RI(k), PC__WEDGE_STEP), PC__WEDGE_STEP);
+        apex->x = at[k].x + PC__MUL(f, at[k + 1].x - at[k].x);
+        apex->y = at[k].y + PC__MUL(f, at[k + 1].y - at[k].y);
+    }
+    return 1;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
@@ -3571,8 +3689,13 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 reach = PC_RI(k1 + 2 * w);
             }
             if (!ok) continue;
-            if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
-            {   /* the splice S -> X -> E must run on the stroke; straight
+            if (im->kind == PC_EDGE_FILL && dartlike) {
+                /* a cut wedge: the apex where its width runs out */
+                pc_point xa;
+                if (!pc__fill_dart_apex(im, q[ci], da, db, PC_RI(256), &xa)) continue;
+                x = xa;
+            } else if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
+            else {   /* the splice S -> X -> E must run on the stroke; straight
                    legs first, then the quadratic meeting point */
                 pc_point sa = q[((ci - k1) % n + n) % n], sb = q[(ci + k1) % n];
                 if (!pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) {

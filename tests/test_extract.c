@@ -1,8 +1,9 @@
 /* test_extract.c - panel extraction against ground truth: the generated
    fixtures (analytic panels, exact truth) and copies of patterns-dev sheets
    (FreeSewing patterns rendered as scans). Each TEST is one behaviour; the
-   measured values are printed. Fill-mode photos (cut pieces on a table) are
-   not asserted yet: see the README's accuracy section. */
+   measured values are printed. Fill-mode photos (cut pieces on a table):
+   their darts (wedges cut into the piece) are asserted; their outlines are
+   not within the line targets yet (see the README's accuracy section). */
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
 #include "panelcut.h"
@@ -121,6 +122,47 @@ TEST(patterns_dev_panels_meet_the_accuracy_targets)
     static const char *ok[] = {"patterns-dev/brian-m36-2.json", "patterns-dev/brian-m44-1.json",
                                "patterns-dev/charlie-m36-4.json"};
     check_line_sheets(ok, (int)(sizeof ok / sizeof *ok), 0);
+}
+
+/* Cut pieces on a table (fill mode): each dart is a wedge cut into the
+   piece; its apex is found where the wedge's width runs out. All 9 darts of
+   the fill sheets (3 generated, 6 FreeSewing); one, breanna's back shoulder
+   dart (20 px open, 195 px long), is never entered by the snake and is
+   still missed (README): at least 8 within 2 px, none false. */
+TEST(cut_piece_darts_are_found_at_their_apex)
+{
+    static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
+                              "patterns-dev/wahid-m36-fill1.json"};
+    int a, i, found = 0, total = 0, falsed = 0;
+    double worst_gen_haus = 0;
+    for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
+        pct_sheet sh; char err[256], path[512]; int w, h;
+        unsigned char *px;
+        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "%s: image", path);
+        if (!px) { pct_sheet_free(&sh); continue; }
+        for (i = 0; i < sh.n_panels; i++) {
+            ex_result r;
+            if (sh.panels[i].n_darts == 0) continue;
+            r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
+            CHECK(r.status == PC_OK, "%s %s: %s", s[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK) continue;
+            NOTE("%-36s %-8s darts %d/%d false %d, mean %.3f haus %.2f", s[a], sh.panels[i].name, r.s.darts_found,
+                 r.s.darts_true, r.s.false_darts, r.s.mean_sym, r.s.hausdorff);
+            found += r.s.darts_found; total += r.s.darts_true; falsed += r.s.false_darts;
+            if (a < 2 && r.s.hausdorff > worst_gen_haus) worst_gen_haus = r.s.hausdorff;
+        }
+        stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+    NOTE("cut-piece darts: %d of %d within 2 px, %d false; generated pieces' worst Hausdorff %.2f px", found, total,
+         falsed, worst_gen_haus);
+    CHECK(total == 9 && found >= 8, "darts found %d of %d", found, total);
+    CHECK(falsed == 0, "%d false darts", falsed);
+    /* a missed wedge spans its opening: tens of px (31-58 before) */
+    CHECK(worst_gen_haus <= 5.0, "generated cut pieces: Hausdorff %.2f px", worst_gen_haus);
 }
 
 /* A click anywhere within 10 px of the outline gives the same outline. */
@@ -261,6 +303,7 @@ int main(void)
     RUN(bad_input_gives_named_statuses);
     RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
+    RUN(cut_piece_darts_are_found_at_their_apex);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     return TEST_SUMMARY();
 }
