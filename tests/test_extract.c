@@ -127,8 +127,9 @@ TEST(patterns_dev_panels_meet_the_accuracy_targets)
 /* Cut pieces on a table (fill mode): each dart is a wedge cut into the
    piece; its apex is found where the wedge's width runs out. All 9 darts of
    the fill sheets (3 generated, 6 FreeSewing); one, breanna's back shoulder
-   dart (20 px open, 195 px long), is never entered by the snake and is
-   still missed (README): at least 8 within 2 px, none false. */
+   dart (20 px open, 195 px long in the truth), is not in the photo (the
+   piece is uniform along its legs; README): at least 8 within 2 px, none
+   false. */
 TEST(cut_piece_darts_are_found_at_their_apex)
 {
     static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
