@@ -6941,7 +6941,8 @@ PCDEF void pc_sheet_free(pc_panel *panels, int n_panels, pc_sheet_result *info)
 
 /* One seed's extraction, a job of pc_find_panels: clicks at up to ten
    places on the seed until one gives the same panel as the seed (inside its
-   box, covering half its sides). Writes only slot i (pans, boxes, st). */
+   box widened by 4 px and an eighth of each side, covering half its sides).
+   Writes only slot i (pans, boxes, st). */
 typedef struct pc__sheet_job {
     const pc_image *img;
     const pc__sheet *s;
@@ -6997,9 +6998,12 @@ static void pc__sheet_job_run(void *ctx, int i)
             if (pn.boundary[j].y < by0) by0 = pn.boundary[j].y;
             if (pn.boundary[j].y > by1) by1 = pn.boundary[j].y;
         }
-        if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 > PC_RI(q->x1 + 4) ||
-            by1 > PC_RI(q->y1 + 4) || (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) ||
-            (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
+        /* the seed's ink may miss a piece's edge by a few percent (a cut
+           piece's shadowed or printed edge falls below the sheet's
+           threshold): 4 px plus an eighth of the seed's side */
+        if (bx0 < PC_RI(q->x0 - 4 - (q->x1 - q->x0) / 8) || by0 < PC_RI(q->y0 - 4 - (q->y1 - q->y0) / 8) ||
+            bx1 > PC_RI(q->x1 + 4 + (q->x1 - q->x0) / 8) || by1 > PC_RI(q->y1 + 4 + (q->y1 - q->y0) / 8) ||
+            (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) || (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
             pc_panel_free(&pn);
             continue;
         }

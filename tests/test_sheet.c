@@ -28,7 +28,7 @@ typedef struct Run {
     pct_ppanel *pp; int *pair; int extra;
 } Run;
 
-static Run charlie, gen;
+static Run charlie, gen, bfill, wfill;
 
 static unsigned char *load_png(const char *json, int *w, int *h)
 {
@@ -314,6 +314,28 @@ TEST(caps_and_bad_arguments)
     stbi_image_free(px);
 }
 
+/* Cut pieces photographed on a table (fill sheets: every piece of the
+   sheet is in the truth though all_panels is not set): each found, nothing
+   else reported, each piece paired with its truth. */
+static void check_fill_sheet(Run *R, const char *json, const char *name)
+{
+    int i, missed = 0;
+    run_sheet(R, json);
+    CHECK(R->st == PC_OK, "%s: %s", name, pc_status_str(R->st));
+    if (R->st != PC_OK) return;
+    for (i = 0; i < R->sh.n_panels; i++) if (R->pair[i] < 0) { missed++; NOTE("missed %s", R->sh.panels[i].name); }
+    NOTE("%s: %d pieces reported, %d true, %d missed, %d extra (seeds %d, failed %d)", name, R->n, R->sh.n_panels,
+         missed, R->extra, R->r.seeds, R->r.failed);
+    CHECK(missed == 0, "%d missed", missed);
+    CHECK(R->extra == 0, "%d extra", R->extra);
+}
+
+TEST(fill_sheets_every_piece_found_nothing_else)
+{
+    check_fill_sheet(&bfill, PCT_FIXTURES "patterns-dev/breanna-f40-fill1.json", "breanna-f40-fill1");
+    check_fill_sheet(&wfill, PCT_FIXTURES "patterns-dev/wahid-m36-fill1.json", "wahid-m36-fill1");
+}
+
 int main(void)
 {
     RUN(charlie_multi_every_panel_found_nothing_else);
@@ -327,6 +349,7 @@ int main(void)
     RUN(callers_scale_comes_first);
     RUN(progress_cancels_and_frees);
     RUN(caps_and_bad_arguments);
+    RUN(fill_sheets_every_piece_found_nothing_else);
     run_free(&charlie);
     run_free(&gen);
     return TEST_SUMMARY();
