@@ -28,7 +28,7 @@ typedef struct Run {
     pct_ppanel *pp; int *pair; int extra;
 } Run;
 
-static Run charlie, gen, bfill, wfill;
+static Run charlie, gen, bfill, wfill, gwood, gmat;
 
 static unsigned char *load_png(const char *json, int *w, int *h)
 {
@@ -334,6 +334,8 @@ TEST(fill_sheets_every_piece_found_nothing_else)
 {
     check_fill_sheet(&bfill, PCT_FIXTURES "patterns-dev/breanna-f40-fill1.json", "breanna-f40-fill1");
     check_fill_sheet(&wfill, PCT_FIXTURES "patterns-dev/wahid-m36-fill1.json", "wahid-m36-fill1");
+    check_fill_sheet(&gwood, PCT_FIXTURES "gen-fill-wood.json", "gen-fill-wood");
+    check_fill_sheet(&gmat, PCT_FIXTURES "gen-fill-mat.json", "gen-fill-mat");
 }
 
 int main(void)
@@ -352,5 +354,9 @@ int main(void)
     RUN(fill_sheets_every_piece_found_nothing_else);
     run_free(&charlie);
     run_free(&gen);
+    run_free(&bfill);
+    run_free(&wfill);
+    run_free(&gwood);
+    run_free(&gmat);
     return TEST_SUMMARY();
 }
