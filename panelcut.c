@@ -3874,7 +3874,7 @@ static pc_status pc__find_notches(pc__mem *m, const pc__img *im, const pc_point 
    4/3 of their distance and the straight chord between them runs on ink (the
    cutting line continues under the notch), the chord replaces the detour.
    An open dart's mouth is paper, so darts are left alone. */
-static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, int *np, int lmax)
+static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, int *np, int lmax, pc_real lw)
 {
     pc_point *z = *pts, *out;
     int n = *np, i, no = 0, cuts = 0;
@@ -3886,8 +3886,17 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
         for (L = lmax; L >= 8 && i + L < n; L--) {
             pc_point a = z[i], b = z[i + L];
             pc_real chord = pc__hypot(b.x - a.x, b.y - a.y);
-            /* a half ring is pi/2 times its chord: cut below 3/4 */
-            if (PC__MUL(chord, PC_RI(4)) >= PC_RI(3 * L) || chord < PC_RI(2)) continue;
+            /* a half ring is pi/2 times its chord: cut below 3/4; a filled
+               dot on the line makes a flatter detour, as far from the chord
+               at its middle as a line width + 1 px (a true curve that far
+               from its chord leaves the stroke there: the ink test below,
+               which looks 1 px either side of the chord, keeps it) */
+            if (chord < PC_RI(2)) continue;
+            if (PC__MUL(chord, PC_RI(4)) >= PC_RI(3 * L)) {
+                pc_point c = z[i + L / 2];
+                pc_real dev = PC__DIV(pc_r_abs(PC__MUL(b.x - a.x, c.y - a.y) - PC__MUL(b.y - a.y, c.x - a.x)), chord);
+                if (dev < lw + PC_RI(1)) continue;
+            }
             {   /* the outline must run on along the chord on both sides (not
                    the two sides of an acute corner, whose tip is all ink) */
                 pc_point a0 = z[(i - 4 + n) % n], b1 = z[(i + L + 4) % n];
@@ -5290,7 +5299,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
         int lmax = p.px_per_mm > 0 ? pc_r_round(PC__MUL(p.px_per_mm, PC_RI(14)))
                                    : pc_r_round(PC__MUL(r.line_w, PC_RI(28)));
         if (lmax < 30) lmax = 30;
-        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax);
+        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax, r.line_w);
         if (st != PC_OK) goto fail;
     }
     if (!p.no_darts) {
