@@ -4574,6 +4574,19 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     }
     *err = pc__w_ldexp(best_err, k);
     *worst = best_worst;
+    if (m >= 3 && best_worst >= 1) {
+        /* a handle longer than the chord lets the curve loop between the
+           points it was fitted to (a few zigzag points at a spliced corner),
+           which the pointwise error does not see: such a fit counts as
+           failed, so the segment is split (an arc of up to 218 degrees has
+           shorter handles) */
+        pc__w chord = pc__wp_len(best[3]), h1 = pc__wp_len(best[1]);
+        pc__w h2 = pc__wp_len(pc__wp_sub(best[2], best[3]));
+        if (h1 > chord || h2 > chord) {
+            pc__w big = 4 * err_max + PC__W_ONE;
+            if (*err < big) *err = big;
+        }
+    }
 }
 
 /* Forward arc length from q[i] to q[j] around the closed polyline (the

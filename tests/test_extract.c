@@ -166,6 +166,67 @@ TEST(cut_piece_darts_are_found_at_their_apex)
     CHECK(worst_gen_haus <= 5.0, "generated cut pieces: Hausdorff %.2f px", worst_gen_haus);
 }
 
+/* does the sampled curve of segment b cross itself? (brute force over 128
+   chords: a loop in a cubic makes two of them cross) */
+static int segment_loops(const pc_bezier *b)
+{
+    double x[129], y[129];
+    int i, j;
+    for (i = 0; i <= 128; i++) {
+        double t = i / 128.0, u = 1 - t, w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
+        x[i] = w0 * R2D(b->p[0].x) + w1 * R2D(b->p[1].x) + w2 * R2D(b->p[2].x) + w3 * R2D(b->p[3].x);
+        y[i] = w0 * R2D(b->p[0].y) + w1 * R2D(b->p[1].y) + w2 * R2D(b->p[2].y) + w3 * R2D(b->p[3].y);
+    }
+    for (i = 0; i < 128; i++)
+        for (j = i + 2; j < 128; j++) {
+            double d1 = (x[i + 1] - x[i]) * (y[j] - y[i]) - (y[i + 1] - y[i]) * (x[j] - x[i]);
+            double d2 = (x[i + 1] - x[i]) * (y[j + 1] - y[i]) - (y[i + 1] - y[i]) * (x[j + 1] - x[i]);
+            double d3 = (x[j + 1] - x[j]) * (y[i] - y[j]) - (y[j + 1] - y[j]) * (x[i] - x[j]);
+            double d4 = (x[j + 1] - x[j]) * (y[i + 1] - y[j]) - (y[j + 1] - y[j]) * (x[i + 1] - x[j]);
+            if (d1 * d2 < 0 && d3 * d4 < 0) return 1;
+        }
+    return 0;
+}
+
+/* No fitted segment loops: a few zigzag points left by a corner splice used
+   to give a cubic whose handles crossed, a loop between the points that the
+   pointwise error does not see (11 of 1776 segments over both sets before
+   13 Dec; these sheets held 9 of them). */
+TEST(fitted_segments_never_loop)
+{
+    static const char *s[] = {"gen-fill-wood.json", "patterns-dev/aaron-m36-1.json", "patterns-dev/charlie-m36-3.json",
+                              "patterns-dev/wahid-m36-fill1.json"};
+    int a, i, k, loops = 0, segs = 0;
+    for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
+        pct_sheet sh; char err[256], path[512]; int w, h;
+        unsigned char *px;
+        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "%s: image", path);
+        if (!px) { pct_sheet_free(&sh); continue; }
+        for (i = 0; i < sh.n_panels; i++) {
+            pc_image img;
+            pc_extract_params p;
+            pc_panel pn;
+            int l = 0;
+            memset(&p, 0, sizeof p);
+            img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
+            p.px_per_mm = PC_R(sh.px_per_mm);
+            if (pc_extract_panel(&img, pc_point_make(PC_R(sh.panels[i].click.x), PC_R(sh.panels[i].click.y)), &p, NULL,
+                                 &pn) != PC_OK) continue;
+            for (k = 0; k < pn.n_segments; k++) l += segment_loops(&pn.segments[k]);
+            if (l) NOTE("%s %s: %d of %d segments loop", s[a], sh.panels[i].name, l, pn.n_segments);
+            loops += l; segs += pn.n_segments;
+            pc_panel_free(&pn);
+        }
+        stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+    NOTE("%d segments, %d loop", segs, loops);
+    CHECK(segs > 100 && loops == 0, "%d of %d segments loop", loops, segs);
+}
+
 /* A click anywhere within 10 px of the outline gives the same outline. */
 TEST(clicks_within_10px_of_the_outline_give_the_same_outline)
 {
@@ -305,6 +366,7 @@ int main(void)
     RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
+    RUN(fitted_segments_never_loop);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     return TEST_SUMMARY();
 }
