@@ -56,7 +56,18 @@
        outline then runs F -> mouth -> S -> apex -> F -> mouth -> S (the
        mouth twice), as the FreeSewing ground truth draws such darts.
      - Notches. A ring or dot centred on the outline is cut by the chord the
-       outline runs along under it (chord on ink, path > 4/3 of it).
+       outline runs along under it (chord on ink, and the path > 4/3 of it
+       or, for a filled dot's flatter detour, a line width + 1 px from it).
+     - Cut-piece darts (fill mode, beyond the paper). A dart cut into a
+       piece is a wedge of table colour the snake cannot follow to its tip;
+       from the traced tip the wedge's width (its darkness integrated across
+       it) is followed along the legs' bisector and its linear taper
+       extrapolated to zero width: that is the apex.
+     - Bezier fit. A fit whose handle is longer than its chord can loop
+       between the points it fits (invisible to the pointwise error): it
+       counts as failed and the segment is split.
+     - Threads. The library makes none; pc_find_panels hands its panels'
+       extractions to a caller's "parallel for" (pc_parallel) when given one.
      - Line or fill is decided in a 41 px box at the click: a stroke fills
        under a quarter of it, a piece's edge about half.
 
@@ -105,7 +116,10 @@
      Image sides 1..PANELCUT_MAX_SIDE; channels 1..4; Gaussian sigma 0.5..32.
 
    Version history
-     0.1.0  first release: kernels, extraction, JSON/SVG writers.
+     0.1.0  first release: kernels, extraction, JSON/SVG/DXF writers,
+            transforms and warps, body views, whole-sheet mode, fixed point;
+            pc_parallel (a caller's "parallel for" for pc_find_panels),
+            cut-piece darts, dot notches, loop-free Bezier fits.
 
    License: MIT (see the end of this file).
 */
