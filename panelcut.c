@@ -1786,6 +1786,14 @@ PCDEF void pc_contour_free(pc_contour *c)
 /* ---- small geometry helpers (pc_real) ---- */
 #define PC__MUL(a, b) pc_r_mul((a), (b))
 #define PC__DIV(a, b) pc_r_div((a), (b))
+/* pc__len: a sum of lengths or other pc_real values (a polyline's length,
+   px): Q16.16 in 64 bits in the fixed build, where a pc_real sum would wrap
+   past 32767; pc_real in the float build. */
+#ifdef PANELCUT_FIXED
+typedef int64_t pc__len;
+#else
+typedef pc_real pc__len;
+#endif
 
 static pc_real pc__hypot(pc_real dx, pc_real dy)
 {
@@ -1836,7 +1844,8 @@ static pc_real pc__sample_r(const pc_real *f, int w, int h, pc_real x, pc_real y
 static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real spacing, int max_n)
 {
     pc_point *p = *pts, *q;
-    pc_real total = 0, step, at, seg, acc;
+    pc__len total = 0, at, acc;
+    pc_real step, seg;
     int i, j, cnt, np = *n;
     if (np < 3) return PC_ERR_DEGENERATE;
     for (i = 0; i < np; i++) {
@@ -1844,10 +1853,18 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
         total += pc__hypot(b.x - a.x, b.y - a.y);
     }
     if (total <= PC_RI(3)) return PC_ERR_DEGENERATE;
+#ifdef PANELCUT_FIXED
+    /* the length in 64 bits: a boundary past 32767 px would wrap Q16.16 */
+    cnt = spacing > 0 && total / spacing < (int64_t)max_n ? (int)(total / spacing) : max_n;
+    if (cnt < 8) cnt = 8;
+    if (cnt > max_n) cnt = max_n;
+    step = (pc_real)(total / cnt);
+#else
     cnt = pc_r_floor(PC__DIV(total, spacing));
     if (cnt < 8) cnt = 8;
     if (cnt > max_n) cnt = max_n;
     step = PC__DIV(total, PC_RI(cnt));
+#endif
     q = (pc_point *)pc__alloc_n(m, (size_t)cnt, sizeof *q);
     if (!q) return PC_ERR_NOMEM;
     q[0] = p[0];
@@ -1860,7 +1877,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
         }
         {
             pc_point a = p[j % np], b = p[(j + 1) % np];
-            pc_real t = seg > 0 ? PC__DIV(at - acc, seg) : 0;
+            pc_real t = seg > 0 ? PC__DIV((pc_real)(at - acc), seg) : 0;
             if (t < 0) t = 0;
             if (t > PC_REAL_ONE) t = PC_REAL_ONE;
             q[i].x = a.x + PC__MUL(t, b.x - a.x);
@@ -3160,7 +3177,17 @@ typedef struct pc__img {
 /* Profile value at image point (x, y) offset t along n. */
 static pc_real pc__profile(const pc__img *im, pc_point p, pc_point nrm, pc_real t)
 {
+#ifdef PANELCUT_FIXED
+    /* saturating: p + t n can pass 32767 at the edge of a 32767 px image
+       (the sample clamps to the window anyway) */
+    pc_real x = pc_r_add(p.x - PC_RI(im->x0), PC__MUL(t, nrm.x)), y = pc_r_add(p.y - PC_RI(im->y0), PC__MUL(t, nrm.y));
+    if (x > PC_RI(im->w)) x = PC_RI(im->w);
+    if (x < -PC_RI(1)) x = -PC_RI(1);
+    if (y > PC_RI(im->h)) y = PC_RI(im->h);
+    if (y < -PC_RI(1)) y = -PC_RI(1);
+#else
     pc_real x = p.x + PC__MUL(t, nrm.x) - PC_RI(im->x0), y = p.y + PC__MUL(t, nrm.y) - PC_RI(im->y0);
+#endif
     pc_real g = pc__sample_u8(im->g, im->w, im->h, im->stride, x, y), d;
     if (im->kind == PC_EDGE_LINE) {
         d = PC__DIV(PC_RI(im->paper) - g, PC_RI(im->paper - im->ink));
@@ -4876,17 +4903,24 @@ static pc__w pc__bz_length(const pc__wp *c0, pc__w tol)
     }
 }
 
-PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
+/* The chain's length in the wide type (Q32.32 in the fixed build: no
+   saturation below 2^31 px). */
+static pc__w pc__bz_chain_length_w(const pc_bezier *segs, int n)
 {
     pc__wp c[4];
     pc__w sum = 0;
     int i;
-    if (!segs || n < 1) return 0;
     for (i = 0; i < n; i++) {
         pc__bz_local(&segs[i], pc__wp_of(segs[i].p[0]), 0, c);
         sum += pc__bz_length(c, pc__w_q(1, 10000));
     }
-    return pc__w_to_r(sum);
+    return sum;
+}
+
+PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
+{
+    if (!segs || n < 1) return 0;
+    return pc__w_to_r(pc__bz_chain_length_w(segs, n));
 }
 /* ==== BEZIER-END */
 
@@ -7288,19 +7322,39 @@ static void pc__out_int(pc__out *o, long v)
 /* area_px: pc_panel.area, except in the fixed build where Q16.16 has
    saturated it (panels over 32767 px^2): the curves' area from its 64-bit
    sum, to 2 decimals (rounded half away from zero). */
+#ifdef PANELCUT_FIXED
+/* a Q32.32 value to 2 decimals (rounded half away from zero); 0 if too big */
+static int pc__out_w2(pc__out *o, pc__w a)
+{
+    char s[40];
+    int neg = a < 0;
+    uint64_t u = neg ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
+    uint64_t q = (u >> 32) * 100 + (((u & 0xffffffffu) * 100 + ((uint64_t)1 << 31)) >> 32);
+    if (q >= ((uint64_t)1 << 62)) return 0;
+    pc__out_mem(o, s, pc__fmt_scaled(neg ? -(int64_t)q : (int64_t)q, 2, s));
+    return 1;
+}
+#endif
+
 static void pc__out_area(pc__out *o, const pc_panel *p)
 {
 #ifdef PANELCUT_FIXED
-    if (p->n_segments > 0 && p->segments && (p->area >= PC_REAL_MAX || p->area <= -PC_REAL_MAX)) {
-        char s[40];
-        pc__w a = pc__bz_chain_area_w(p->segments, p->n_segments);
-        int neg = a < 0;
-        uint64_t u = neg ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
-        uint64_t q = (u >> 32) * 100 + (((u & 0xffffffffu) * 100 + ((uint64_t)1 << 31)) >> 32);
-        if (q < ((uint64_t)1 << 62)) { pc__out_mem(o, s, pc__fmt_scaled(neg ? -(int64_t)q : (int64_t)q, 2, s)); return; }
-    }
+    if (p->n_segments > 0 && p->segments && (p->area >= PC_REAL_MAX || p->area <= -PC_REAL_MAX) &&
+        pc__out_w2(o, pc__bz_chain_area_w(p->segments, p->n_segments))) return;
 #endif
     pc__out_real(o, p->area, 2, "null");
+}
+
+/* perimeter_px: pc_panel.perimeter, except in the fixed build where Q16.16
+   has saturated it (panels over 32767 px): the curves' length from its
+   64-bit sum. */
+static void pc__out_perimeter(pc__out *o, const pc_panel *p)
+{
+#ifdef PANELCUT_FIXED
+    if (p->n_segments > 0 && p->segments && p->perimeter >= PC_REAL_MAX &&
+        pc__out_w2(o, pc__bz_chain_length_w(p->segments, p->n_segments))) return;
+#endif
+    pc__out_real(o, p->perimeter, 2, "null");
 }
 
 /* JSON "[x, y]" at 2 decimals. */
@@ -7555,7 +7609,7 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
         pc__out_str(&o, "],\n   \"area_px\": ");
         pc__out_area(&o, p);
         pc__out_str(&o, ", \"perimeter_px\": ");
-        pc__out_real(&o, p->perimeter, 2, "null");
+        pc__out_perimeter(&o, p);
         pc__out_str(&o, "}");
     }
     pc__out_str(&o, n_panels ? "]}\n" : "]}\n");
