@@ -4463,11 +4463,20 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     }
     out->p[0] = q[s];
     out->p[3] = q[(s + m - 1) % n];
-    for (i = 1; i <= 2; i++) {
-        out->p[i].x = pc__w_to_r(pc__w_ldexp(best[i].x, k) + o.x);
-        out->p[i].y = pc__w_to_r(pc__w_ldexp(best[i].y, k) + o.y);
-    }
     *err = pc__w_ldexp(best_err, k);
+    for (i = 1; i <= 2; i++) {
+        pc__w cx = pc__w_ldexp(best[i].x, k) + o.x, cy = pc__w_ldexp(best[i].y, k) + o.y;
+#ifdef PANELCUT_FIXED
+        /* a control point Q16.16 cannot hold (|x| >= 32768: a curve near the
+           edge of a 32767 px image bulging outwards) would saturate and bend
+           the curve: the segment counts as not fitting, so it is split
+           (shorter segments keep their control points nearer the curve) */
+        pc__w lim = (pc__w)INT32_MAX * 65536;
+        if (cx >= lim || cx <= -lim || cy >= lim || cy <= -lim) *err = PC__W_MAX;
+#endif
+        out->p[i].x = pc__w_to_r(cx);
+        out->p[i].y = pc__w_to_r(cy);
+    }
     *worst = best_worst;
 }
 
