@@ -4471,8 +4471,8 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
            edge of a 32767 px image bulging outwards) would saturate and bend
            the curve: the segment counts as not fitting, so it is split
            (shorter segments keep their control points nearer the curve) */
-        pc__w lim = (pc__w)INT32_MAX * 65536;
-        if (cx >= lim || cx <= -lim || cy >= lim || cy <= -lim) *err = PC__W_MAX;
+        pc__w rlim = (pc__w)INT32_MAX * 65536;
+        if (cx >= rlim || cx <= -rlim || cy >= rlim || cy <= -rlim) *err = PC__W_MAX;
 #endif
         out->p[i].x = pc__w_to_r(cx);
         out->p[i].y = pc__w_to_r(cy);
@@ -5864,12 +5864,42 @@ static int pc__tf_uniq(int *v, int n)
 }
 
 /* Fits out's curves to pts (owned by out->boundary), given breakpoints. */
+/* Fixed build: 1 when every point of the mapped panel is inside Q16.16's
+   range (|x|, |y| < 32767.99998 px); a mapped coordinate at PC_REAL_MAX or
+   PC_REAL_MIN has saturated (the panel was mapped past the range), and the
+   panel calls give PC_ERR_RANGE instead of a clipped outline. Always 1 in
+   the float build. */
+#ifdef PANELCUT_FIXED
+static int pc__pt_in_range(pc_point p)
+{ return p.x < PC_REAL_MAX && p.x > PC_REAL_MIN && p.y < PC_REAL_MAX && p.y > PC_REAL_MIN; }
+static int pc__panel_in_range(const pc_panel *p)
+{
+    int i, k;
+    for (i = 0; i < p->n_segments; i++)
+        for (k = 0; k < 4; k++) if (!pc__pt_in_range(p->segments[i].p[k])) return 0;
+    for (i = 0; i < p->n_boundary; i++) if (!pc__pt_in_range(p->boundary[i])) return 0;
+    for (i = 0; i < p->n_darts; i++)
+        if (!pc__pt_in_range(p->darts[i].apex) || !pc__pt_in_range(p->darts[i].legs[0]) ||
+            !pc__pt_in_range(p->darts[i].legs[1])) return 0;
+    for (i = 0; i < p->n_notches; i++) if (!pc__pt_in_range(p->notches[i].at)) return 0;
+    return 1;
+}
+/* the notch's tip 4 px into the piece, saturating at the range's edge */
+static pc_point pc__notch_tip4(const pc_notch *q)
+{ return pc_point_make(pc_r_add(q->at.x, 4 * q->dir.x), pc_r_add(q->at.y, 4 * q->dir.y)); }
+#else
+static int pc__panel_in_range(const pc_panel *p) { (void)p; return 1; }
+static pc_point pc__notch_tip4(const pc_notch *q)
+{ return pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y); }
+#endif
+
 static pc_status pc__tf_refit(pc_panel *out, const pc_allocator *a, int *brk, int nb, pc_real err_max)
 {
     pc_bezier *segs = NULL;
     int nseg = 0;
     pc_real maxe = 0;
     pc_status st;
+    if (!pc__panel_in_range(out)) return PC_ERR_RANGE; /* mapped past Q16.16 */
     nb = pc__tf_uniq(brk, nb);
     st = pc_bezier_fit(out->boundary, out->n_boundary, brk, nb, err_max, a, &segs, &nseg, &maxe);
     if (st != PC_OK) return st;
@@ -5938,7 +5968,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
         if (!out->notches) { pc_panel_free(out); return PC_ERR_NOMEM; }
         for (i = 0; i < in->n_notches; i++) {
             const pc_notch *q = &in->notches[i];
-            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            pc_point tip = pc__notch_tip4(q);
             out->notches[i].at = pc_transform_apply(t, q->at);
             out->notches[i].dir = pc__notch_dir(out->notches[i].at, pc_transform_apply(t, tip), q->dir);
         }
@@ -5965,6 +5995,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
             for (i = 0; i < nb; i++) out->boundary[i] = pc_transform_apply(t, in->boundary[refl ? nb - 1 - i : i]);
             out->n_boundary = nb;
         }
+        if (!pc__panel_in_range(out)) { pc_panel_free(out); return PC_ERR_RANGE; }
         return PC_OK;
     }
     {
@@ -5989,6 +6020,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
         pc_free(a, own);
         st = pc__tf_refit(out, a, brk, nb, err_max);
         pc__free(&m, brk);
+        if (st == PC_OK && !pc__panel_in_range(out)) st = PC_ERR_RANGE;
         if (st != PC_OK) { pc_panel_free(out); return st; }
         return PC_OK;
     }
@@ -6211,7 +6243,7 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
         if (!out->notches) { st = PC_ERR_NOMEM; goto fail; }
         for (i = 0; i < in->n_notches; i++) {
             const pc_notch *q = &in->notches[i];
-            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            pc_point tip = pc__notch_tip4(q);
             int kq = pc__tf_nearest(pts, np, q->at, NULL);
             out->notches[i].at = out->boundary[kq];
             out->notches[i].dir = have_tps ? pc__notch_dir(pc_warp_apply(&tps, q->at), pc_warp_apply(&tps, tip), q->dir)
@@ -6220,6 +6252,7 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
         out->n_notches = in->n_notches;
     }
     st = pc__tf_refit(out, a, brk, nb, err_max);
+    if (st == PC_OK && !pc__panel_in_range(out)) st = PC_ERR_RANGE;
     if (st != PC_OK) goto fail;
     pc__free(&m, brk); pc__free(&m, arc_ok); pc__free(&m, arc); pc__free(&m, mk);
     pc_warp_free(&tps);
@@ -6917,9 +6950,17 @@ static void pc__sheet_job_run(void *ctx, int i)
             if (pn.boundary[j].y < by0) by0 = pn.boundary[j].y;
             if (pn.boundary[j].y > by1) by1 = pn.boundary[j].y;
         }
+#ifdef PANELCUT_FIXED
+        /* the same test without passing 32767 (a seed at the far edge of a
+           32767 px image) */
+        if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 - PC_RI(4) > PC_RI(q->x1) ||
+            by1 - PC_RI(4) > PC_RI(q->y1) || bx1 - bx0 < PC_RI(q->x1 - q->x0) / 2 ||
+            by1 - by0 < PC_RI(q->y1 - q->y0) / 2) {
+#else
         if (bx0 < PC_RI(q->x0 - 4) || by0 < PC_RI(q->y0 - 4) || bx1 > PC_RI(q->x1 + 4) ||
             by1 > PC_RI(q->y1 + 4) || (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) ||
             (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
+#endif
             pc_panel_free(&pn);
             continue;
         }
