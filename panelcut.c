@@ -1786,6 +1786,18 @@ PCDEF void pc_contour_free(pc_contour *c)
 /* ---- small geometry helpers (pc_real) ---- */
 #define PC__MUL(a, b) pc_r_mul((a), (b))
 #define PC__DIV(a, b) pc_r_div((a), (b))
+/* PC__SUBS / PC__ADDS: saturating in the fixed build (a cross product of
+   a unit vector and an image-sized offset, or a point plus an offset, can
+   pass 32767 on a 32767 px image), plain in the float build. */
+#ifdef PANELCUT_FIXED
+#define PC__SUBS(a, b) pc_r_sub((a), (b))
+#define PC__ADDS(a, b) pc_r_add((a), (b))
+#define PC__MID(a, b) ((pc_real)(((int64_t)(a) + (b)) / 2)) /* two coordinates past 16383 */
+#else
+#define PC__SUBS(a, b) ((a) - (b))
+#define PC__ADDS(a, b) ((a) + (b))
+#define PC__MID(a, b) (((a) + (b)) / 2)
+#endif
 /* pc__len: a sum of lengths or other pc_real values (a polyline's length,
    px): Q16.16 in 64 bits in the fixed build, where a pc_real sum would wrap
    past 32767; pc_real in the float build. */
@@ -3287,7 +3299,8 @@ typedef struct pc__corner { int i; pc_point at; int concave; pc_real cosang; int
 static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_point *dir)
 {
     int k, cnt = 0;
-    pc_real sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, mx, my, l;
+    pc__len sx = 0, sy = 0; /* 64-bit in the fixed build: past 255 points the sum passes 32767 */
+    pc_real sxx = 0, syy = 0, sxy = 0, mx, my, l;
     pc_point o = p[((a % n) + n) % n];
     for (k = a; k <= b; k++) {
         pc_point q = p[((k % n) + n) % n];
@@ -3295,7 +3308,7 @@ static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_
         sx += dx; sy += dy; cnt++;
     }
     if (cnt < 3) return 0;
-    mx = sx / cnt; my = sy / cnt;
+    mx = (pc_real)(sx / cnt); my = (pc_real)(sy / cnt);
 #ifdef PANELCUT_FIXED
     {   /* second moments as Q32 sums in 64 bits, then means (Q16) */
         int64_t axx = 0, ayy = 0, axy = 0;
@@ -3423,8 +3436,8 @@ typedef struct pc__quad { pc_point o, d; pc_real a, b, c; } pc__quad;
 
 static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc_point d, pc__quad *q)
 {
-    pc_real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, r0 = 0, r1 = 0, r2 = 0, det;
-    pc_real m[3][4];
+    pc__len s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, r0 = 0, r1 = 0, r2 = 0;
+    pc_real m[3][4], det;
     int k, r, c, cnt = 0;
     for (k = i0; k <= i1; k++) {
         pc_point v = p[((k % n) + n) % n];
@@ -3436,9 +3449,16 @@ static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc
         cnt++;
     }
     if (cnt < 6) return 0;
-    m[0][0] = s0; m[0][1] = s1; m[0][2] = s2; m[0][3] = r0;
-    m[1][0] = s1; m[1][1] = s2; m[1][2] = s3; m[1][3] = r1;
-    m[2][0] = s2; m[2][1] = s3; m[2][2] = s4; m[2][3] = r2;
+#ifdef PANELCUT_FIXED
+    { /* sums in 64 bits: past Q16.16 (long legs: t^4 passes 32767 at 861 px
+         from o) there is no quadratic fit and the legs meet as lines */
+        const pc__len lim = PC_REAL_MAX, v[8] = { s0, s1, s2, s3, s4, r0, r1, r2 };
+        for (k = 0; k < 8; k++) if (v[k] >= lim || v[k] <= -lim) return 0;
+    }
+#endif
+    m[0][0] = (pc_real)s0; m[0][1] = (pc_real)s1; m[0][2] = (pc_real)s2; m[0][3] = (pc_real)r0;
+    m[1][0] = (pc_real)s1; m[1][1] = (pc_real)s2; m[1][2] = (pc_real)s3; m[1][3] = (pc_real)r1;
+    m[2][0] = (pc_real)s2; m[2][1] = (pc_real)s3; m[2][2] = (pc_real)s4; m[2][3] = (pc_real)r2;
     for (c = 0; c < 3; c++) {     /* Gauss-Jordan with partial pivoting */
         int piv = c;
         for (r = c + 1; r < 3; r++) if (pc_r_abs(m[r][c]) > pc_r_abs(m[piv][c])) piv = r;
@@ -3500,7 +3520,7 @@ static int pc__quad_meet(const pc__quad *qa, const pc__quad *qb, pc_point *x)
     {
         pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
         if (pc__hypot(pc_r_sub(pa.x, pb.x), pc_r_sub(pa.y, pb.y)) > PC_RQ(1, 2)) return 0;
-        x->x = (pa.x + pb.x) / 2; x->y = (pa.y + pb.y) / 2;
+        x->x = PC__MID(pa.x, pb.x); x->y = PC__MID(pa.y, pb.y);
     }
     return 1;
 }
@@ -3888,22 +3908,22 @@ static int pc__ray_hit(const pc_point *z, int n, const pc_real *cb, pc_point o, 
            rounding out of it) */
         for (k = 0; k < 4; k++) {
             pc_real sx = b[k & 1 ? 2 : 0] - o.x, sy = b[k & 2 ? 3 : 1] - o.y;
-            pc_real sd = PC__MUL(d.x, sy) - PC__MUL(d.y, sx);
+            pc_real sd = PC__SUBS(PC__MUL(d.x, sy), PC__MUL(d.y, sx));
             if (sd > eps) pos++;
             else if (sd < -eps) neg++;
         }
         if (pos == 4 || neg == 4) continue;
-        sa = PC__MUL(d.x, z[c * PC__CHUNK].y - o.y) - PC__MUL(d.y, z[c * PC__CHUNK].x - o.x);
+        sa = PC__SUBS(PC__MUL(d.x, z[c * PC__CHUNK].y - o.y), PC__MUL(d.y, z[c * PC__CHUNK].x - o.x));
         for (i = c * PC__CHUNK; i < e; i++) {
             pc_point a = z[i], q = z[(i + 1) % n];
             pc_real ex = q.x - a.x, ey = q.y - a.y, den, t, u;
-            sb = PC__MUL(d.x, q.y - o.y) - PC__MUL(d.y, q.x - o.x);
+            sb = PC__SUBS(PC__MUL(d.x, q.y - o.y), PC__MUL(d.y, q.x - o.x));
             if ((sa > eps && sb > eps) || (sa < -eps && sb < -eps)) { sa = sb; continue; }
             sa = sb;
             den = PC__MUL(d.x, ey) - PC__MUL(d.y, ex);
             if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
-            t = PC__DIV(PC__MUL(a.x - o.x, ey) - PC__MUL(a.y - o.y, ex), den);
-            u = PC__DIV(PC__MUL(a.x - o.x, d.y) - PC__MUL(a.y - o.y, d.x), den);
+            t = PC__DIV(PC__SUBS(PC__MUL(a.x - o.x, ey), PC__MUL(a.y - o.y, ex)), den);
+            u = PC__DIV(PC__SUBS(PC__MUL(a.x - o.x, d.y), PC__MUL(a.y - o.y, d.x)), den);
             if (t <= 0 || u < 0 || u > PC_RI(1)) continue;
             if (t < bt) { bt = t; best = i; }
         }
