@@ -103,6 +103,34 @@
 
    Limits
      Image sides 1..PANELCUT_MAX_SIDE; channels 1..4; Gaussian sigma 0.5..32.
+     Size limits of the fixed build (PANELCUT_FIXED; tests/test_fixed_limits.c):
+     - images up to 32767 x 32767 px (PC_MAX_SIDE, memory permitting); a
+       side of 32768 or more is PC_ERR_SIZE (pc_image_check, every call
+       that takes an image). Q16.16 holds |v| < 32768, so every pixel
+       coordinate fits.
+     - a panel is handled in full when its outline, boundary and curve
+       control points lie within +-32767 px, i.e. any panel inside such an
+       image: tested with a 32727 px long panel on a 32767 px image and a
+       panel filling a 32767 px square (perimeter 131 064 px, area
+       1.07e9 px^2). Lengths (boundary resampling, arc lengths, perimeter)
+       are summed in 64 bits (exact to 2^31 px), areas in Q32.32 (to 2^31
+       px^2, a 46 340 px square), line and quadratic side fits in 64 bits.
+       pc_bezier_fit splits a segment whose control point Q16.16 cannot
+       hold (a curve near the range's edge bulging outwards); when a split
+       is impossible, PC_ERR_LIMIT.
+     - pc_panel.area and pc_panel.perimeter are pc_real: they saturate at
+       PC_REAL_MAX (32767.99) past 32767 px^2 (a 181 px square) / 32767 px;
+       so do pc_bezier_chain_area / _length. pc_write_json's "area_px" and
+       "perimeter_px" are exact beyond that (from the 64-bit sums).
+     - pc_panel_transform and pc_panel_warp give PC_ERR_RANGE when the
+       mapped panel leaves +-32767 px (instead of a clipped outline);
+       pc_transform_apply saturates.
+     - the writers take an outline of at most 2^20 fine samples (a
+       perimeter of 330 000 px at worst, ~996 000 px with control points
+       at thirds); past it PC_ERR_LIMIT before writing (both builds).
+     - bodies: mm up to 32767 per coordinate; girths saturate past 32767 mm.
+     The float build has none of these limits but the image side and the
+     writers' sample cap.
 
    Version history
      0.1.0  first release: kernels, extraction, JSON/SVG writers.
@@ -508,7 +536,9 @@ PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int 
    breaks NULL with n_breaks > 0, a break index outside 0..n-1;
    PC_ERR_SIZE: n < 2 or n > 2^20; PC_ERR_RANGE: err_max < 0;
    PC_ERR_DEGENERATE: fewer than 2 distinct points; PC_ERR_LIMIT: the
-   segment or iteration cap was reached. */
+   segment or iteration cap was reached. Fixed build: a segment whose
+   control point would pass +-32767 px (Q16.16) is split instead of
+   saturated; PC_ERR_LIMIT when that cannot be done. */
 PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int n_breaks,
                               pc_real err_max, const pc_allocator *a,
                               pc_bezier **segs, int *n_segs, pc_real *max_error);
@@ -525,11 +555,13 @@ PCDEF pc_status pc_bezier_sample(const pc_bezier *segs, int n_segs, pc_real spac
 /* Exact signed area (px^2) of the closed chain by Green's theorem on the
    cubics: positive for clockwise on screen (y down). In the fixed build
    the result saturates at PC_REAL_MAX (~32767 px^2; pc_write_json then
-   writes the curves' exact area from the 64-bit sum). 0 for NULL / n < 1. */
+   writes the curves' exact area from the 64-bit sum, valid to 2^31 px^2).
+   0 for NULL / n < 1. */
 PCDEF pc_real pc_bezier_chain_area(const pc_bezier *segs, int n);
 /* Arc length (px) of the chain by adaptive subdivision (Gravesen's
    chord/polygon estimate, relative accuracy far below 1e-4). Saturates at
-   PC_REAL_MAX in the fixed build. 0 for NULL / n < 1. */
+   PC_REAL_MAX (32767 px) in the fixed build (pc_write_json's perimeter_px
+   is then the exact 64-bit sum). 0 for NULL / n < 1. */
 PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n);
 
 /* ==== Transforms (section 3 of the paper) */
@@ -603,7 +635,8 @@ PCDEF pc_status pc_transform_compose(const pc_transform *a, const pc_transform *
    Projective: the dense boundary (or, without one, the curves sampled at
    0.5 px) is mapped and refitted with pc_bezier_fit at err_max (px, 0 = 0.5;
    breakpoints at the mapped segment ends); darts mapped pointwise. out is
-   allocated with a (NULL = malloc) and freed by pc_panel_free. */
+   allocated with a (NULL = malloc) and freed by pc_panel_free.
+   PC_ERR_RANGE (fixed build) when a mapped point leaves +-32767 px. */
 PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc_real err_max,
                                    const pc_allocator *a, pc_panel *out);
 
@@ -635,7 +668,8 @@ PCDEF void pc_warp_free(pc_warp *w);
    use the thin-plate spline (n >= 3). The mapped outline is refitted with
    pc_bezier_fit at err_max (0 = 0.5 px), breakpoints at the landmarks. The
    outline is the panel's curves sampled at 0.5 px, or its boundary when it
-   has no curves. Errors as pc_warp_fit, plus PC_ERR_ARG n < 2. */
+   has no curves. Errors as pc_warp_fit, plus PC_ERR_ARG n < 2, and
+   PC_ERR_RANGE (fixed build) when the mapped panel leaves +-32767 px. */
 PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_point *dst, int n,
                               pc_real err_max, const pc_allocator *a, pc_panel *out);
 
