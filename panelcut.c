@@ -1786,16 +1786,15 @@ PCDEF void pc_contour_free(pc_contour *c)
 /* ---- small geometry helpers (pc_real) ---- */
 #define PC__MUL(a, b) pc_r_mul((a), (b))
 #define PC__DIV(a, b) pc_r_div((a), (b))
-/* PC__SUBS / PC__ADDS: saturating in the fixed build (a cross product of
-   a unit vector and an image-sized offset, or a point plus an offset, can
-   pass 32767 on a 32767 px image), plain in the float build. */
+/* PC__SUBS: saturating in the fixed build (a cross product of a unit
+   vector and an image-sized offset can pass 32767 on a 32767 px image);
+   PC__MID: the midpoint of two coordinates without overflow. Plain in the
+   float build. */
 #ifdef PANELCUT_FIXED
 #define PC__SUBS(a, b) pc_r_sub((a), (b))
-#define PC__ADDS(a, b) pc_r_add((a), (b))
 #define PC__MID(a, b) ((pc_real)(((int64_t)(a) + (b)) / 2)) /* two coordinates past 16383 */
 #else
 #define PC__SUBS(a, b) ((a) - (b))
-#define PC__ADDS(a, b) ((a) + (b))
 #define PC__MID(a, b) (((a) + (b)) / 2)
 #endif
 /* pc__len: a sum of lengths or other pc_real values (a polyline's length,
