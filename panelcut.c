@@ -1786,6 +1786,25 @@ PCDEF void pc_contour_free(pc_contour *c)
 /* ---- small geometry helpers (pc_real) ---- */
 #define PC__MUL(a, b) pc_r_mul((a), (b))
 #define PC__DIV(a, b) pc_r_div((a), (b))
+/* PC__SUBS: saturating in the fixed build (a cross product of a unit
+   vector and an image-sized offset can pass 32767 on a 32767 px image);
+   PC__MID: the midpoint of two coordinates without overflow. Plain in the
+   float build. */
+#ifdef PANELCUT_FIXED
+#define PC__SUBS(a, b) pc_r_sub((a), (b))
+#define PC__MID(a, b) ((pc_real)(((int64_t)(a) + (b)) / 2)) /* two coordinates past 16383 */
+#else
+#define PC__SUBS(a, b) ((a) - (b))
+#define PC__MID(a, b) (((a) + (b)) / 2)
+#endif
+/* pc__len: a sum of lengths or other pc_real values (a polyline's length,
+   px): Q16.16 in 64 bits in the fixed build, where a pc_real sum would wrap
+   past 32767; pc_real in the float build. */
+#ifdef PANELCUT_FIXED
+typedef int64_t pc__len;
+#else
+typedef pc_real pc__len;
+#endif
 
 static pc_real pc__hypot(pc_real dx, pc_real dy)
 {
@@ -1836,7 +1855,8 @@ static pc_real pc__sample_r(const pc_real *f, int w, int h, pc_real x, pc_real y
 static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real spacing, int max_n)
 {
     pc_point *p = *pts, *q;
-    pc_real total = 0, step, at, seg, acc;
+    pc__len total = 0, at, acc;
+    pc_real step, seg;
     int i, j, cnt, np = *n;
     if (np < 3) return PC_ERR_DEGENERATE;
     for (i = 0; i < np; i++) {
@@ -1844,10 +1864,18 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
         total += pc__hypot(b.x - a.x, b.y - a.y);
     }
     if (total <= PC_RI(3)) return PC_ERR_DEGENERATE;
+#ifdef PANELCUT_FIXED
+    /* the length in 64 bits: a boundary past 32767 px would wrap Q16.16 */
+    cnt = spacing > 0 && total / spacing < (int64_t)max_n ? (int)(total / spacing) : max_n;
+    if (cnt < 8) cnt = 8;
+    if (cnt > max_n) cnt = max_n;
+    step = (pc_real)(total / cnt);
+#else
     cnt = pc_r_floor(PC__DIV(total, spacing));
     if (cnt < 8) cnt = 8;
     if (cnt > max_n) cnt = max_n;
     step = PC__DIV(total, PC_RI(cnt));
+#endif
     q = (pc_point *)pc__alloc_n(m, (size_t)cnt, sizeof *q);
     if (!q) return PC_ERR_NOMEM;
     q[0] = p[0];
@@ -1860,7 +1888,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
         }
         {
             pc_point a = p[j % np], b = p[(j + 1) % np];
-            pc_real t = seg > 0 ? PC__DIV(at - acc, seg) : 0;
+            pc_real t = seg > 0 ? PC__DIV((pc_real)(at - acc), seg) : 0;
             if (t < 0) t = 0;
             if (t > PC_REAL_ONE) t = PC_REAL_ONE;
             q[i].x = a.x + PC__MUL(t, b.x - a.x);
@@ -3160,7 +3188,17 @@ typedef struct pc__img {
 /* Profile value at image point (x, y) offset t along n. */
 static pc_real pc__profile(const pc__img *im, pc_point p, pc_point nrm, pc_real t)
 {
+#ifdef PANELCUT_FIXED
+    /* saturating: p + t n can pass 32767 at the edge of a 32767 px image
+       (the sample clamps to the window anyway) */
+    pc_real x = pc_r_add(p.x - PC_RI(im->x0), PC__MUL(t, nrm.x)), y = pc_r_add(p.y - PC_RI(im->y0), PC__MUL(t, nrm.y));
+    if (x > PC_RI(im->w)) x = PC_RI(im->w);
+    if (x < -PC_RI(1)) x = -PC_RI(1);
+    if (y > PC_RI(im->h)) y = PC_RI(im->h);
+    if (y < -PC_RI(1)) y = -PC_RI(1);
+#else
     pc_real x = p.x + PC__MUL(t, nrm.x) - PC_RI(im->x0), y = p.y + PC__MUL(t, nrm.y) - PC_RI(im->y0);
+#endif
     pc_real g = pc__sample_u8(im->g, im->w, im->h, im->stride, x, y), d;
     if (im->kind == PC_EDGE_LINE) {
         d = PC__DIV(PC_RI(im->paper) - g, PC_RI(im->paper - im->ink));
@@ -3260,7 +3298,8 @@ typedef struct pc__corner { int i; pc_point at; int concave; pc_real cosang; int
 static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_point *dir)
 {
     int k, cnt = 0;
-    pc_real sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, mx, my, l;
+    pc__len sx = 0, sy = 0; /* 64-bit in the fixed build: past 255 points the sum passes 32767 */
+    pc_real sxx = 0, syy = 0, sxy = 0, mx, my, l;
     pc_point o = p[((a % n) + n) % n];
     for (k = a; k <= b; k++) {
         pc_point q = p[((k % n) + n) % n];
@@ -3268,7 +3307,7 @@ static int pc__fit_line(const pc_point *p, int n, int a, int b, pc_point *c, pc_
         sx += dx; sy += dy; cnt++;
     }
     if (cnt < 3) return 0;
-    mx = sx / cnt; my = sy / cnt;
+    mx = (pc_real)(sx / cnt); my = (pc_real)(sy / cnt);
 #ifdef PANELCUT_FIXED
     {   /* second moments as Q32 sums in 64 bits, then means (Q16) */
         int64_t axx = 0, ayy = 0, axy = 0;
@@ -3396,8 +3435,8 @@ typedef struct pc__quad { pc_point o, d; pc_real a, b, c; } pc__quad;
 
 static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc_point d, pc__quad *q)
 {
-    pc_real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, r0 = 0, r1 = 0, r2 = 0, det;
-    pc_real m[3][4];
+    pc__len s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, r0 = 0, r1 = 0, r2 = 0;
+    pc_real m[3][4], det;
     int k, r, c, cnt = 0;
     for (k = i0; k <= i1; k++) {
         pc_point v = p[((k % n) + n) % n];
@@ -3409,9 +3448,16 @@ static int pc__fit_quad(const pc_point *p, int n, int i0, int i1, pc_point o, pc
         cnt++;
     }
     if (cnt < 6) return 0;
-    m[0][0] = s0; m[0][1] = s1; m[0][2] = s2; m[0][3] = r0;
-    m[1][0] = s1; m[1][1] = s2; m[1][2] = s3; m[1][3] = r1;
-    m[2][0] = s2; m[2][1] = s3; m[2][2] = s4; m[2][3] = r2;
+#ifdef PANELCUT_FIXED
+    { /* sums in 64 bits: past Q16.16 (long legs: t^4 passes 32767 at 861 px
+         from o) there is no quadratic fit and the legs meet as lines */
+        const pc__len lim = PC_REAL_MAX, v[8] = { s0, s1, s2, s3, s4, r0, r1, r2 };
+        for (k = 0; k < 8; k++) if (v[k] >= lim || v[k] <= -lim) return 0;
+    }
+#endif
+    m[0][0] = (pc_real)s0; m[0][1] = (pc_real)s1; m[0][2] = (pc_real)s2; m[0][3] = (pc_real)r0;
+    m[1][0] = (pc_real)s1; m[1][1] = (pc_real)s2; m[1][2] = (pc_real)s3; m[1][3] = (pc_real)r1;
+    m[2][0] = (pc_real)s2; m[2][1] = (pc_real)s3; m[2][2] = (pc_real)s4; m[2][3] = (pc_real)r2;
     for (c = 0; c < 3; c++) {     /* Gauss-Jordan with partial pivoting */
         int piv = c;
         for (r = c + 1; r < 3; r++) if (pc_r_abs(m[r][c]) > pc_r_abs(m[piv][c])) piv = r;
@@ -3473,7 +3519,7 @@ static int pc__quad_meet(const pc__quad *qa, const pc__quad *qb, pc_point *x)
     {
         pc_point pa = pc__quad_at(qa, ta), pb = pc__quad_at(qb, tb);
         if (pc__hypot(pc_r_sub(pa.x, pb.x), pc_r_sub(pa.y, pb.y)) > PC_RQ(1, 2)) return 0;
-        x->x = (pa.x + pb.x) / 2; x->y = (pa.y + pb.y) / 2;
+        x->x = PC__MID(pa.x, pb.x); x->y = PC__MID(pa.y, pb.y);
     }
     return 1;
 }
@@ -3993,22 +4039,22 @@ static int pc__ray_hit(const pc_point *z, int n, const pc_real *cb, pc_point o, 
            rounding out of it) */
         for (k = 0; k < 4; k++) {
             pc_real sx = b[k & 1 ? 2 : 0] - o.x, sy = b[k & 2 ? 3 : 1] - o.y;
-            pc_real sd = PC__MUL(d.x, sy) - PC__MUL(d.y, sx);
+            pc_real sd = PC__SUBS(PC__MUL(d.x, sy), PC__MUL(d.y, sx));
             if (sd > eps) pos++;
             else if (sd < -eps) neg++;
         }
         if (pos == 4 || neg == 4) continue;
-        sa = PC__MUL(d.x, z[c * PC__CHUNK].y - o.y) - PC__MUL(d.y, z[c * PC__CHUNK].x - o.x);
+        sa = PC__SUBS(PC__MUL(d.x, z[c * PC__CHUNK].y - o.y), PC__MUL(d.y, z[c * PC__CHUNK].x - o.x));
         for (i = c * PC__CHUNK; i < e; i++) {
             pc_point a = z[i], q = z[(i + 1) % n];
             pc_real ex = q.x - a.x, ey = q.y - a.y, den, t, u;
-            sb = PC__MUL(d.x, q.y - o.y) - PC__MUL(d.y, q.x - o.x);
+            sb = PC__SUBS(PC__MUL(d.x, q.y - o.y), PC__MUL(d.y, q.x - o.x));
             if ((sa > eps && sb > eps) || (sa < -eps && sb < -eps)) { sa = sb; continue; }
             sa = sb;
             den = PC__MUL(d.x, ey) - PC__MUL(d.y, ex);
             if (pc_r_abs(den) < PC_RQ(1, 1000)) continue;
-            t = PC__DIV(PC__MUL(a.x - o.x, ey) - PC__MUL(a.y - o.y, ex), den);
-            u = PC__DIV(PC__MUL(a.x - o.x, d.y) - PC__MUL(a.y - o.y, d.x), den);
+            t = PC__DIV(PC__SUBS(PC__MUL(a.x - o.x, ey), PC__MUL(a.y - o.y, ex)), den);
+            u = PC__DIV(PC__SUBS(PC__MUL(a.x - o.x, d.y), PC__MUL(a.y - o.y, d.x)), den);
             if (t <= 0 || u < 0 || u > PC_RI(1)) continue;
             if (t < bt) { bt = t; best = i; }
         }
@@ -4568,11 +4614,20 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     }
     out->p[0] = q[s];
     out->p[3] = q[(s + m - 1) % n];
-    for (i = 1; i <= 2; i++) {
-        out->p[i].x = pc__w_to_r(pc__w_ldexp(best[i].x, k) + o.x);
-        out->p[i].y = pc__w_to_r(pc__w_ldexp(best[i].y, k) + o.y);
-    }
     *err = pc__w_ldexp(best_err, k);
+    for (i = 1; i <= 2; i++) {
+        pc__w cx = pc__w_ldexp(best[i].x, k) + o.x, cy = pc__w_ldexp(best[i].y, k) + o.y;
+#ifdef PANELCUT_FIXED
+        /* a control point Q16.16 cannot hold (|x| >= 32768: a curve near the
+           edge of a 32767 px image bulging outwards) would saturate and bend
+           the curve: the segment counts as not fitting, so it is split
+           (shorter segments keep their control points nearer the curve) */
+        pc__w rlim = (pc__w)INT32_MAX * 65536;
+        if (cx >= rlim || cx <= -rlim || cy >= rlim || cy <= -rlim) *err = PC__W_MAX;
+#endif
+        out->p[i].x = pc__w_to_r(cx);
+        out->p[i].y = pc__w_to_r(cy);
+    }
     *worst = best_worst;
     if (m >= 3 && best_worst >= 1) {
         /* a handle longer than the chord lets the curve loop between the
@@ -5021,17 +5076,24 @@ static pc__w pc__bz_length(const pc__wp *c0, pc__w tol)
     }
 }
 
-PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
+/* The chain's length in the wide type (Q32.32 in the fixed build: no
+   saturation below 2^31 px). */
+static pc__w pc__bz_chain_length_w(const pc_bezier *segs, int n)
 {
     pc__wp c[4];
     pc__w sum = 0;
     int i;
-    if (!segs || n < 1) return 0;
     for (i = 0; i < n; i++) {
         pc__bz_local(&segs[i], pc__wp_of(segs[i].p[0]), 0, c);
         sum += pc__bz_length(c, pc__w_q(1, 10000));
     }
-    return pc__w_to_r(sum);
+    return sum;
+}
+
+PCDEF pc_real pc_bezier_chain_length(const pc_bezier *segs, int n)
+{
+    if (!segs || n < 1) return 0;
+    return pc__w_to_r(pc__bz_chain_length_w(segs, n));
 }
 /* ==== BEZIER-END */
 
@@ -5966,12 +6028,42 @@ static int pc__tf_uniq(int *v, int n)
 }
 
 /* Fits out's curves to pts (owned by out->boundary), given breakpoints. */
+/* Fixed build: 1 when every point of the mapped panel is inside Q16.16's
+   range (|x|, |y| < 32767.99998 px); a mapped coordinate at PC_REAL_MAX or
+   PC_REAL_MIN has saturated (the panel was mapped past the range), and the
+   panel calls give PC_ERR_RANGE instead of a clipped outline. Always 1 in
+   the float build. */
+#ifdef PANELCUT_FIXED
+static int pc__pt_in_range(pc_point p)
+{ return p.x < PC_REAL_MAX && p.x > PC_REAL_MIN && p.y < PC_REAL_MAX && p.y > PC_REAL_MIN; }
+static int pc__panel_in_range(const pc_panel *p)
+{
+    int i, k;
+    for (i = 0; i < p->n_segments; i++)
+        for (k = 0; k < 4; k++) if (!pc__pt_in_range(p->segments[i].p[k])) return 0;
+    for (i = 0; i < p->n_boundary; i++) if (!pc__pt_in_range(p->boundary[i])) return 0;
+    for (i = 0; i < p->n_darts; i++)
+        if (!pc__pt_in_range(p->darts[i].apex) || !pc__pt_in_range(p->darts[i].legs[0]) ||
+            !pc__pt_in_range(p->darts[i].legs[1])) return 0;
+    for (i = 0; i < p->n_notches; i++) if (!pc__pt_in_range(p->notches[i].at)) return 0;
+    return 1;
+}
+/* the notch's tip 4 px into the piece, saturating at the range's edge */
+static pc_point pc__notch_tip4(const pc_notch *q)
+{ return pc_point_make(pc_r_add(q->at.x, 4 * q->dir.x), pc_r_add(q->at.y, 4 * q->dir.y)); }
+#else
+static int pc__panel_in_range(const pc_panel *p) { (void)p; return 1; }
+static pc_point pc__notch_tip4(const pc_notch *q)
+{ return pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y); }
+#endif
+
 static pc_status pc__tf_refit(pc_panel *out, const pc_allocator *a, int *brk, int nb, pc_real err_max)
 {
     pc_bezier *segs = NULL;
     int nseg = 0;
     pc_real maxe = 0;
     pc_status st;
+    if (!pc__panel_in_range(out)) return PC_ERR_RANGE; /* mapped past Q16.16 */
     nb = pc__tf_uniq(brk, nb);
     st = pc_bezier_fit(out->boundary, out->n_boundary, brk, nb, err_max, a, &segs, &nseg, &maxe);
     if (st != PC_OK) return st;
@@ -6040,7 +6132,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
         if (!out->notches) { pc_panel_free(out); return PC_ERR_NOMEM; }
         for (i = 0; i < in->n_notches; i++) {
             const pc_notch *q = &in->notches[i];
-            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            pc_point tip = pc__notch_tip4(q);
             out->notches[i].at = pc_transform_apply(t, q->at);
             out->notches[i].dir = pc__notch_dir(out->notches[i].at, pc_transform_apply(t, tip), q->dir);
         }
@@ -6067,6 +6159,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
             for (i = 0; i < nb; i++) out->boundary[i] = pc_transform_apply(t, in->boundary[refl ? nb - 1 - i : i]);
             out->n_boundary = nb;
         }
+        if (!pc__panel_in_range(out)) { pc_panel_free(out); return PC_ERR_RANGE; }
         return PC_OK;
     }
     {
@@ -6091,6 +6184,7 @@ PCDEF pc_status pc_panel_transform(const pc_panel *in, const pc_transform *t, pc
         pc_free(a, own);
         st = pc__tf_refit(out, a, brk, nb, err_max);
         pc__free(&m, brk);
+        if (st == PC_OK && !pc__panel_in_range(out)) st = PC_ERR_RANGE;
         if (st != PC_OK) { pc_panel_free(out); return st; }
         return PC_OK;
     }
@@ -6313,7 +6407,7 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
         if (!out->notches) { st = PC_ERR_NOMEM; goto fail; }
         for (i = 0; i < in->n_notches; i++) {
             const pc_notch *q = &in->notches[i];
-            pc_point tip = pc_point_make(q->at.x + 4 * q->dir.x, q->at.y + 4 * q->dir.y);
+            pc_point tip = pc__notch_tip4(q);
             int kq = pc__tf_nearest(pts, np, q->at, NULL);
             out->notches[i].at = out->boundary[kq];
             out->notches[i].dir = have_tps ? pc__notch_dir(pc_warp_apply(&tps, q->at), pc_warp_apply(&tps, tip), q->dir)
@@ -6322,6 +6416,7 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
         out->n_notches = in->n_notches;
     }
     st = pc__tf_refit(out, a, brk, nb, err_max);
+    if (st == PC_OK && !pc__panel_in_range(out)) st = PC_ERR_RANGE;
     if (st != PC_OK) goto fail;
     pc__free(&m, brk); pc__free(&m, arc_ok); pc__free(&m, arc); pc__free(&m, mk);
     pc_warp_free(&tps);
@@ -6996,7 +7091,7 @@ static void pc__sheet_job_run(void *ctx, int i)
     for (tries = 0; tries < 10; tries++) {
         pc_point ck;
         pc_panel pn;
-        int j;
+        int j, tx, ty;
         pc_real bx0, by0, bx1, by1;
         if (!pc__sheet_click(J->s, q->c, J->fill, tries, J->max_run, &ck)) continue;
         bx->click = ck;
@@ -7022,10 +7117,13 @@ static void pc__sheet_job_run(void *ctx, int i)
         }
         /* the seed's ink may miss a piece's edge by a few percent (a cut
            piece's shadowed or printed edge falls below the sheet's
-           threshold): 4 px plus an eighth of the seed's side */
-        if (bx0 < PC_RI(q->x0 - 4 - (q->x1 - q->x0) / 8) || by0 < PC_RI(q->y0 - 4 - (q->y1 - q->y0) / 8) ||
-            bx1 > PC_RI(q->x1 + 4 + (q->x1 - q->x0) / 8) || by1 > PC_RI(q->y1 + 4 + (q->y1 - q->y0) / 8) ||
-            (bx1 - bx0) * 2 < PC_RI(q->x1 - q->x0) || (by1 - by0) * 2 < PC_RI(q->y1 - q->y0)) {
+           threshold): 4 px plus an eighth of the seed's side; written
+           without passing 32767 (a seed at the far edge of a 32767 px
+           image in the fixed build) */
+        tx = 4 + (q->x1 - q->x0) / 8; ty = 4 + (q->y1 - q->y0) / 8;
+        if (bx0 < PC_RI(q->x0 - tx) || by0 < PC_RI(q->y0 - ty) || bx1 - PC_RI(tx) > PC_RI(q->x1) ||
+            by1 - PC_RI(ty) > PC_RI(q->y1) || bx1 - bx0 < PC_RI(q->x1 - q->x0) / 2 ||
+            by1 - by0 < PC_RI(q->y1 - q->y0) / 2) {
             pc_panel_free(&pn);
             continue;
         }
@@ -7437,19 +7535,39 @@ static void pc__out_int(pc__out *o, long v)
 /* area_px: pc_panel.area, except in the fixed build where Q16.16 has
    saturated it (panels over 32767 px^2): the curves' area from its 64-bit
    sum, to 2 decimals (rounded half away from zero). */
+#ifdef PANELCUT_FIXED
+/* a Q32.32 value to 2 decimals (rounded half away from zero); 0 if too big */
+static int pc__out_w2(pc__out *o, pc__w a)
+{
+    char s[40];
+    int neg = a < 0;
+    uint64_t u = neg ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
+    uint64_t q = (u >> 32) * 100 + (((u & 0xffffffffu) * 100 + ((uint64_t)1 << 31)) >> 32);
+    if (q >= ((uint64_t)1 << 62)) return 0;
+    pc__out_mem(o, s, pc__fmt_scaled(neg ? -(int64_t)q : (int64_t)q, 2, s));
+    return 1;
+}
+#endif
+
 static void pc__out_area(pc__out *o, const pc_panel *p)
 {
 #ifdef PANELCUT_FIXED
-    if (p->n_segments > 0 && p->segments && (p->area >= PC_REAL_MAX || p->area <= -PC_REAL_MAX)) {
-        char s[40];
-        pc__w a = pc__bz_chain_area_w(p->segments, p->n_segments);
-        int neg = a < 0;
-        uint64_t u = neg ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
-        uint64_t q = (u >> 32) * 100 + (((u & 0xffffffffu) * 100 + ((uint64_t)1 << 31)) >> 32);
-        if (q < ((uint64_t)1 << 62)) { pc__out_mem(o, s, pc__fmt_scaled(neg ? -(int64_t)q : (int64_t)q, 2, s)); return; }
-    }
+    if (p->n_segments > 0 && p->segments && (p->area >= PC_REAL_MAX || p->area <= -PC_REAL_MAX) &&
+        pc__out_w2(o, pc__bz_chain_area_w(p->segments, p->n_segments))) return;
 #endif
     pc__out_real(o, p->area, 2, "null");
+}
+
+/* perimeter_px: pc_panel.perimeter, except in the fixed build where Q16.16
+   has saturated it (panels over 32767 px): the curves' length from its
+   64-bit sum. */
+static void pc__out_perimeter(pc__out *o, const pc_panel *p)
+{
+#ifdef PANELCUT_FIXED
+    if (p->n_segments > 0 && p->segments && p->perimeter >= PC_REAL_MAX &&
+        pc__out_w2(o, pc__bz_chain_length_w(p->segments, p->n_segments))) return;
+#endif
+    pc__out_real(o, p->perimeter, 2, "null");
 }
 
 /* JSON "[x, y]" at 2 decimals. */
@@ -7704,7 +7822,7 @@ PCDEF pc_status pc_write_json(const pc_sheet_info *sheet, const pc_panel *panels
         pc__out_str(&o, "],\n   \"area_px\": ");
         pc__out_area(&o, p);
         pc__out_str(&o, ", \"perimeter_px\": ");
-        pc__out_real(&o, p->perimeter, 2, "null");
+        pc__out_perimeter(&o, p);
         pc__out_str(&o, "}");
     }
     pc__out_str(&o, n_panels ? "]}\n" : "]}\n");
