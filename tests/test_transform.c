@@ -297,11 +297,130 @@ TEST(projective_refit_adds_at_most_err_max)
 }
 
 /* ---- landmark warps on patterns-dev/resize.json ------------------------ */
+/* mean_t2p of pct_score_panel(B, m, n) (the mean distance from B's true
+   outline points to the closed polyline m), computed alone: the same grid
+   over m, the same queries summed in the same order, so the same double;
+   1e9 where pct_score_panel fails. The symmetric half (a grid over B's full
+   outline per call), the maxima and the percentiles it also computes are
+   not used here and were 99 % of this test's time (53 min under memcheck). */
 static double score_pts(const pct_tpanel *B, const pct_pt *m, int n)
 {
-    pct_score s;
-    if (pct_score_panel(B, m, n, NULL, 0, &s)) return 1e9;
-    return s.mean_t2p;
+    pct_seggrid g;
+    double sum = 0;
+    int i, nt = B->n_outline;
+    if (nt < 1 || n < 1 || pct_seggrid_build(&g, m, n)) return 1e9;
+    for (i = 0; i < nt; i++) sum += pct_seggrid_dist(&g, B->outline[i], NULL);
+    pct_seggrid_free(&g);
+    return sum / nt;
+}
+
+/* A search that keeps only a score below `bound` needs the exact figure
+   for those alone. The distance to m is 1-Lipschitz, so from the exact
+   distances at every SCORE_K-th point of B (samples), each other point j
+   has d_j >= d_s - |q_j - q_s| for its samples s before and after: a lower
+   bound on the sum. While the exact sum runs (in the same order, so the
+   same double as score_pts), its partial sum plus the lower bound of the
+   points still to come is checked every 64 points; once it exceeds
+   bound * nt (with a 1e-9 relative margin, far above the rounding of these
+   sums), the score is known to be >= bound and that figure is returned
+   (never kept). Any score below bound is exact. */
+#define SCORE_K 16
+#define SCORE_K0 64               /* a first, coarser bound (every 4th sample) */
+typedef struct score_ctx {
+    const pct_tpanel *B;
+    double *gap_prev, *gap_next;  /* |q_j - q_s| to the samples before/after j (per B) */
+    double *gap0_prev, *gap0_next; /* the same for the coarse samples */
+    double *ds, *lb_suffix;       /* per call: sample distances, suffix sums of the bounds */
+} score_ctx;
+
+/* The lower bound of the sum from the coarse samples alone (every
+   SCORE_K0-th point, already in c->ds). */
+static double score_coarse_bound(const score_ctx *c)
+{
+    int i, nt = c->B->n_outline;
+    double sum = 0;
+    for (i = 0; i < nt; i++) {
+        int s = i / SCORE_K0 * SCORE_K0, sn = s + SCORE_K0 < nt ? s + SCORE_K0 : 0;
+        double lb = c->ds[s / SCORE_K] - c->gap0_prev[i], l2 = c->ds[sn / SCORE_K] - c->gap0_next[i];
+        if (l2 > lb) lb = l2;
+        if (lb > 0) sum += lb;
+    }
+    return sum;
+}
+
+static int score_ctx_init(score_ctx *c, const pct_tpanel *B)
+{
+    int j, nt = B->n_outline, ns = (nt + SCORE_K - 1) / SCORE_K;
+    memset(c, 0, sizeof *c);
+    c->B = B;
+    if (nt < 1) return 0;
+    c->gap_prev = (double *)malloc((size_t)nt * sizeof(double));
+    c->gap_next = (double *)malloc((size_t)nt * sizeof(double));
+    c->ds = (double *)malloc((size_t)ns * sizeof(double));
+    c->lb_suffix = (double *)malloc(((size_t)nt + 1) * sizeof(double));
+    c->gap0_prev = (double *)malloc((size_t)nt * sizeof(double));
+    c->gap0_next = (double *)malloc((size_t)nt * sizeof(double));
+    if (!c->gap_prev || !c->gap_next || !c->ds || !c->lb_suffix || !c->gap0_prev || !c->gap0_next) return -1;
+    for (j = 0; j < nt; j++) {
+        int sp = j / SCORE_K * SCORE_K, sn = sp + SCORE_K < nt ? sp + SCORE_K : 0;
+        pct_pt q = B->outline[j], a = B->outline[sp], b = B->outline[sn];
+        c->gap_prev[j] = sqrt((q.x - a.x) * (q.x - a.x) + (q.y - a.y) * (q.y - a.y));
+        c->gap_next[j] = sqrt((q.x - b.x) * (q.x - b.x) + (q.y - b.y) * (q.y - b.y));
+        sp = j / SCORE_K0 * SCORE_K0; sn = sp + SCORE_K0 < nt ? sp + SCORE_K0 : 0;
+        a = B->outline[sp]; b = B->outline[sn];
+        c->gap0_prev[j] = sqrt((q.x - a.x) * (q.x - a.x) + (q.y - a.y) * (q.y - a.y));
+        c->gap0_next[j] = sqrt((q.x - b.x) * (q.x - b.x) + (q.y - b.y) * (q.y - b.y));
+    }
+    return 0;
+}
+
+static void score_ctx_free(score_ctx *c)
+{
+    free(c->gap_prev); free(c->gap_next); free(c->gap0_prev); free(c->gap0_next);
+    free(c->ds); free(c->lb_suffix); memset(c, 0, sizeof *c);
+}
+
+static double score_pts_below(score_ctx *c, const pct_pt *m, int n, double bound)
+{
+    const pct_tpanel *B = c->B;
+    pct_seggrid g;
+    double sum = 0, lim;
+    int i, nt = B->n_outline, ns = (nt + SCORE_K - 1) / SCORE_K;
+    if (nt < 1 || n < 1 || pct_seggrid_build(&g, m, n)) return 1e9;
+    lim = bound * nt * (1 + 1e-9);
+    for (i = 0; i < nt; i += SCORE_K0) c->ds[i / SCORE_K] = pct_seggrid_dist(&g, B->outline[i], NULL);
+    if (bound < 1e300 && (sum = score_coarse_bound(c)) > lim) { pct_seggrid_free(&g); return sum / nt; }
+    sum = 0;
+    for (i = 0; i < ns; i++) if (i * SCORE_K % SCORE_K0) c->ds[i] = pct_seggrid_dist(&g, B->outline[i * SCORE_K], NULL);
+    c->lb_suffix[nt] = 0;
+    for (i = nt - 1; i >= 0; i--) {
+        int s = i / SCORE_K, sn = (s + 1) * SCORE_K < nt ? s + 1 : 0;
+        double lb, l2;
+        if (i % SCORE_K == 0) lb = c->ds[s];
+        else {
+            lb = c->ds[s] - c->gap_prev[i]; l2 = c->ds[sn] - c->gap_next[i];
+            if (l2 > lb) lb = l2;
+            if (lb < 0) lb = 0;
+        }
+        c->lb_suffix[i] = c->lb_suffix[i + 1] + lb;
+    }
+    if (c->lb_suffix[0] > lim) { pct_seggrid_free(&g); return c->lb_suffix[0] / nt; }
+    for (i = 0; i < nt; i++) {
+        sum += i % SCORE_K == 0 ? c->ds[i / SCORE_K] : pct_seggrid_dist(&g, B->outline[i], NULL);
+        if ((i & 63) == 63 && sum + c->lb_suffix[i + 1] > lim) { sum += c->lb_suffix[i + 1]; break; }
+    }
+    pct_seggrid_free(&g);
+    return sum / nt;
+}
+
+/* pct_score_panel(B, ...) also fails when B's own outline gives no grid
+   (a non-finite or huge coordinate): checked once per panel. */
+static int outline_scorable(const pct_tpanel *B)
+{
+    pct_seggrid g;
+    if (B->n_outline < 1 || pct_seggrid_build(&g, B->outline, B->n_outline)) return 0;
+    pct_seggrid_free(&g);
+    return 1;
 }
 
 static void map_outline(const pc_transform *t, const pct_tpanel *A, pct_pt *m, int step, int *n)
@@ -330,6 +449,7 @@ TEST(warp_within_one_px_on_resize_pairs)
         pc_point ls[64], ld[64];
         int i, j, k, n = 0, nm;
         pct_pt *m;
+        score_ctx sc;
         double best2 = 1e9, best3 = 1e9, warp = 1e9, tps = 1e9;
         int b2[2] = { 0, 0 }, b3[3] = { 0, 0, 0 };
         snprintf(path, sizeof path, PCT_FIXTURES "patterns-dev/%s", pct_json_str(pct_json_get(ja, "json")));
@@ -340,6 +460,8 @@ TEST(warp_within_one_px_on_resize_pairs)
         for (i = 0; i < sb.n_panels; i++) if (!strcmp(sb.panels[i].name, pct_json_str(pct_json_get(jb, "panel")))) B = &sb.panels[i];
         CHECK(A && B, "panels of pair %d", q);
         if (!A || !B) { pct_sheet_free(&sa); pct_sheet_free(&sb); continue; }
+        CHECK(outline_scorable(B), "outline of %s in pair %d", B->name, q);
+        CHECK(score_ctx_init(&sc, B) == 0, "memory");
         for (i = 0; i < pct_json_len(cl) && n < 64; i++) {
             int ia = pct_landmark_find(A, pct_json_str(pct_json_at(cl, i))), ib = pct_landmark_find(B, pct_json_str(pct_json_at(cl, i)));
             if (ia < 0 || ib < 0) continue;
@@ -352,7 +474,7 @@ TEST(warp_within_one_px_on_resize_pairs)
             double s;
             if (pc_transform_similarity_2pt(ls[i], ls[j], ld[i], ld[j], &t) != PC_OK) continue;
             map_outline(&t, A, m, 64, &nm);
-            s = score_pts(B, m, nm);
+            s = score_pts_below(&sc, m, nm, best2);
             if (s < best2) { best2 = s; b2[0] = i; b2[1] = j; }
         }
         for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) for (k = j + 1; k < n; k++) {
@@ -360,7 +482,7 @@ TEST(warp_within_one_px_on_resize_pairs)
             s3[0] = ls[i]; s3[1] = ls[j]; s3[2] = ls[k]; d3[0] = ld[i]; d3[1] = ld[j]; d3[2] = ld[k];
             if (pc_transform_affine_3pt(s3, d3, &t, NULL) != PC_OK) continue;
             map_outline(&t, A, m, 256, &nm);
-            s = score_pts(B, m, nm);
+            s = score_pts_below(&sc, m, nm, best3);
             if (s < best3) { best3 = s; b3[0] = i; b3[1] = j; b3[2] = k; }
         }
         {
@@ -406,6 +528,7 @@ TEST(warp_within_one_px_on_resize_pairs)
         if (warp > worst) worst = warp;
         if (warp > 1.0) over++;
         free(m);
+        score_ctx_free(&sc);
         pct_sheet_free(&sa); pct_sheet_free(&sb);
     }
     NOTE("mean over %d pairs: tape %.2f, affine %.2f, thin-plate spline %.3f, panel warp %.3f px; worst warp %.3f; pairs over 1 px: %d",
