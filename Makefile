@@ -147,13 +147,16 @@ tsan: check-stb
 	@TSAN_OPTIONS="halt_on_error=1 exitcode=66" sh tests/run.sh $(B)/tests-tsan/test_threads
 
 # `make valgrind`: every test program (-O1 -g, no -march) under memcheck;
-# any error or definite/indirect leak fails (tests/valgrind.sh).
+# any error or definite/indirect leak fails (tests/valgrind.sh). VG_JOBS
+# programs at a time (2: this machine's cores), the longest first.
+VG_JOBS ?= 2
+VG_FIRST = $(patsubst %,$(B)/tests-vg/%,test_alloc_fail test_adversarial test_transform)
 TESTS_VG = $(patsubst tests/%.c,$(B)/tests-vg/%,$(TEST_SRC))
 $(B)/tests-vg/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(B)/tests-vg
 	$(CC) -std=c99 -Wall -Wextra $(DEFS) -O1 -g -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
 valgrind: check-stb $(TESTS_VG)
-	@sh tests/valgrind.sh $(TESTS_VG)
+	@PCT_JOBS=$(VG_JOBS) sh tests/valgrind.sh $(filter $(TESTS_VG),$(VG_FIRST)) $(filter-out $(VG_FIRST),$(TESTS_VG))
 
 # `make determinism`: the JSON of tests/determinism.c from -O0 and -O2 builds
 # (and clang -O2 when present) must be byte-identical. -ffp-contract=off in
@@ -241,8 +244,8 @@ check-fixed-tools:
 	 { echo "check-fixed: $$t not found: apt-get install gcc-arm-linux-gnueabi libc6-dev-armel-cross gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user"; exit 1; }; done
 
 # The static proof (steps 0-2: source scan, armel and Cortex-M0 symbols,
-# M0 size/stack): a minute; this is what .ci/run runs. The emulated test
-# suite (step 3) takes over half an hour on 2 cores: `make check-fixed`.
+# M0 size/stack): a minute. `make check-fixed` (what .ci/run runs) adds
+# step 3, the emulated test suite (test-armel).
 check-fixed-static: check-fixed-tools
 	@rc=0; \
 	$(MAKE) --no-print-directory check-fixed-source || rc=1; \
@@ -294,22 +297,38 @@ check-fixed-m0: $(FX)/m0/panelcut.o
 	  grep -v '^stack ' $(FX)/m0/stack.txt; sort -k2,2n $(FX)/m0/stack.txt | grep '^stack ' | tail -3 | sed 's/^/  /'; \
 	  echo "  (every public call: $(FX)/m0/stack.txt)"; exit $$rc
 
-$(FX)/armel/tests/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+# The library in the armel test programs is the fixed build for armel
+# (soft-float ABI, the default -march, no floating point:
+# $(FX)/armel/tests/panelcut.o, the same flags as the library of `make test
+# FIXED=1`; its symbols are checked like step 1's). The tests' own double
+# maths is compiled for VFP (ARM_TEST_FP: the same armel calling convention,
+# -mfloat-abi=softfp, with VFP instructions, which qemu-arm runs natively
+# fast instead of emulating soft-float helpers: about 40x on a double loop).
+ARM_TEST_FP ?= -march=armv7-a -mfloat-abi=softfp -mfpu=vfpv3-d16
+$(FX)/armel/tests/panelcut.o: panelcut.c panelcut.h
 	@mkdir -p $(FX)/armel/tests
-	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED -static $< panelcut.c -lm -o $@
+	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED -c panelcut.c -o $@
+$(FX)/armel/tests/%: tests/%.c $(FX)/armel/tests/panelcut.o panelcut.h $(TEST_DEPS)
+	@mkdir -p $(FX)/armel/tests
+	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED $(ARM_TEST_FP) -static $< $(FX)/armel/tests/panelcut.o -lm -o $@
 
 # Each armel test runs through a small wrapper (qemu-arm -L SYSROOT BIN), so
-# tests/run.sh counts it like any other. Emulation is about 5x slower than
-# the host (measured), so the per-call time bound of test_adversarial.c
-# (PCT_CALL_BOUND_S, 30 s natively) is raised for it.
+# tests/run.sh counts it like any other, ARMEL_JOBS at a time (2: this
+# machine's cores), the longest first. Emulation is about 5x slower than
+# the host for the library (measured), so the per-call time bound of
+# test_adversarial.c (PCT_CALL_BOUND_S, 30 s natively) is raised for it.
 ARMEL_CALL_BOUND_S ?= 300
-test-armel: check-stb $(ARM_TESTS)
+ARMEL_JOBS ?= 2
+ARMEL_FIRST = $(patsubst %,$(FX)/armel/run/%,test_alloc_fail test_adversarial test_bezier)
+ARMEL_RUN = $(patsubst $(FX)/armel/tests/%,$(FX)/armel/run/%,$(ARM_TESTS))
+test-armel: check-stb $(ARM_TESTS) $(FX)/armel/tests/panelcut.o
 	@test "$(FIXED)" = 1 || { echo "test-armel: use make FIXED=1 test-armel (or make check-fixed)"; exit 1; }
+	@sh tests/fixed_symbols.sh $(ARM_NM) $(FX)/armel/tests/panelcut.o $(ARM_SYSROOT)/lib/libm.so.6 $(ARM_SYSROOT)/lib/libm.a
 	@mkdir -p $(FX)/armel/run
 	@for t in $(ARM_TESTS); do w=$(FX)/armel/run/$${t##*/}; \
 	  printf '#!/bin/sh\n: "$${PCT_CALL_BOUND_S:=%s}"; export PCT_CALL_BOUND_S\nexec %s %s "$$@"\n' \
 	    '$(ARMEL_CALL_BOUND_S)' '$(QEMU_RUN)' "$$t" > $$w; chmod +x $$w; done
-	@sh tests/run.sh $(patsubst $(FX)/armel/tests/%,$(FX)/armel/run/%,$(ARM_TESTS))
+	@PCT_JOBS=$(ARMEL_JOBS) sh tests/run.sh $(filter $(ARMEL_RUN),$(ARMEL_FIRST)) $(filter-out $(ARMEL_FIRST),$(ARMEL_RUN))
 
 # ---- fixed vs float agreement, and determinism across x86-64 / armel -------
 build/agree/tool-float: tests/fixed_agree_tool.c panelcut.c panelcut.h $(TEST_DEPS)
