@@ -82,20 +82,34 @@ static void bez_d(const pc_bezier *b, double t, double *x, double *y)
 /* largest distance from pts to the chain (dense polyline of it) */
 static double chain_max_dist(const pc_point *pts, int n, const pc_bezier *s, int ns)
 {
-    int m = ns * STEPS, i, j;
+    int m = ns * STEPS, i, j, j0 = 0;
     double *xs = (double *)malloc(sizeof(double) * (size_t)m), *ys = (double *)malloc(sizeof(double) * (size_t)m);
     double worst = 0;
     for (i = 0; i < ns; i++)
         for (j = 0; j < STEPS; j++) bez_d(&s[i], (double)j / STEPS, &xs[i * STEPS + j], &ys[i * STEPS + j]);
     for (i = 0; i < n; i++) {
         double px = R2D(pts[i].x), py = R2D(pts[i].y), best = 1e30;
-        for (j = 0; j < m; j++) {
-            double ax = xs[j], ay = ys[j], bx = xs[(j + 1) % m], by = ys[(j + 1) % m];
-            double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0, d;
+        int k, jb = j0;
+        /* from the previous point's nearest segment on (a minimum does not
+           depend on the order it is taken in) */
+        for (k = 0; k < m; k++) {
+            double ax, ay, bx, by, dx, dy, l2, t = 0, d, ex, ey, e2;
+            j = (j0 + k) % m;
+            ax = xs[j]; ay = ys[j]; bx = xs[(j + 1) % m]; by = ys[(j + 1) % m];
+            dx = bx - ax; dy = by - ay; l2 = dx * dx + dy * dy;
             if (l2 > 0) { t = ((px - ax) * dx + (py - ay) * dy) / l2; t = t < 0 ? 0 : t > 1 ? 1 : t; }
-            d = hypot(px - ax - t * dx, py - ay - t * dy);
-            if (d < best) best = d;
+            ex = px - ax - t * dx; ey = py - ay - t * dy;
+            /* hypot only where it can beat best: e2 > best^2 (1 + 1e-9),
+               far above the rounding of e2 and of hypot, means hypot > best,
+               so best is the same as with hypot on every segment (41 000
+               hypot calls instead of 38.7 M: armel's soft-float libm takes
+               about 3 us per hypot under qemu-arm) */
+            e2 = ex * ex + ey * ey;
+            if (e2 > best * best * (1 + 1e-9)) continue;
+            d = hypot(ex, ey);
+            if (d < best) { best = d; jb = j; }
         }
+        j0 = jb;
         if (best > worst) worst = best;
     }
     free(xs); free(ys);
