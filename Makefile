@@ -305,12 +305,16 @@ check-fixed-m0: $(FX)/m0/panelcut.o
 # -mfloat-abi=softfp, with VFP instructions, which qemu-arm runs natively
 # fast instead of emulating soft-float helpers: about 40x on a double loop).
 ARM_TEST_FP ?= -march=armv7-a -mfloat-abi=softfp -mfpu=vfpv3-d16
+# readdir of a 32-bit guest fails (EOVERFLOW) on the host's 64-bit directory
+# offsets under qemu-arm: the tests that list fixtures/ and the fuzz corpora
+# (test_eval_metrics, test_regress) found nothing. 64-bit offsets in the tests.
+ARM_TEST_DEFS = -D_FILE_OFFSET_BITS=64
 $(FX)/armel/tests/panelcut.o: panelcut.c panelcut.h
 	@mkdir -p $(FX)/armel/tests
 	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED -c panelcut.c -o $@
 $(FX)/armel/tests/%: tests/%.c $(FX)/armel/tests/panelcut.o panelcut.h $(TEST_DEPS)
 	@mkdir -p $(FX)/armel/tests
-	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED $(ARM_TEST_FP) -static $< $(FX)/armel/tests/panelcut.o -lm -o $@
+	$(ARM_CC) $(filter-out -DPANELCUT_FIXED,$(APPFLAGS)) -DPANELCUT_FIXED $(ARM_TEST_DEFS) $(ARM_TEST_FP) -static $< $(FX)/armel/tests/panelcut.o -lm -o $@
 
 # Each armel test runs through a small wrapper (qemu-arm -L SYSROOT BIN), so
 # tests/run.sh counts it like any other, ARMEL_JOBS at a time (2: this
