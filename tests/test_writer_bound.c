@@ -31,6 +31,16 @@ TEST(writers_bound_their_output_for_a_small_input)
     if (!f) return;
     len = fread(buf, 1, sizeof buf, f);
     fclose(f);
+#ifdef PANELCUT_FIXED
+    /* the fixed build holds +-32767 px (README "size limits"): its reader
+       refuses this input with that message, and the writers' bound is
+       tested at the range in tests/test_fixed_limits.c */
+    CHECK(!pcj_read_panels(buf, len, &sh, &p, &np, err, sizeof err) && strstr(err, "32767") != NULL,
+          "fixed build: the reader must refuse control points past +-32767: %s", err);
+    NOTE("fixed build: %s", err);
+    if (np) pcj_free_panels(p, np);
+    return;
+#endif
     CHECK(pcj_read_panels(buf, len, &sh, &p, &np, err, sizeof err) && np == 1, "read: %s", err);
     if (np != 1) return;
     for (which = 0; which < 3; which++) {
