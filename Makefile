@@ -256,14 +256,18 @@ check-fixed-static: check-fixed-tools
 # Every step runs; the target fails at the end if any did.
 check-fixed: check-fixed-tools
 	@rc=0; \
-	echo "== check-fixed 0/3: no floating type, literal or math call in the preprocessed PANELCUT_FIXED panelcut.c"; \
+	echo "== check-fixed 0/5: no floating type, literal or math call in the preprocessed PANELCUT_FIXED panelcut.c"; \
 	$(MAKE) --no-print-directory check-fixed-source || rc=1; \
-	echo "== check-fixed 1/3: armel (soft-float ARM) symbols"; \
+	echo "== check-fixed 1/5: armel (soft-float ARM) symbols"; \
 	$(MAKE) --no-print-directory check-fixed-armel || rc=1; \
-	echo "== check-fixed 2/3: Cortex-M0"; \
+	echo "== check-fixed 2/5: Cortex-M0"; \
 	$(MAKE) --no-print-directory check-fixed-m0 || rc=1; \
-	echo "== check-fixed 3/3: the FIXED=1 test suite on armel under $(QEMU_ARM)"; \
+	echo "== check-fixed 3/5: the FIXED=1 test suite on armel under $(QEMU_ARM)"; \
 	$(MAKE) --no-print-directory FIXED=1 test-armel || rc=1; \
+	echo "== check-fixed 4/5: fixed vs float outlines on every fixture sheet (0.25 px mean, 1 px max, same darts)"; \
+	$(MAKE) --no-print-directory fixed-agree || rc=1; \
+	echo "== check-fixed 5/5: fixed build's JSON byte-identical on x86-64 and armel"; \
+	$(MAKE) --no-print-directory fixed-determinism || rc=1; \
 	if [ $$rc -eq 0 ]; then echo "check-fixed: ok"; else echo "check-fixed: FAILED (see above)"; fi; exit $$rc
 
 check-fixed-source:

@@ -3282,6 +3282,32 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
     return moved;
 }
 
+/* One point standing out of a straight run of the boundary (a T-junction
+   where an inner line meets the outline pulls the stroke's centroid along
+   that line): narrower than any drawn feature, it goes back on the chord of
+   its neighbours. Corners are untouched: the runs either side must agree. */
+static void pc__refine_despike(pc_point *p, int n)
+{
+    int i;
+    if (n < 8) return;
+    for (i = 0; i < n; i++) {
+        pc_point a = p[(i - 1 + n) % n], b = p[(i + 1) % n], c = p[i];
+        pc_point a2 = p[(i - 3 + n) % n], b2 = p[(i + 3) % n];
+        pc_real ux = b.x - a.x, uy = b.y - a.y, l = pc__hypot(ux, uy);
+        pc_real ix = a.x - a2.x, iy = a.y - a2.y, ox = b2.x - b.x, oy = b2.y - b.y;
+        pc_real li = pc__hypot(ix, iy), lo = pc__hypot(ox, oy), dev;
+        if (l <= 0 || l > PC_RI(2) || li <= 0 || lo <= 0) continue;
+        dev = pc_r_abs(PC__DIV(PC__MUL(ux, c.y - a.y) - PC__MUL(uy, c.x - a.x), l));
+        if (dev <= PC_RQ(1, 2)) continue;
+        /* the runs in and out agree with each other and with the chord
+           (within about 30 degrees) */
+        if (PC__MUL(ix, ox) + PC__MUL(iy, oy) < PC__MUL(PC__MUL(li, lo), PC_RQ(87, 100))) continue;
+        if (PC__MUL(ix, ux) + PC__MUL(iy, uy) < PC__MUL(PC__MUL(li, l), PC_RQ(87, 100))) continue;
+        p[i].x = a.x + ux / 2;
+        p[i].y = a.y + uy / 2;
+    }
+}
+
 /* ==== corners and darts (Sec. 2, dart steps 1-7, and beyond) ============
    The paper finds dart legs as Hough lines inside z that meet at a small
    angle near a Harris corner, and splices b_i -> q_p -> b_j into z. Here a
@@ -3920,13 +3946,40 @@ static pc_status pc__find_notches(pc__mem *m, const pc__img *im, const pc_point 
    4/3 of their distance and the straight chord between them runs on ink (the
    cutting line continues under the notch), the chord replaces the detour.
    An open dart's mouth is paper, so darts are left alone. */
-static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, int *np, int lmax, pc_real lw)
+/* The points of z[ia..ib] farther from the chord z[ia] z[ib] than half a
+   line width + 1 px are the detour; the cut's ends move to s points before
+   and after it (s = line width + 2: clear of the junction), twice, kept only
+   when the new chord still runs on ink. ib stays below n (no wrap). */
+static void pc__cut_tighten(const pc_point *z, int n, const pc__img *im, pc_real lw, int *ia, int *ib)
 {
-    pc_point *z = *pts, *out;
-    int n = *np, i, no = 0, cuts = 0;
-    if (im->kind != PC_EDGE_LINE || n < 4 * lmax) return PC_OK;
-    out = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *out);
-    if (!out) return PC_ERR_NOMEM;
+    int pass, s = pc_r_round(lw) + 2;
+    pc_real thr = lw / 2 + PC_RI(1);
+    for (pass = 0; pass < 2; pass++) {
+        pc_point a = z[*ia], b = z[*ib];
+        pc_real ch = pc__hypot(b.x - a.x, b.y - a.y);
+        int j, f = -1, l = -1, na, nb;
+        if (ch <= 0) return;
+        for (j = *ia + 1; j < *ib; j++) {
+            pc_real dev = pc_r_abs(PC__DIV(PC__MUL(b.x - a.x, z[j].y - a.y) - PC__MUL(b.y - a.y, z[j].x - a.x), ch));
+            if (dev > thr) { if (f < 0) f = j; l = j; }
+        }
+        if (f < 0) return;
+        na = f - s; nb = l + s;
+        if (na < *ia) na = *ia;
+        if (nb > n - 1) nb = n - 1;
+        if (nb - na < 8 || (na == *ia && nb == *ib)) return;
+        if (!pc__ink_along(im, z[na], z[nb])) return;
+        *ia = na; *ib = nb;
+    }
+}
+
+/* One pass over z[0..n-1] (no wrap) into out; returns the points written.
+   *mark: in, an index of z; out, where that point (or the cut that took
+   it) landed in out. */
+static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, pc_real lw,
+                        pc_point *out, int *cuts, int *mark)
+{
+    int i, no = 0, mk = *mark;
     for (i = 0; i < n; ) {
         int L, cut = 0;
         for (L = lmax; L >= 8 && i + L < n; L--) {
@@ -3953,6 +4006,20 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
                 if (PC__DIV(PC__MUL(b1.x - b.x, ux) + PC__MUL(b1.y - b.y, uy), lb) < PC_RQ(85, 100)) continue;
             }
             if (!pc__ink_along(im, a, b)) continue;
+            {   /* the first fit is as long as lmax allows, so its ends can
+                   sit in the blob where the notch meets the line: tighten
+                   it to the detour, ends a little beyond it on the line */
+                int ia = i, ib = i + L, k;
+                pc__cut_tighten(z, n, im, lw, &ia, &ib);
+                for (k = i; k < ia; k++) {
+                    if (k == mk) *mark = no;
+                    out[no++] = z[k];
+                }
+                i = ia; L = ib - ia;
+                a = z[ia]; b = z[ib];
+                chord = pc__hypot(b.x - a.x, b.y - a.y);
+            }
+            if (mk >= i && mk < i + L) *mark = no;
             {   /* replace z[i+1 .. i+L-1] by the chord at ~1 px */
                 int k, len = pc_r_round(chord);
                 out[no++] = a;
@@ -3963,12 +4030,41 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
                     no++;
                 }
             }
-            i += L; cut = 1; cuts++;
+            i += L; cut = 1; (*cuts)++;
             break;
         }
-        if (!cut) out[no++] = z[i++];
+        if (!cut) {
+            if (i == mk) *mark = no;
+            out[no++] = z[i++];
+        }
     }
-    if (!cuts) { pc__free(m, out); return PC_OK; }
+    return no;
+}
+
+static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, int *np, int lmax, pc_real lw)
+{
+    pc_point *z = *pts, *out, *rot;
+    int n = *np, no, cuts = 0, cuts2 = 0, h, k, mark = 0;
+    if (im->kind != PC_EDGE_LINE || n < 4 * lmax) return PC_OK;
+    out = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *out);
+    rot = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *rot);
+    if (!out || !rot) { pc__free(m, out); pc__free(m, rot); return PC_ERR_NOMEM; }
+    no = pc__cut_pass(z, n, im, lmax, lw, out, &cuts, &mark);
+    /* a pass does not wrap: a notch where z starts is cut by a second pass
+       over the points rotated by half, then turned back so that z starts
+       where it did (or at the cut that took its first point) */
+    h = no / 2;
+    for (k = 0; k < no; k++) rot[k] = out[(k + h) % no];
+    mark = no - h;
+    n = no;
+    no = pc__cut_pass(rot, n, im, lmax, lw, z, &cuts2, &mark);
+    if (!cuts && !cuts2) { pc__free(m, out); pc__free(m, rot); return PC_OK; }
+    if (cuts2) {
+        for (k = 0; k < no; k++) out[k] = z[(k + mark) % no];
+    } else {
+        no = n; /* out holds the first pass */
+    }
+    pc__free(m, rot);
     pc__free(m, z);
     *pts = out; *np = no;
     return PC_OK;
@@ -4637,7 +4733,16 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
            shorter handles) */
         pc__w chord = pc__wp_len(best[3]), h1 = pc__wp_len(best[1]);
         pc__w h2 = pc__wp_len(pc__wp_sub(best[2], best[3]));
-        if (h1 > chord || h2 > chord) {
+        /* a handle pointing back against the first (last) points or the
+           chord makes a hook behind the segment's end, which the pointwise
+           error does not see either: failed too when the hook could be
+           longer than err_max (shorter segments then follow the points) */
+        pc__w e_l = pc__w_ldexp(err_max, -k);
+        pc__w back1 = pc__wp_dot(best[1], z[1]), back2 = pc__wp_dot(pc__wp_sub(best[2], best[3]), pc__wp_sub(z[m - 2], z[m - 1]));
+        pc__w cb1 = pc__wp_dot(best[1], best[3]), cb2 = pc__wp_dot(pc__wp_sub(best[3], best[2]), best[3]);
+        if (cb1 < back1) back1 = cb1;
+        if (cb2 < back2) back2 = cb2;
+        if (h1 > chord || h2 > chord || (back1 < 0 && h1 > e_l) || (back2 < 0 && h2 > e_l)) {
             pc__w big = 4 * err_max + PC__W_ONE;
             if (*err < big) *err = big;
         }
@@ -5367,6 +5472,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
     out->diag.refine_points = pc__refine_points(&im, c.pts, c.n, r.line_w,
                                                 PC_RI(pc_r_round(r.line_w) + 2), tmp);
+    if (r.kind == PC_EDGE_LINE) pc__refine_despike(c.pts, c.n);
     pc__free(&m, tmp); tmp = NULL;
 
     /* Stage 5: notches, then corners and darts (closed darts spliced in first) */

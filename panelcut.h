@@ -58,14 +58,23 @@
      - Notches. A ring or dot centred on the outline is cut by the chord the
        outline runs along under it (chord on ink, and the path > 4/3 of it
        or, for a filled dot's flatter detour, a line width + 1 px from it).
+       The cut is then tightened to the detour, its ends a line width + 2
+       points beyond the points off the chord (clear of the blob where the
+       ring joins the line), and a second pass over the outline turned by
+       half cuts a ring where the trace starts. A single refined point off a
+       straight run (pulled along an inner line where it meets the outline)
+       goes back on its neighbours' chord.
      - Cut-piece darts (fill mode, beyond the paper). A dart cut into a
        piece is a wedge of table colour the snake cannot follow to its tip;
        from the traced tip the wedge's width (its darkness integrated across
        it) is followed along the legs' bisector and its linear taper
        extrapolated to zero width: that is the apex.
      - Bezier fit. A fit whose handle is longer than its chord can loop
-       between the points it fits (invisible to the pointwise error): it
-       counts as failed and the segment is split.
+       between the points it fits, and one whose handle points back against
+       its first (last) points or its chord makes a hook behind its end
+       (both invisible to the pointwise error): such a fit counts as failed
+       (the hook only when the handle is longer than err_max) and the
+       segment is split.
      - Threads. The library makes none; pc_find_panels hands its panels'
        extractions to a caller's "parallel for" (pc_parallel) when given one.
      - Line or fill is decided in a 41 px box at the click: a stroke fills
@@ -147,7 +156,8 @@
      0.1.0  first release: kernels, extraction, JSON/SVG/DXF writers,
             transforms and warps, body views, whole-sheet mode, fixed point;
             pc_parallel (a caller's "parallel for" for pc_find_panels),
-            cut-piece darts, dot notches, loop-free Bezier fits.
+            cut-piece darts, dot notches, loop- and hook-free Bezier fits,
+            notch cuts tightened to the line.
 
    License: MIT (see the end of this file).
 */

@@ -188,15 +188,34 @@ static int segment_loops(const pc_bezier *b)
     return 0;
 }
 
-/* No fitted segment loops: a few zigzag points left by a corner splice used
-   to give a cubic whose handles crossed, a loop between the points that the
-   pointwise error does not see (11 of 1776 segments over both sets before
-   13 Dec; these sheets held 9 of them). */
-TEST(fitted_segments_never_loop)
+/* How far the sampled curve of segment b runs back behind its start or on
+   past its end, along its chord (px; 0 for a curve that stays between). */
+static double segment_hook(const pc_bezier *b)
+{
+    double x0 = R2D(b->p[0].x), y0 = R2D(b->p[0].y), x3 = R2D(b->p[3].x), y3 = R2D(b->p[3].y);
+    double L = hypot(x3 - x0, y3 - y0), worst = 0;
+    int i;
+    if (L <= 0) return 0;
+    for (i = 0; i <= 128; i++) {
+        double t = i / 128.0, u = 1 - t, w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
+        double x = w0 * x0 + w1 * R2D(b->p[1].x) + w2 * R2D(b->p[2].x) + w3 * x3;
+        double y = w0 * y0 + w1 * R2D(b->p[1].y) + w2 * R2D(b->p[2].y) + w3 * y3;
+        double pr = ((x - x0) * (x3 - x0) + (y - y0) * (y3 - y0)) / L;
+        if (-pr > worst) worst = -pr;
+        if (pr - L > worst) worst = pr - L;
+    }
+    return worst;
+}
+
+/* The segments of every panel of a few sheets where loops and hooks were
+   seen: *segs in all, returns how many fail the test (loops, or hooks
+   longer than err_max, 0.5 px). */
+static int count_bad_segments(int hooks, int *segs)
 {
     static const char *s[] = {"gen-fill-wood.json", "patterns-dev/aaron-m36-1.json", "patterns-dev/charlie-m36-3.json",
                               "patterns-dev/wahid-m36-fill1.json"};
-    int a, i, k, loops = 0, segs = 0;
+    int a, i, k, bad = 0;
+    *segs = 0;
     for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
         pct_sheet sh; char err[256], path[512]; int w, h;
         unsigned char *px;
@@ -215,16 +234,38 @@ TEST(fitted_segments_never_loop)
             p.px_per_mm = PC_R(sh.px_per_mm);
             if (pc_extract_panel(&img, pc_point_make(PC_R(sh.panels[i].click.x), PC_R(sh.panels[i].click.y)), &p, NULL,
                                  &pn) != PC_OK) continue;
-            for (k = 0; k < pn.n_segments; k++) l += segment_loops(&pn.segments[k]);
-            if (l) NOTE("%s %s: %d of %d segments loop", s[a], sh.panels[i].name, l, pn.n_segments);
-            loops += l; segs += pn.n_segments;
+            for (k = 0; k < pn.n_segments; k++)
+                l += hooks ? segment_hook(&pn.segments[k]) > 0.5 : segment_loops(&pn.segments[k]);
+            if (l) NOTE("%s %s: %d of %d segments %s", s[a], sh.panels[i].name, l, pn.n_segments, hooks ? "hook" : "loop");
+            bad += l; *segs += pn.n_segments;
             pc_panel_free(&pn);
         }
         stbi_image_free(px);
         pct_sheet_free(&sh);
     }
+    return bad;
+}
+
+/* No fitted segment loops: a few zigzag points left by a corner splice used
+   to give a cubic whose handles crossed, a loop between the points that the
+   pointwise error does not see (11 of 1776 segments over both sets before
+   13 Dec; these sheets held 9 of them). */
+TEST(fitted_segments_never_loop)
+{
+    int segs, loops = count_bad_segments(0, &segs);
     NOTE("%d segments, %d loop", segs, loops);
     CHECK(segs > 100 && loops == 0, "%d of %d segments loop", loops, segs);
+}
+
+/* No fitted segment hooks back at its ends: a handle pointing back against
+   the points next to a corner made the curve run 1.4 px behind its start
+   between two of them (aaron-m36-1 back, the only one in 1002 segments of
+   the line and generated sheets before 18 Dec). */
+TEST(fitted_segments_never_hook_back_at_their_ends)
+{
+    int segs, hooks = count_bad_segments(1, &segs);
+    NOTE("%d segments, %d run back more than 0.5 px behind an end", segs, hooks);
+    CHECK(segs > 100 && hooks == 0, "%d of %d segments hook", hooks, segs);
 }
 
 /* A click anywhere within 10 px of the outline gives the same outline. */
@@ -367,6 +408,7 @@ int main(void)
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
     RUN(fitted_segments_never_loop);
+    RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     return TEST_SUMMARY();
 }

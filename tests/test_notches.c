@@ -7,6 +7,7 @@
 #include "panelcut.h"
 #include "pc_test.h"
 #include "pct_eval.h"
+#include "pct_synth.h"
 #include <math.h>
 
 #ifdef PANELCUT_FIXED
@@ -164,6 +165,60 @@ TEST(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click)
     pct_sheet_free(&sh);
 }
 
+/* A 600 x 400 px rectangle drawn 5 px wide (300 dpi) with a ring of radius
+   30 px centred on its top side: the chord must replace the ring's outer
+   half wherever the trace happens to start, and its ends must sit on the
+   line, not where the ring joins it (measured before the fix: the outline
+   went round the ring, 30 px out, from every click; with the cut but its
+   ends where the first fit put them, 2.4 px off the line beside the ring). */
+TEST(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click)
+{
+    static const int xy[] = {60, 60, 660, 60, 660, 460, 60, 460};
+    static const double clicks[4][2] = {{400, 445}, {400, 75}, {75, 300}, {645, 200}};
+    int w = 720, h = 520, x, y, k;
+    unsigned char *im = pct_canvas(w, h, 235);
+    double worst_all = 0, worst_area = 0;
+    CHECK(im != NULL, "canvas");
+    if (!im) return;
+    pct_poly(im, w, h, xy, 4, 2, 40);
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++)
+            if (fabs(hypot(x - 360, y - 60) - 30) <= 2.2) im[y * w + x] = 40;
+    for (k = 0; k < 4; k++) {
+        pc_image img;
+        pc_extract_params p;
+        pc_panel pn;
+        pc_point *s = NULL;
+        int n = 0, i;
+        double worst = 0, area_err, area = 0;
+        img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = im;
+        memset(&p, 0, sizeof p);
+        p.px_per_mm = R(11.811);
+        if (pc_extract_panel(&img, pc_point_make(R(clicks[k][0]), R(clicks[k][1])), &p, NULL, &pn) != PC_OK) {
+            CHECK(0, "click %d: extraction failed", k);
+            continue;
+        }
+        CHECK(pc_panel_sample(&pn, R(0.5), NULL, &s, &n) == PC_OK, "sample");
+        for (i = 0; i < n; i++) {
+            double px = D(s[i].x), py = D(s[i].y);
+            double d = fmin(fmin(fabs(px - 60), fabs(px - 660)), fmin(fabs(py - 60), fabs(py - 460)));
+            if (d > worst) worst = d;
+            /* shoelace on the samples (the fixed build's pn.area saturates
+               at 32767 px^2, a documented limit) */
+            area += px * D(s[(i + 1) % n].y) - D(s[(i + 1) % n].x) * py;
+        }
+        area_err = fabs(fabs(area) / 2 - 240000.0) / 240000.0;
+        if (worst > worst_all) worst_all = worst;
+        if (area_err > worst_area) worst_area = area_err;
+        free(s);
+        pc_panel_free(&pn);
+    }
+    free(im);
+    NOTE("4 clicks: outline at most %.3f px off the rectangle's line, area within %.4f %%", worst_all, 100 * worst_area);
+    CHECK(worst_all <= 0.5, "outline %.3f px off the line", worst_all);
+    CHECK(worst_area <= 0.001, "area off by %.4f %%", 100 * worst_area);
+}
+
 /* a hand-built panel: a 100 x 60 rectangle (clockwise as seen) with one notch */
 static void rect_panel(pc_panel *p, pc_point *bd, pc_notch *nt)
 {
@@ -253,6 +308,7 @@ int main(void)
 {
     RUN(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in);
     RUN(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click);
+    RUN(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click);
     RUN(a_transform_moves_a_notch_and_turns_its_direction);
     RUN(json_and_dxf_carry_the_notch);
     return TEST_SUMMARY();
