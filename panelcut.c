@@ -3229,14 +3229,23 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
     int i, moved = 0, pass;
     pc_real step = PC_RQ(1, 4);
     pc_real hw = im->kind == PC_EDGE_LINE ? PC__MUL(line_w, PC_RQ(3, 4)) : PC_RQ(3, 2);
+    /* the weakest response taken: a drawn stroke's, or a cut edge's
+       steepest step (fill mode; a photo's edge blurred over 3-4 px steps
+       by a quarter of the contrast per px, and was left where the snake
+       put it, 1-1.3 px inside). In fill mode the move ramps in over the
+       first 0.1 above it, so no threshold decides a point's place (the
+       fixed and the float build differ in the last bits of a response). */
+    pc_real pmin0 = im->kind == PC_EDGE_LINE ? PC_RQ(35, 100) : PC_RQ(15, 100);
     if (hw < PC_RI(1)) hw = PC_RI(1);
     for (pass = 0; pass < 2; pass++) {
         for (i = 0; i < n; i++) {
-            pc_point nrm = pc__normal_at(p, n, i, 2);
-            pc_real c = 0, peak = 0, t;
+            pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
+            pc_real c = 0, peak = 0, t, pmin = pmin0;
             int it;
             tmp[i] = p[i];
             if (nrm.x == 0 && nrm.y == 0) continue;
+            /* near a corner the normal is a guess: strong responses only */
+            if (PC__MUL(nrm.x, nrm4.x) + PC__MUL(nrm.y, nrm4.y) < PC_RQ(9, 10)) pmin = PC_RQ(35, 100);
             /* start from the response peak nearest the point (not the
                strongest: the other leg of a narrow dart may be in reach) */
             {
@@ -3250,7 +3259,7 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
                     if (d > top) top = d;
                 }
                 lim = PC__MUL(top, PC_RQ(7, 10));
-                if (lim < PC_RQ(35, 100)) lim = PC_RQ(35, 100);
+                if (lim < pmin) lim = pmin;
                 for (t = -reach, k = 0; t <= reach + step; t += step, k++) {
                     pc_real d = t > reach ? -PC_RI(1) :
                                 k < ns && ns <= PC__PROFILE_KEEP ? prof[k] : pc__profile(im, p[i], nrm, t);
@@ -3260,7 +3269,7 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
                     prev2 = prev; prev = d; tp = t;
                 }
             }
-            if (peak < PC_RQ(35, 100)) continue;
+            if (peak < pmin) continue;
             for (it = 0; it < 4; it++) {
                 pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
                 for (t = c - hw; t <= c + hw; t += step) {
@@ -3271,7 +3280,13 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
                 if (sw <= 0) break;
                 c = PC__DIV(st, sw);
             }
+            if (im->kind != PC_EDGE_LINE) {   /* fill: no step in the point's place (see pmin0) */
+                if (c > reach) c = reach;
+                if (c < -reach) c = -reach;
+            }
             if (pc_r_abs(c) > reach) continue;
+            if (im->kind != PC_EDGE_LINE && peak < pmin + PC_RQ(1, 10))
+                c = PC__DIV(PC__MUL(c, peak - pmin), PC_RQ(1, 10));
             tmp[i].x = p[i].x + PC__MUL(c, nrm.x);
             tmp[i].y = p[i].y + PC__MUL(c, nrm.y);
             moved++;
@@ -3449,8 +3464,10 @@ static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
             d = pc__profile(im, p, n, o);
             if (d > best) best = d;
         }
-        /* fill mode: the profile is the edge's step across the segment */
-        if (best < (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 5))) return 0;
+        /* fill mode: the profile is the edge's step across the segment (a
+           photo's soft edge steps by 0.2-0.35 of the contrast per px, the
+           piece's or the table's texture by under 0.05) */
+        if (best < (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 10))) return 0;
     }
     return 1;
 }

@@ -162,8 +162,10 @@ TEST(cut_piece_darts_are_found_at_their_apex)
          falsed, worst_gen_haus);
     CHECK(total == 9 && found >= 8, "darts found %d of %d", found, total);
     CHECK(falsed == 0, "%d false darts", falsed);
-    /* a missed wedge spans its opening: tens of px (31-58 before) */
-    CHECK(worst_gen_haus <= 5.0, "generated cut pieces: Hausdorff %.2f px", worst_gen_haus);
+    /* a missed wedge spans its opening: tens of px (31-58 before); a found
+       one leaves its tip's rounding (4.61 px, 5.10 px since the soft-edge
+       refinement of 18 Dec moved the tip's points onto the edge) */
+    CHECK(worst_gen_haus <= 6.0, "generated cut pieces: Hausdorff %.2f px", worst_gen_haus);
 }
 
 /* does the sampled curve of segment b cross itself? (brute force over 128
