@@ -663,40 +663,50 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
     for (i = 0; i <= r; i++) p[w + i] = p[w - 1];
 }
 
-/* Box of width 2r+1 (r <= PC__GAUSS_RMAX) over a padded row, normalised with
-   the Q24 reciprocal: out = (s * recip + 2^23) >> 24, s the sum of the
-   width pixels. Per chunk of PC__CH columns: a prefix sum P (the only
-   serial loop, one add a pixel; uint32 wraps, the differences are exact),
-   s = P[x + width] - P[x] and the product in three 32-bit pieces (recip <
-   2^24 = r2 2^16 + r1 2^8 + r0, s < 2^24): floor((a 2^16 + b 2^8 + c) /
-   2^24) = floor((a + floor((b + floor(c / 2^8)) / 2^8)) / 2^8), every term
-   < 2^32. Both vectorise. */
-static void pc__box_row(const uint16_t *PC__RESTRICT pad, int w, int r, uint16_t *PC__RESTRICT out)
+/* Box normalisation: floor((s recip + 2^(sh-1)) / 2^sh), recip the Q24
+   reciprocal of the odd width W (sh = 24, or 32 to fold a final / 2^8), s
+   a sum of W values < 2^16, in two 32-bit products: recip = rh 2^9 + rl,
+   floor((s recip + 2^(sh-1)) / 2^9) = s rh + 2^(sh-10) + floor(s rl / 2^9),
+   then >> (sh - 9). s rl < W 2^25 and the sum <= (2^40 + 2^31) / 2^9 stay
+   below 2^32 for W < 128 (the widths are at most 67 for sigma <= 32). */
+#define PC__BOX_NORM(sx, rh, rl, c, s3) ((((sx) * (rl)) >> 9) + (sx) * (rh) + (c)) >> (s3)
+
+/* The horizontal box passes run on tiles of PC__BT rows in lock step:
+   the tile is transposed (column x of row j at t[x PC__BT + j]), so a
+   running sum per row is one lane of a vector over the tile's rows and the
+   loop over a column's lanes vectorises. Columns -r..w+r of a pass's input
+   are present (the edge columns replicated); out is the box sum normalised
+   as above (sh = 24). */
+#define PC__BT 16
+
+static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, uint16_t *PC__RESTRICT out)
 {
-    int width = 2 * r + 1, i, x, x0;
+    int width = 2 * r + 1, j, x, k;
     uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
-    uint32_t r0 = recip & 255u, r1 = (recip >> 8) & 255u, r2 = recip >> 16;
-    uint32_t P[PC__CH + 2 * PC__GAUSS_RMAX + 2];
-    for (x0 = 0; x0 < w; x0 += PC__CH) {
-        int n = w - x0 < PC__CH ? w - x0 : PC__CH, m = n + width - 1;
-        const uint16_t *p = pad + x0;
-        uint32_t acc = 0;
-        P[0] = 0;
-        for (i = 0; i + 4 <= m; i += 4) { /* the serial chain: one add per 4 px */
-            uint32_t a1 = (uint32_t)p[i] + p[i + 1], a2 = a1 + p[i + 2], a3 = a2 + p[i + 3];
-            P[i + 1] = acc + p[i]; P[i + 2] = acc + a1; P[i + 3] = acc + a2;
-            acc += a3;
-            P[i + 4] = acc;
-        }
-        for (; i < m; i++) { acc += p[i]; P[i + 1] = acc; }
-        for (x = 0; x < n; x++) {
-            uint32_t sx = P[x + width] - P[x];
-            uint32_t t = sx * r0 + (1u << 23);
-            t = sx * r1 + (t >> 8);
-            t = sx * r2 + (t >> 8);
-            out[x0 + x] = (uint16_t)(t >> 8);
+    uint32_t rl = recip & 511u, rh = recip >> 9, c = 1u << 14;
+    uint32_t acc[PC__BT];
+    for (j = 0; j < PC__BT; j++) acc[j] = 0;
+    for (k = -r; k <= r; k++)
+        for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
+    for (x = 0; x < w; x++) {
+        const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
+        uint16_t *o = out + x * PC__BT;
+        for (j = 0; j < PC__BT; j++) {
+            uint32_t sx = acc[j];
+            o[j] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, 15));
+            acc[j] = sx + a[j] - b[j];
         }
     }
+}
+
+/* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r. */
+static void pc__box_tedge(uint16_t *t, int w, int r)
+{
+    int i, j;
+    for (i = 1; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
+    for (i = 0; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
 }
 
 /* The box path as a row pipeline: horizontal passes (three running sums
@@ -714,25 +724,45 @@ typedef struct pc__boxpipe {
     const void *src;
     size_t ss;
     int is16, w, h;
-    int rad[3];
-    uint16_t *pad, *rowb;
+    int rad[3], toff; /* toff: columns before column 0 in ta, tb */
+    uint16_t *ta, *tb; /* transposed tiles, (w + 2 toff) PC__BT */
     pc__vstage st[3];
 } pc__boxpipe;
 
 /* Makes source rows up to upto (< h) available to the first vertical stage:
-   the three horizontal passes of each row. */
+   the three horizontal passes of each row, PC__BT rows at a time (lanes
+   past the last row repeat it). */
 static void pc__box_feed_src(pc__boxpipe *p, int upto)
 {
     pc__vstage *v = &p->st[0];
+    int w = p->w, off = p->toff, x, j;
+    uint16_t *ta = p->ta + (size_t)off * PC__BT, *tb = p->tb + (size_t)off * PC__BT;
     while (v->got <= upto) {
-        uint16_t *d = v->ring + (size_t)(v->got % v->L) * (size_t)p->w;
-        pc__load_pad(p->src, p->is16, (size_t)v->got * p->ss, p->w, p->rad[0], p->is16 ? 0 : 8, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[0], p->rowb);
-        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[1], 0, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[1], p->rowb);
-        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[2], 0, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[2], d);
-        v->got++;
+        int n = p->h - v->got < PC__BT ? p->h - v->got : PC__BT;
+        if (p->is16) {
+            const uint16_t *rows[PC__BT];
+            for (j = 0; j < PC__BT; j++)
+                rows[j] = (const uint16_t *)p->src + (size_t)(v->got + (j < n ? j : n - 1)) * p->ss;
+            for (x = 0; x < w; x++)
+                for (j = 0; j < PC__BT; j++) ta[x * PC__BT + j] = rows[j][x];
+        } else {
+            const unsigned char *rows[PC__BT];
+            for (j = 0; j < PC__BT; j++)
+                rows[j] = (const unsigned char *)p->src + (size_t)(v->got + (j < n ? j : n - 1)) * p->ss;
+            for (x = 0; x < w; x++)
+                for (j = 0; j < PC__BT; j++) ta[x * PC__BT + j] = (uint16_t)(rows[j][x] << 8);
+        }
+        pc__box_tedge(ta, w, p->rad[0]);
+        pc__box_tpass(ta, w, p->rad[0], tb);
+        pc__box_tedge(tb, w, p->rad[1]);
+        pc__box_tpass(tb, w, p->rad[1], ta);
+        pc__box_tedge(ta, w, p->rad[2]);
+        pc__box_tpass(ta, w, p->rad[2], tb);
+        for (j = 0; j < n; j++) {
+            uint16_t *d = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
+            for (x = 0; x < w; x++) d[x] = tb[x * PC__BT + j];
+        }
+        v->got += n;
     }
 }
 
@@ -749,10 +779,10 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
 {
     pc__vstage *v = &p->st[s];
     int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
-    uint64_t half = (uint64_t)1 << (sh - 1), recip = v->recip;
+    uint64_t recip = v->recip;
     uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
     uint16_t *PC__RESTRICT o = dst;
-    const uint16_t *a, *b;
+    const uint16_t *PC__RESTRICT a, *PC__RESTRICT b;
     if (y == 0) {
         for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
@@ -761,23 +791,19 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
             for (x = 0; x < w; x++) acc[x] += q[x];
         }
     }
-    { /* (acc * recip + 2^(sh-1)) >> sh in three 32-bit products, as in
-         pc__box_row (acc < 2^24, recip < 2^24, sh = 24 or 32) */
-        uint32_t r0 = (uint32_t)recip & 255u, r1 = ((uint32_t)recip >> 8) & 255u, r2 = (uint32_t)(recip >> 16);
-        uint32_t hf = (uint32_t)half;
-        int s3 = sh - 16;
-        for (x = 0; x < w; x++) {
-            uint32_t sx = acc[x], t = sx * r0 + hf;
-            t = sx * r1 + (t >> 8);
-            t = sx * r2 + (t >> 8);
-            o[x] = (uint16_t)(t >> s3);
-        }
-    }
     hi = pc__box_need(p, s);
     lo = y - r < 0 ? 0 : y - r;
     a = v->ring + (size_t)(hi % v->L) * (size_t)w;
     b = v->ring + (size_t)(lo % v->L) * (size_t)w;
-    for (x = 0; x < w; x++) acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
+    { /* output row y, then acc moves to row y + 1 */
+        uint32_t rl = (uint32_t)recip & 511u, rh = (uint32_t)(recip >> 9), c = 1u << (sh - 10);
+        int s3 = sh - 9;
+        for (x = 0; x < w; x++) {
+            uint32_t sx = acc[x];
+            o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, s3));
+            acc[x] = sx + a[x] - b[x];
+        }
+    }
     v->out++;
 }
 
@@ -864,7 +890,7 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             pc__vstage *v = &p.st[i];
             int width = 2 * p.rad[i] + 1;
             v->r = p.rad[i];
-            v->L = 2 * p.rad[i] + 2;
+            v->L = 2 * p.rad[i] + 2 + (i == 0 ? PC__BT : 0); /* stage 0 gets PC__BT rows at a time */
             v->got = v->out = 0;
             v->sh = i == 2 && !is16 ? 32 : 24;
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
@@ -873,12 +899,13 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
         /* same allocation order as the exact path, freed in reverse (stack
            order, for pc_block_allocator) */
         ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
-        pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)rmax + 1, sizeof(uint16_t));
+        p.toff = rmax + 1;
+        pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
         acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
-        rowb = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
+        rowb = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
         orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
         if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
-        p.pad = pad; p.rowb = rowb;
+        p.ta = pad; p.tb = rowb;
         {
             uint16_t *q = ring;
             for (i = 0; i < 3; i++) {
