@@ -679,7 +679,7 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
    as above (sh = 24). */
 #define PC__BT 16
 
-static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, uint16_t *PC__RESTRICT out)
+static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8, uint16_t *PC__RESTRICT out)
 {
     int width = 2 * r + 1, j, x, k;
     uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
@@ -688,6 +688,19 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, uint16_
     for (j = 0; j < PC__BT; j++) acc[j] = 0;
     for (k = -r; k <= r; k++)
         for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
+    if (q8) { /* u8 pixels, not yet << 8: floor((2^8 s recip + 2^23) / 2^24) =
+                 (s recip + 2^15) >> 16, s recip <= 255 2^24 + 255 width / 2 < 2^32 - 2^15 */
+        for (x = 0; x < w; x++) {
+            const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
+            uint16_t *o = out + x * PC__BT;
+            for (j = 0; j < PC__BT; j++) {
+                uint32_t sx = acc[j];
+                o[j] = (uint16_t)((sx * recip + (1u << 15)) >> 16);
+                acc[j] = sx + a[j] - b[j];
+            }
+        }
+        return;
+    }
     for (x = 0; x < w; x++) {
         const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
         uint16_t *o = out + x * PC__BT;
@@ -697,6 +710,64 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, uint16_
             acc[j] = sx + a[j] - b[j];
         }
     }
+}
+
+/* Tile transposes as four rounds of two-stream interleaves (each a plain
+   loop that vectorises). Forward, rows S_0..S_15: U_j = S_j, S_j+8
+   interleaved (j < 8), V_j = U_j, U_j+4 (j < 4), W_j = V_j, V_j+2, then
+   W_0, W_1, which puts S_j[x] at 16 x + j; backward the same rounds undone
+   (even and odd elements split). PC__TCH columns at a time, through two
+   stack buffers of 16 PC__TCH values. */
+#define PC__TCH 32
+
+static void pc__ilv16(const uint16_t *PC__RESTRICT a, const uint16_t *PC__RESTRICT b, int n,
+                      uint16_t *PC__RESTRICT o)
+{
+    int i;
+    for (i = 0; i < n; i++) { o[2 * i] = a[i]; o[2 * i + 1] = b[i]; }
+}
+
+static void pc__ilv8(const unsigned char *PC__RESTRICT a, const unsigned char *PC__RESTRICT b, int n,
+                     uint16_t *PC__RESTRICT o)
+{
+    int i;
+    for (i = 0; i < n; i++) { o[2 * i] = a[i]; o[2 * i + 1] = b[i]; }
+}
+
+static void pc__dlv16(const uint16_t *PC__RESTRICT in, int n, uint16_t *PC__RESTRICT a,
+                      uint16_t *PC__RESTRICT b)
+{
+    int i;
+    for (i = 0; i < n; i++) { a[i] = in[2 * i]; b[i] = in[2 * i + 1]; }
+}
+
+/* Columns x0..x0+n-1 (n <= PC__TCH) of the PC__BT rows at rows[j] (u8 if
+   !is16) into the tile t (column 0 at t). */
+static void pc__tile_in(const void *const *rows, int is16, int x0, int n, uint16_t *t)
+{
+    uint16_t X[PC__BT * PC__TCH], Y[PC__BT * PC__TCH];
+    int j;
+    for (j = 0; j < 8; j++) {
+        if (is16)
+            pc__ilv16((const uint16_t *)rows[j] + x0, (const uint16_t *)rows[j + 8] + x0, n, X + 2 * j * n);
+        else
+            pc__ilv8((const unsigned char *)rows[j] + x0, (const unsigned char *)rows[j + 8] + x0, n, X + 2 * j * n);
+    }
+    for (j = 0; j < 4; j++) pc__ilv16(X + 2 * j * n, X + 2 * (j + 4) * n, 2 * n, Y + 4 * j * n);
+    for (j = 0; j < 2; j++) pc__ilv16(Y + 4 * j * n, Y + 4 * (j + 2) * n, 4 * n, X + 8 * j * n);
+    pc__ilv16(X, X + 8 * n, 8 * n, t + (size_t)x0 * PC__BT);
+}
+
+/* The inverse: columns x0..x0+n-1 of tile t to rows[j], j < nrows. */
+static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows, int nrows)
+{
+    uint16_t X[PC__BT * PC__TCH], Y[PC__BT * PC__TCH], junk[PC__TCH];
+    int j;
+    pc__dlv16(t + (size_t)x0 * PC__BT, 8 * n, X, X + 8 * n);
+    for (j = 0; j < 2; j++) pc__dlv16(X + 8 * j * n, 4 * n, Y + 4 * j * n, Y + 4 * (j + 2) * n);
+    for (j = 0; j < 4; j++) pc__dlv16(Y + 4 * j * n, 2 * n, X + 2 * j * n, X + 2 * (j + 4) * n);
+    for (j = 0; j < 8 && j < nrows; j++)
+        pc__dlv16(X + 2 * j * n, n, rows[j] + x0, j + 8 < nrows ? rows[j + 8] + x0 : junk);
 }
 
 /* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r. */
@@ -739,29 +810,22 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
     uint16_t *ta = p->ta + (size_t)off * PC__BT, *tb = p->tb + (size_t)off * PC__BT;
     while (v->got <= upto) {
         int n = p->h - v->got < PC__BT ? p->h - v->got : PC__BT;
-        if (p->is16) {
-            const uint16_t *rows[PC__BT];
-            for (j = 0; j < PC__BT; j++)
-                rows[j] = (const uint16_t *)p->src + (size_t)(v->got + (j < n ? j : n - 1)) * p->ss;
-            for (x = 0; x < w; x++)
-                for (j = 0; j < PC__BT; j++) ta[x * PC__BT + j] = rows[j][x];
-        } else {
-            const unsigned char *rows[PC__BT];
-            for (j = 0; j < PC__BT; j++)
-                rows[j] = (const unsigned char *)p->src + (size_t)(v->got + (j < n ? j : n - 1)) * p->ss;
-            for (x = 0; x < w; x++)
-                for (j = 0; j < PC__BT; j++) ta[x * PC__BT + j] = (uint16_t)(rows[j][x] << 8);
+        const void *rows[PC__BT];
+        uint16_t *orows[PC__BT];
+        for (j = 0; j < PC__BT; j++) {
+            size_t y = (size_t)(v->got + (j < n ? j : n - 1));
+            rows[j] = p->is16 ? (const void *)((const uint16_t *)p->src + y * p->ss)
+                              : (const void *)((const unsigned char *)p->src + y * p->ss);
+            orows[j] = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
         }
+        for (x = 0; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
         pc__box_tedge(ta, w, p->rad[0]);
-        pc__box_tpass(ta, w, p->rad[0], tb);
+        pc__box_tpass(ta, w, p->rad[0], !p->is16, tb);
         pc__box_tedge(tb, w, p->rad[1]);
-        pc__box_tpass(tb, w, p->rad[1], ta);
+        pc__box_tpass(tb, w, p->rad[1], 0, ta);
         pc__box_tedge(ta, w, p->rad[2]);
-        pc__box_tpass(ta, w, p->rad[2], tb);
-        for (j = 0; j < n; j++) {
-            uint16_t *d = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
-            for (x = 0; x < w; x++) d[x] = tb[x * PC__BT + j];
-        }
+        pc__box_tpass(ta, w, p->rad[2], 0, tb);
+        for (x = 0; x < w; x += PC__TCH) pc__tile_out(tb, x, w - x < PC__TCH ? w - x : PC__TCH, orows, n);
         v->got += n;
     }
 }
@@ -773,15 +837,14 @@ static int pc__box_need(const pc__boxpipe *p, int s)
     return v->out + v->r + 1 >= p->h ? p->h - 1 : v->out + v->r + 1;
 }
 
-/* Next output row of vertical stage s into dst; its input rows up to
-   pc__box_need(p, s) are in its ring. */
-static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
+/* Next output row of vertical stage s into dst (unsigned char if out8,
+   else uint16_t); its input rows up to pc__box_need(p, s) are in its ring. */
+static void pc__box_emit(pc__boxpipe *p, int s, void *dst, int out8)
 {
     pc__vstage *v = &p->st[s];
     int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
     uint64_t recip = v->recip;
     uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
-    uint16_t *PC__RESTRICT o = dst;
     const uint16_t *PC__RESTRICT a, *PC__RESTRICT b;
     if (y == 0) {
         for (x = 0; x < w; x++) acc[x] = 0;
@@ -798,10 +861,20 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
     { /* output row y, then acc moves to row y + 1 */
         uint32_t rl = (uint32_t)recip & 511u, rh = (uint32_t)(recip >> 9), c = 1u << (sh - 10);
         int s3 = sh - 9;
-        for (x = 0; x < w; x++) {
-            uint32_t sx = acc[x];
-            o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, s3));
-            acc[x] = sx + a[x] - b[x];
+        if (out8) { /* the last stage of a u8 plane: straight into its row */
+            unsigned char *PC__RESTRICT o = (unsigned char *)dst;
+            for (x = 0; x < w; x++) {
+                uint32_t sx = acc[x];
+                o[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, c, s3));
+                acc[x] = sx + a[x] - b[x];
+            }
+        } else {
+            uint16_t *PC__RESTRICT o = (uint16_t *)dst;
+            for (x = 0; x < w; x++) {
+                uint32_t sx = acc[x];
+                o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, s3));
+                acc[x] = sx + a[x] - b[x];
+            }
         }
     }
     v->out++;
@@ -810,16 +883,16 @@ static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
 /* Next output row of the pipeline: each stage emits a row when the stage
    above waits for it (a loop, not recursion: bounded stack for embedded
    builds). A ring of 2r + 2 rows holds what a stage still needs. */
-static void pc__box_next(pc__boxpipe *p, uint16_t *dst)
+static void pc__box_next(pc__boxpipe *p, void *dst)
 {
     for (;;) {
         int s = 2;
         while (s > 0 && p->st[s].got <= pc__box_need(p, s)) s--;
         if (s == 0) pc__box_feed_src(p, pc__box_need(p, 0));
-        if (s == 2) { pc__box_emit(p, 2, dst); return; }
+        if (s == 2) { pc__box_emit(p, 2, dst, !p->is16); return; }
         {
             pc__vstage *up = &p->st[s + 1];
-            pc__box_emit(p, s, up->ring + (size_t)(up->got % up->L) * (size_t)p->w);
+            pc__box_emit(p, s, up->ring + (size_t)(up->got % up->L) * (size_t)p->w, 0);
             up->got++;
         }
     }
@@ -833,7 +906,7 @@ static void pc__box_next(pc__boxpipe *p, uint16_t *dst)
 static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, size_t ds,
                            int is16, int w, int h, int32_t s8)
 {
-    uint16_t *ring = NULL, *pad = NULL, *rowb = NULL, *orow = NULL;
+    uint16_t *ring = NULL, *pad = NULL, *rowb = NULL;
     uint32_t *acc = NULL;
     int x, y, k, i;
     pc_status st = PC_OK;
@@ -903,8 +976,7 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
         acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
         rowb = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
-        orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
+        if (!ring || !pad || !rowb || !acc) { st = PC_ERR_NOMEM; goto done; }
         p.ta = pad; p.tb = rowb;
         {
             uint16_t *q = ring;
@@ -915,17 +987,11 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             }
         }
         for (y = 0; y < h; y++) {
-            pc__box_next(&p, orow);
-            if (is16) {
-                memcpy((uint16_t *)dst + (size_t)y * ds, orow, (size_t)w * sizeof(uint16_t));
-            } else {
-                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (unsigned char)orow[x];
-            }
+            if (is16) pc__box_next(&p, (uint16_t *)dst + (size_t)y * ds);
+            else pc__box_next(&p, (unsigned char *)dst + (size_t)y * ds);
         }
     }
 done:
-    pc__free(m, orow);
     pc__free(m, rowb);
     pc__free(m, acc);
     pc__free(m, pad);
