@@ -715,9 +715,8 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8,
 /* Tile transposes as four rounds of two-stream interleaves (each a plain
    loop that vectorises). Forward, rows S_0..S_15: U_j = S_j, S_j+8
    interleaved (j < 8), V_j = U_j, U_j+4 (j < 4), W_j = V_j, V_j+2, then
-   W_0, W_1, which puts S_j[x] at 16 x + j; backward the same rounds undone
-   (even and odd elements split). PC__TCH columns at a time, through two
-   stack buffers of 16 PC__TCH values. */
+   W_0, W_1, which puts S_j[x] at 16 x + j. PC__TCH columns at a time,
+   through two stack buffers of 16 PC__TCH values. */
 #define PC__TCH 32
 
 static void pc__ilv16(const uint16_t *PC__RESTRICT a, const uint16_t *PC__RESTRICT b, int n,
@@ -732,13 +731,6 @@ static void pc__ilv8(const unsigned char *PC__RESTRICT a, const unsigned char *P
 {
     int i;
     for (i = 0; i < n; i++) { o[2 * i] = a[i]; o[2 * i + 1] = b[i]; }
-}
-
-static void pc__dlv16(const uint16_t *PC__RESTRICT in, int n, uint16_t *PC__RESTRICT a,
-                      uint16_t *PC__RESTRICT b)
-{
-    int i;
-    for (i = 0; i < n; i++) { a[i] = in[2 * i]; b[i] = in[2 * i + 1]; }
 }
 
 /* Columns x0..x0+n-1 (n <= PC__TCH) of the PC__BT rows at rows[j] (u8 if
@@ -758,16 +750,25 @@ static void pc__tile_in(const void *const *rows, int is16, int x0, int n, uint16
     pc__ilv16(X, X + 8 * n, 8 * n, t + (size_t)x0 * PC__BT);
 }
 
-/* The inverse: columns x0..x0+n-1 of tile t to rows[j], j < nrows. */
+/* The inverse, columns x0..x0+15 of tile t to rows[j], j < nrows: a 16 x 16
+   block is its own transpose under the same four rounds (the perfect
+   shuffle of 256 values moves index i to 16 i mod 255, so 16 x + j to
+   16 j + x); fewer columns (the right end) one by one. */
 static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows, int nrows)
 {
-    uint16_t X[PC__BT * PC__TCH], Y[PC__BT * PC__TCH], junk[PC__TCH];
-    int j;
-    pc__dlv16(t + (size_t)x0 * PC__BT, 8 * n, X, X + 8 * n);
-    for (j = 0; j < 2; j++) pc__dlv16(X + 8 * j * n, 4 * n, Y + 4 * j * n, Y + 4 * (j + 2) * n);
-    for (j = 0; j < 4; j++) pc__dlv16(Y + 4 * j * n, 2 * n, X + 2 * j * n, X + 2 * (j + 4) * n);
-    for (j = 0; j < 8 && j < nrows; j++)
-        pc__dlv16(X + 2 * j * n, n, rows[j] + x0, j + 8 < nrows ? rows[j + 8] + x0 : junk);
+    const uint16_t *blk = t + (size_t)x0 * PC__BT;
+    int j, x;
+    if (n == PC__BT) {
+        uint16_t X[PC__BT * PC__BT], Y[PC__BT * PC__BT];
+        pc__ilv16(blk, blk + 128, 128, X);
+        pc__ilv16(X, X + 128, 128, Y);
+        pc__ilv16(Y, Y + 128, 128, X);
+        pc__ilv16(X, X + 128, 128, Y);
+        for (j = 0; j < nrows; j++) memcpy(rows[j] + x0, Y + PC__BT * j, PC__BT * sizeof(uint16_t));
+        return;
+    }
+    for (j = 0; j < nrows; j++)
+        for (x = 0; x < n; x++) rows[j][x0 + x] = blk[x * PC__BT + j];
 }
 
 /* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r. */
@@ -825,7 +826,7 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
         pc__box_tpass(tb, w, p->rad[1], 0, ta);
         pc__box_tedge(ta, w, p->rad[2]);
         pc__box_tpass(ta, w, p->rad[2], 0, tb);
-        for (x = 0; x < w; x += PC__TCH) pc__tile_out(tb, x, w - x < PC__TCH ? w - x : PC__TCH, orows, n);
+        for (x = 0; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
         v->got += n;
     }
 }
