@@ -665,11 +665,13 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
 
 /* Box normalisation: floor((s recip + 2^(sh-1)) / 2^sh), recip the Q24
    reciprocal of the odd width W (sh = 24, or 32 to fold a final / 2^8), s
-   a sum of W values < 2^16, in two 32-bit products: recip = rh 2^9 + rl,
-   floor((s recip + 2^(sh-1)) / 2^9) = s rh + 2^(sh-10) + floor(s rl / 2^9),
-   then >> (sh - 9). s rl < W 2^25 and the sum <= (2^40 + 2^31) / 2^9 stay
-   below 2^32 for W < 128 (the widths are at most 67 for sigma <= 32). */
-#define PC__BOX_NORM(sx, rh, rl, c, s3) ((((sx) * (rl)) >> 9) + (sx) * (rh) + (c)) >> (s3)
+   a sum of W values < 2^16, in two 32-bit products: recip = rh 2^8 + rl,
+   floor((s recip + 2^(sh-1)) / 2^8) = s rh + 2^(sh-9) + floor(s rl / 2^8),
+   then >> (sh - 8). s rl < W 2^24, and the sum is at most (65535 2^24 +
+   32768 W + 2^23) / 2^8 = 2^32 - 2^15 + 128 W: below 2^32 for W < 256 (the
+   widths are at most 67 for sigma <= 32). With the shift a constant the
+   compiler sees the result fit 16 bits. */
+#define PC__BOX_NORM(sx, rh, rl, c, s3) ((((sx) * (rl)) >> 8) + (sx) * (rh) + (c)) >> (s3)
 
 /* The horizontal box passes run on tiles of PC__BT rows in lock step:
    the tile is transposed (column x of row j at t[x PC__BT + j]), so a
@@ -683,7 +685,7 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8,
 {
     int width = 2 * r + 1, j, x, k;
     uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
-    uint32_t rl = recip & 511u, rh = recip >> 9, c = 1u << 14;
+    uint32_t rl = recip & 255u, rh = recip >> 8, c = 1u << 15;
     uint32_t acc[PC__BT];
     for (j = 0; j < PC__BT; j++) acc[j] = 0;
     for (k = -r; k <= r; k++)
@@ -706,7 +708,7 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8,
         uint16_t *o = out + x * PC__BT;
         for (j = 0; j < PC__BT; j++) {
             uint32_t sx = acc[j];
-            o[j] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, 15));
+            o[j] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, 16));
             acc[j] = sx + a[j] - b[j];
         }
     }
@@ -782,11 +784,12 @@ static void pc__box_tedge(uint16_t *t, int w, int r)
 }
 
 /* The box path as a row pipeline: horizontal passes (three running sums
-   per row), then three vertical running-sum stages, each keeping a ring of
-   the 2r+2 input rows it still needs. Memory is O(w r), never a plane, and
-   the cost per pixel does not depend on sigma. */
+   per row, PC__BT rows at a time), then three vertical running-sum stages,
+   each keeping a ring of the input rows it still needs. Memory is O(w r),
+   never a plane, and the cost per pixel does not depend on sigma. The last
+   stage's rounding folds the u8 plane's / 2^8 (sh = 32, else 24). */
 typedef struct pc__vstage {
-    int r, L, got, out, sh;
+    int r, L, got, out;
     uint16_t *ring; /* input row i at slot i % L */
     uint32_t *acc;
     uint64_t recip;
@@ -796,6 +799,8 @@ typedef struct pc__boxpipe {
     const void *src;
     size_t ss;
     int is16, w, h;
+    void *dst; /* the output plane, stride ds */
+    size_t ds;
     int rad[3], toff; /* toff: columns before column 0 in ta, tb */
     uint16_t *ta, *tb; /* transposed tiles, (w + 2 toff) PC__BT */
     pc__vstage st[3];
@@ -831,22 +836,82 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
     }
 }
 
-/* The last input row stage s needs for its next output row. */
+/* Output rows a vertical stage makes per step (fewer at the bottom): the
+   running sums stay in registers across them. */
+#define PC__VK 4
+
+/* The last input row stage s needs for its next step. */
 static int pc__box_need(const pc__boxpipe *p, int s)
 {
     const pc__vstage *v = &p->st[s];
-    return v->out + v->r + 1 >= p->h ? p->h - 1 : v->out + v->r + 1;
+    return v->out + v->r + PC__VK >= p->h ? p->h - 1 : v->out + v->r + PC__VK;
 }
 
-/* Next output row of vertical stage s into dst (unsigned char if out8,
-   else uint16_t); its input rows up to pc__box_need(p, s) are in its ring. */
-static void pc__box_emit(pc__boxpipe *p, int s, void *dst, int out8)
+/* Output row of stage s: a ring row of stage s + 1, or of the plane. */
+static void *pc__box_orow(const pc__boxpipe *p, int s, int k)
+{
+    if (s < 2) {
+        const pc__vstage *u = &p->st[s + 1];
+        return u->ring + (size_t)((u->got + k) % u->L) * (size_t)p->w;
+    }
+    if (p->is16) return (uint16_t *)p->dst + (size_t)(p->st[2].out + k) * p->ds;
+    return (unsigned char *)p->dst + (size_t)(p->st[2].out + k) * p->ds;
+}
+
+/* Four output rows of a vertical stage (u16, sh = 24; u8, sh = 32): row k
+   is acc + the rows a_j - b_j added for j < k, normalised. Functions, so
+   that the compiler takes the pointers' restrict. */
+static void pc__box_v4(const uint16_t *PC__RESTRICT a0, const uint16_t *PC__RESTRICT a1,
+                       const uint16_t *PC__RESTRICT a2, const uint16_t *PC__RESTRICT a3,
+                       const uint16_t *PC__RESTRICT b0, const uint16_t *PC__RESTRICT b1,
+                       const uint16_t *PC__RESTRICT b2, const uint16_t *PC__RESTRICT b3,
+                       uint16_t *PC__RESTRICT o0, uint16_t *PC__RESTRICT o1,
+                       uint16_t *PC__RESTRICT o2, uint16_t *PC__RESTRICT o3,
+                       uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)
+{
+    int x;
+    for (x = 0; x < w; x++) {
+        uint32_t sx = acc[x];
+        o0[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a0[x] - b0[x];
+        o1[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a1[x] - b1[x];
+        o2[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a2[x] - b2[x];
+        o3[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a3[x] - b3[x];
+        acc[x] = sx;
+    }
+}
+
+static void pc__box_v4u8(const uint16_t *PC__RESTRICT a0, const uint16_t *PC__RESTRICT a1,
+                         const uint16_t *PC__RESTRICT a2, const uint16_t *PC__RESTRICT a3,
+                         const uint16_t *PC__RESTRICT b0, const uint16_t *PC__RESTRICT b1,
+                         const uint16_t *PC__RESTRICT b2, const uint16_t *PC__RESTRICT b3,
+                         unsigned char *PC__RESTRICT o0, unsigned char *PC__RESTRICT o1,
+                         unsigned char *PC__RESTRICT o2, unsigned char *PC__RESTRICT o3,
+                         uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)
+{
+    int x;
+    for (x = 0; x < w; x++) {
+        uint32_t sx = acc[x];
+        o0[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a0[x] - b0[x];
+        o1[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a1[x] - b1[x];
+        o2[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a2[x] - b2[x];
+        o3[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a3[x] - b3[x];
+        acc[x] = sx;
+    }
+}
+
+/* Next step of vertical stage s: output rows out..out+n-1 (n = PC__VK, or
+   what is left), u8 for the last stage of a u8 plane (sh = 32), else u16;
+   its input rows up to pc__box_need(p, s) are in its ring. Per row: the
+   normalised sum (as in pc__box_tpass), then acc moves one row down. */
+static void pc__box_emit(pc__boxpipe *p, int s)
 {
     pc__vstage *v = &p->st[s];
-    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
-    uint64_t recip = v->recip;
+    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, n = h - y < PC__VK ? h - y : PC__VK;
+    int out8 = s == 2 && !p->is16;
+    uint32_t rl = (uint32_t)v->recip & 255u, rh = (uint32_t)(v->recip >> 8);
     uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
-    const uint16_t *PC__RESTRICT a, *PC__RESTRICT b;
+    const uint16_t *ra[PC__VK], *rb[PC__VK];
+    void *ro[PC__VK];
     if (y == 0) {
         for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
@@ -855,47 +920,53 @@ static void pc__box_emit(pc__boxpipe *p, int s, void *dst, int out8)
             for (x = 0; x < w; x++) acc[x] += q[x];
         }
     }
-    hi = pc__box_need(p, s);
-    lo = y - r < 0 ? 0 : y - r;
-    a = v->ring + (size_t)(hi % v->L) * (size_t)w;
-    b = v->ring + (size_t)(lo % v->L) * (size_t)w;
-    { /* output row y, then acc moves to row y + 1 */
-        uint32_t rl = (uint32_t)recip & 511u, rh = (uint32_t)(recip >> 9), c = 1u << (sh - 10);
-        int s3 = sh - 9;
-        if (out8) { /* the last stage of a u8 plane: straight into its row */
-            unsigned char *PC__RESTRICT o = (unsigned char *)dst;
-            for (x = 0; x < w; x++) {
-                uint32_t sx = acc[x];
-                o[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, c, s3));
-                acc[x] = sx + a[x] - b[x];
-            }
-        } else {
-            uint16_t *PC__RESTRICT o = (uint16_t *)dst;
-            for (x = 0; x < w; x++) {
-                uint32_t sx = acc[x];
-                o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, s3));
-                acc[x] = sx + a[x] - b[x];
+    for (k = 0; k < n; k++) {
+        int hi = y + k + r + 1 >= h ? h - 1 : y + k + r + 1, lo = y + k - r < 0 ? 0 : y + k - r;
+        ra[k] = v->ring + (size_t)(hi % v->L) * (size_t)w;
+        rb[k] = v->ring + (size_t)(lo % v->L) * (size_t)w;
+        ro[k] = pc__box_orow(p, s, k);
+    }
+    if (n == 4 && !out8) {
+        pc__box_v4(ra[0], ra[1], ra[2], ra[3], rb[0], rb[1], rb[2], rb[3], (uint16_t *)ro[0],
+                   (uint16_t *)ro[1], (uint16_t *)ro[2], (uint16_t *)ro[3], acc, w, rh, rl);
+    } else if (n == 4) {
+        pc__box_v4u8(ra[0], ra[1], ra[2], ra[3], rb[0], rb[1], rb[2], rb[3], (unsigned char *)ro[0],
+                     (unsigned char *)ro[1], (unsigned char *)ro[2], (unsigned char *)ro[3], acc, w, rh, rl);
+    } else {
+        for (k = 0; k < n; k++) {
+            const uint16_t *PC__RESTRICT a = ra[k], *PC__RESTRICT b = rb[k];
+            if (out8) {
+                unsigned char *PC__RESTRICT o = (unsigned char *)ro[k];
+                for (x = 0; x < w; x++) {
+                    uint32_t sx = acc[x];
+                    o[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24));
+                    acc[x] = sx + a[x] - b[x];
+                }
+            } else {
+                uint16_t *PC__RESTRICT o = (uint16_t *)ro[k];
+                for (x = 0; x < w; x++) {
+                    uint32_t sx = acc[x];
+                    o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16));
+                    acc[x] = sx + a[x] - b[x];
+                }
             }
         }
     }
-    v->out++;
+    v->out += n;
+    if (s < 2) p->st[s + 1].got += n;
 }
 
-/* Next output row of the pipeline: each stage emits a row when the stage
-   above waits for it (a loop, not recursion: bounded stack for embedded
-   builds). A ring of 2r + 2 rows holds what a stage still needs. */
-static void pc__box_next(pc__boxpipe *p, void *dst)
+/* The whole pipeline: each stage steps when the stage below waits for it
+   (a loop, not recursion: bounded stack for embedded builds). Stage s's
+   ring holds the rows it still needs and the next step's: 2r + 2 PC__VK + 1
+   (stage 0: 2r + PC__VK + PC__BT + 2, it gets PC__BT rows at a time). */
+static void pc__box_run(pc__boxpipe *p)
 {
-    for (;;) {
+    while (p->st[2].out < p->h) {
         int s = 2;
         while (s > 0 && p->st[s].got <= pc__box_need(p, s)) s--;
-        if (s == 0) pc__box_feed_src(p, pc__box_need(p, 0));
-        if (s == 2) { pc__box_emit(p, 2, dst, !p->is16); return; }
-        {
-            pc__vstage *up = &p->st[s + 1];
-            pc__box_emit(p, s, up->ring + (size_t)(up->got % up->L) * (size_t)p->w, 0);
-            up->got++;
-        }
+        if (s == 0 && p->st[0].got <= pc__box_need(p, 0)) pc__box_feed_src(p, pc__box_need(p, 0));
+        pc__box_emit(p, s);
     }
 }
 
@@ -964,9 +1035,8 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             pc__vstage *v = &p.st[i];
             int width = 2 * p.rad[i] + 1;
             v->r = p.rad[i];
-            v->L = 2 * p.rad[i] + 2 + (i == 0 ? PC__BT : 0); /* stage 0 gets PC__BT rows at a time */
+            v->L = 2 * p.rad[i] + (i == 0 ? PC__VK + PC__BT + 2 : 2 * PC__VK + 1);
             v->got = v->out = 0;
-            v->sh = i == 2 && !is16 ? 32 : 24;
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
             rows += (size_t)v->L;
         }
@@ -987,10 +1057,8 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
                 q += (size_t)p.st[i].L * (size_t)w;
             }
         }
-        for (y = 0; y < h; y++) {
-            if (is16) pc__box_next(&p, (uint16_t *)dst + (size_t)y * ds);
-            else pc__box_next(&p, (unsigned char *)dst + (size_t)y * ds);
-        }
+        p.dst = dst; p.ds = ds;
+        pc__box_run(&p);
     }
 done:
     pc__free(m, rowb);
