@@ -790,7 +790,8 @@ static void pc__box_tedge(uint16_t *t, int w, int r)
    stage's rounding folds the u8 plane's / 2^8 (sh = 32, else 24). */
 typedef struct pc__vstage {
     int r, L, got, out;
-    uint16_t *ring; /* input row i at slot i % L */
+    uint16_t *ring;   /* stage 0: input row i at slot i % L */
+    uint32_t *ring32; /* stages 1, 2 */
     uint32_t *acc;
     uint64_t recip;
 } pc__vstage;
@@ -847,111 +848,101 @@ static int pc__box_need(const pc__boxpipe *p, int s)
     return v->out + v->r + PC__VK >= p->h ? p->h - 1 : v->out + v->r + PC__VK;
 }
 
-/* Output row of stage s: a ring row of stage s + 1, or of the plane. */
-static void *pc__box_orow(const pc__boxpipe *p, int s, int k)
-{
-    if (s < 2) {
-        const pc__vstage *u = &p->st[s + 1];
-        return u->ring + (size_t)((u->got + k) % u->L) * (size_t)p->w;
-    }
-    if (p->is16) return (uint16_t *)p->dst + (size_t)(p->st[2].out + k) * p->ds;
-    return (unsigned char *)p->dst + (size_t)(p->st[2].out + k) * p->ds;
+/* Vertical stage kernels, per input type TI (u16: stage 0's ring, from the
+   tile transposes; u32: the rings of stages 1 and 2, so their loads and
+   stores need no widening or packing) and output type TO (u32 ring, u16
+   plane, u8 plane with sh = 32: constants C, S3 of PC__BOX_NORM). The four
+   row one: row k is acc + the rows a_j - b_j added for j < k, normalised.
+   Functions, so that the compiler takes the pointers' restrict. */
+#define PC__BOX_VKERNELS(name, TI, TO, C, S3)                                                  \
+static void name##4(const TI *PC__RESTRICT a0, const TI *PC__RESTRICT a1,                     \
+                    const TI *PC__RESTRICT a2, const TI *PC__RESTRICT a3,                     \
+                    const TI *PC__RESTRICT b0, const TI *PC__RESTRICT b1,                     \
+                    const TI *PC__RESTRICT b2, const TI *PC__RESTRICT b3,                     \
+                    TO *PC__RESTRICT o0, TO *PC__RESTRICT o1, TO *PC__RESTRICT o2,            \
+                    TO *PC__RESTRICT o3, uint32_t *PC__RESTRICT acc, int w, uint32_t rh,      \
+                    uint32_t rl)                                                               \
+{                                                                                              \
+    int x;                                                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sx = acc[x];                                                                  \
+        o0[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a0[x] - b0[x];          \
+        o1[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a1[x] - b1[x];          \
+        o2[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a2[x] - b2[x];          \
+        o3[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a3[x] - b3[x];          \
+        acc[x] = sx;                                                                           \
+    }                                                                                          \
+}                                                                                              \
+static void name##1(const TI *PC__RESTRICT a, const TI *PC__RESTRICT b, TO *PC__RESTRICT o,   \
+                    uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)              \
+{                                                                                              \
+    int x;                                                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sx = acc[x];                                                                  \
+        o[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3));                                          \
+        acc[x] = sx + a[x] - b[x];                                                             \
+    }                                                                                          \
 }
 
-/* Four output rows of a vertical stage (u16, sh = 24; u8, sh = 32): row k
-   is acc + the rows a_j - b_j added for j < k, normalised. Functions, so
-   that the compiler takes the pointers' restrict. */
-static void pc__box_v4(const uint16_t *PC__RESTRICT a0, const uint16_t *PC__RESTRICT a1,
-                       const uint16_t *PC__RESTRICT a2, const uint16_t *PC__RESTRICT a3,
-                       const uint16_t *PC__RESTRICT b0, const uint16_t *PC__RESTRICT b1,
-                       const uint16_t *PC__RESTRICT b2, const uint16_t *PC__RESTRICT b3,
-                       uint16_t *PC__RESTRICT o0, uint16_t *PC__RESTRICT o1,
-                       uint16_t *PC__RESTRICT o2, uint16_t *PC__RESTRICT o3,
-                       uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)
-{
-    int x;
-    for (x = 0; x < w; x++) {
-        uint32_t sx = acc[x];
-        o0[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a0[x] - b0[x];
-        o1[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a1[x] - b1[x];
-        o2[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a2[x] - b2[x];
-        o3[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16)); sx += (uint32_t)a3[x] - b3[x];
-        acc[x] = sx;
-    }
-}
+PC__BOX_VKERNELS(pc__box_v16to32_, uint16_t, uint32_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to32_, uint32_t, uint32_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to16_, uint32_t, uint16_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to8_, uint32_t, unsigned char, 1u << 23, 24)
 
-static void pc__box_v4u8(const uint16_t *PC__RESTRICT a0, const uint16_t *PC__RESTRICT a1,
-                         const uint16_t *PC__RESTRICT a2, const uint16_t *PC__RESTRICT a3,
-                         const uint16_t *PC__RESTRICT b0, const uint16_t *PC__RESTRICT b1,
-                         const uint16_t *PC__RESTRICT b2, const uint16_t *PC__RESTRICT b3,
-                         unsigned char *PC__RESTRICT o0, unsigned char *PC__RESTRICT o1,
-                         unsigned char *PC__RESTRICT o2, unsigned char *PC__RESTRICT o3,
-                         uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)
+/* Ring row i of stage s (u16 for stage 0, else u32). */
+static void *pc__box_ring(const pc__boxpipe *p, int s, int i)
 {
-    int x;
-    for (x = 0; x < w; x++) {
-        uint32_t sx = acc[x];
-        o0[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a0[x] - b0[x];
-        o1[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a1[x] - b1[x];
-        o2[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a2[x] - b2[x];
-        o3[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24)); sx += (uint32_t)a3[x] - b3[x];
-        acc[x] = sx;
-    }
+    const pc__vstage *v = &p->st[s];
+    size_t off = (size_t)(i % v->L) * (size_t)p->w;
+    if (s == 0) return v->ring + off;
+    return v->ring32 + off;
 }
 
 /* Next step of vertical stage s: output rows out..out+n-1 (n = PC__VK, or
-   what is left), u8 for the last stage of a u8 plane (sh = 32), else u16;
-   its input rows up to pc__box_need(p, s) are in its ring. Per row: the
-   normalised sum (as in pc__box_tpass), then acc moves one row down. */
+   what is left) into the ring of stage s + 1 or the plane (u8 for a u8
+   plane, sh = 32, else u16); its input rows up to pc__box_need(p, s) are in
+   its ring. Per row: the normalised sum (as in pc__box_tpass), then acc
+   moves one row down. */
 static void pc__box_emit(pc__boxpipe *p, int s)
 {
     pc__vstage *v = &p->st[s];
     int y = v->out, r = v->r, h = p->h, w = p->w, x, k, n = h - y < PC__VK ? h - y : PC__VK;
-    int out8 = s == 2 && !p->is16;
     uint32_t rl = (uint32_t)v->recip & 255u, rh = (uint32_t)(v->recip >> 8);
-    uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
-    const uint16_t *ra[PC__VK], *rb[PC__VK];
-    void *ro[PC__VK];
+    uint32_t *PC__RESTRICT acc = v->acc;
+    void *ra[PC__VK], *rb[PC__VK], *ro[PC__VK];
     if (y == 0) {
         for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
             int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
-            const uint16_t *q = v->ring + (size_t)(yy % v->L) * (size_t)w;
-            for (x = 0; x < w; x++) acc[x] += q[x];
+            if (s == 0) {
+                const uint16_t *q = (const uint16_t *)pc__box_ring(p, 0, yy);
+                for (x = 0; x < w; x++) acc[x] += q[x];
+            } else {
+                const uint32_t *q = (const uint32_t *)pc__box_ring(p, s, yy);
+                for (x = 0; x < w; x++) acc[x] += q[x];
+            }
         }
     }
     for (k = 0; k < n; k++) {
         int hi = y + k + r + 1 >= h ? h - 1 : y + k + r + 1, lo = y + k - r < 0 ? 0 : y + k - r;
-        ra[k] = v->ring + (size_t)(hi % v->L) * (size_t)w;
-        rb[k] = v->ring + (size_t)(lo % v->L) * (size_t)w;
-        ro[k] = pc__box_orow(p, s, k);
+        ra[k] = pc__box_ring(p, s, hi);
+        rb[k] = pc__box_ring(p, s, lo);
+        if (s < 2) ro[k] = pc__box_ring(p, s + 1, p->st[s + 1].got + k);
+        else if (p->is16) ro[k] = (uint16_t *)p->dst + (size_t)(y + k) * p->ds;
+        else ro[k] = (unsigned char *)p->dst + (size_t)(y + k) * p->ds;
     }
-    if (n == 4 && !out8) {
-        pc__box_v4(ra[0], ra[1], ra[2], ra[3], rb[0], rb[1], rb[2], rb[3], (uint16_t *)ro[0],
-                   (uint16_t *)ro[1], (uint16_t *)ro[2], (uint16_t *)ro[3], acc, w, rh, rl);
-    } else if (n == 4) {
-        pc__box_v4u8(ra[0], ra[1], ra[2], ra[3], rb[0], rb[1], rb[2], rb[3], (unsigned char *)ro[0],
-                     (unsigned char *)ro[1], (unsigned char *)ro[2], (unsigned char *)ro[3], acc, w, rh, rl);
-    } else {
-        for (k = 0; k < n; k++) {
-            const uint16_t *PC__RESTRICT a = ra[k], *PC__RESTRICT b = rb[k];
-            if (out8) {
-                unsigned char *PC__RESTRICT o = (unsigned char *)ro[k];
-                for (x = 0; x < w; x++) {
-                    uint32_t sx = acc[x];
-                    o[x] = (unsigned char)(PC__BOX_NORM(sx, rh, rl, 1u << 23, 24));
-                    acc[x] = sx + a[x] - b[x];
-                }
-            } else {
-                uint16_t *PC__RESTRICT o = (uint16_t *)ro[k];
-                for (x = 0; x < w; x++) {
-                    uint32_t sx = acc[x];
-                    o[x] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, 1u << 15, 16));
-                    acc[x] = sx + a[x] - b[x];
-                }
-            }
-        }
-    }
+#define PC__BOX_CALL(name, TI, TO)                                                              \
+    if (n == PC__VK)                                                                           \
+        name##4((const TI *)ra[0], (const TI *)ra[1], (const TI *)ra[2], (const TI *)ra[3],    \
+                (const TI *)rb[0], (const TI *)rb[1], (const TI *)rb[2], (const TI *)rb[3],    \
+                (TO *)ro[0], (TO *)ro[1], (TO *)ro[2], (TO *)ro[3], acc, w, rh, rl);           \
+    else                                                                                       \
+        for (k = 0; k < n; k++) name##1((const TI *)ra[k], (const TI *)rb[k], (TO *)ro[k], acc, w, rh, rl);
+    if (s == 0) { PC__BOX_CALL(pc__box_v16to32_, uint16_t, uint32_t) }
+    else if (s == 1) { PC__BOX_CALL(pc__box_v32to32_, uint32_t, uint32_t) }
+    else if (p->is16) { PC__BOX_CALL(pc__box_v32to16_, uint32_t, uint16_t) }
+    else { PC__BOX_CALL(pc__box_v32to8_, uint32_t, unsigned char) }
+#undef PC__BOX_CALL
     v->out += n;
     if (s < 2) p->st[s + 1].got += n;
 }
@@ -1038,10 +1029,11 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             v->L = 2 * p.rad[i] + (i == 0 ? PC__VK + PC__BT + 2 : 2 * PC__VK + 1);
             v->got = v->out = 0;
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
-            rows += (size_t)v->L;
+            rows += (size_t)v->L * (i == 0 ? 1u : 2u); /* in u16 rows */
         }
         /* same allocation order as the exact path, freed in reverse (stack
            order, for pc_block_allocator) */
+        /* u32 rings of stages 1 and 2 first (aligned), then stage 0's u16 one */
         ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
         p.toff = rmax + 1;
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
@@ -1050,12 +1042,14 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
         if (!ring || !pad || !rowb || !acc) { st = PC_ERR_NOMEM; goto done; }
         p.ta = pad; p.tb = rowb;
         {
-            uint16_t *q = ring;
-            for (i = 0; i < 3; i++) {
-                p.st[i].ring = q;
-                p.st[i].acc = acc + (size_t)i * (size_t)w;
-                q += (size_t)p.st[i].L * (size_t)w;
+            uint32_t *q32 = (uint32_t *)(void *)ring;
+            for (i = 1; i < 3; i++) {
+                p.st[i].ring32 = q32;
+                q32 += (size_t)p.st[i].L * (size_t)w;
             }
+            p.st[0].ring = (uint16_t *)(void *)q32;
+            p.st[0].ring32 = NULL;
+            for (i = 0; i < 3; i++) p.st[i].acc = acc + (size_t)i * (size_t)w;
         }
         p.dst = dst; p.ds = ds;
         pc__box_run(&p);
