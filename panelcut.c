@@ -691,14 +691,20 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8,
     for (k = -r; k <= r; k++)
         for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
     if (q8) { /* u8 pixels, not yet << 8: floor((2^8 s recip + 2^23) / 2^24) =
-                 (s recip + 2^15) >> 16, s recip <= 255 2^24 + 255 width / 2 < 2^32 - 2^15 */
+                 floor((s recip + 2^15) / 2^16), s <= 255 width < 2^16: 16-bit lanes.
+                 recip = rh 2^16 + rl: s rh + floor((s rl + 2^15) / 2^16), the
+                 latter the high half of s rl plus bit 15 of its low half; s rh
+                 <= out < 2^16 */
+        uint16_t a16[PC__BT], rh16 = (uint16_t)(recip >> 16), rl16 = (uint16_t)(recip & 65535u);
+        for (j = 0; j < PC__BT; j++) a16[j] = (uint16_t)acc[j];
         for (x = 0; x < w; x++) {
             const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
             uint16_t *o = out + x * PC__BT;
             for (j = 0; j < PC__BT; j++) {
-                uint32_t sx = acc[j];
-                o[j] = (uint16_t)((sx * recip + (1u << 15)) >> 16);
-                acc[j] = sx + a[j] - b[j];
+                uint16_t sx = a16[j];
+                uint32_t pl = (uint32_t)sx * rl16;
+                o[j] = (uint16_t)((uint16_t)(sx * rh16) + (uint16_t)(pl >> 16) + (uint16_t)((uint16_t)pl >> 15));
+                a16[j] = (uint16_t)(sx + a[j] - b[j]);
             }
         }
         return;
