@@ -681,15 +681,28 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
    as above (sh = 24). */
 #define PC__BT 16
 
+#define PC__BOX_TSETUP                                                                         \
+    int width = 2 * r + 1, j, x, k;                                                            \
+    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);\
+    uint32_t rl = recip & 255u, rh = recip >> 8, c = 1u << 15;                                 \
+    uint32_t acc[PC__BT];                                                                      \
+    for (j = 0; j < PC__BT; j++) acc[j] = 0;                                                   \
+    for (k = -r; k <= r; k++)                                                                  \
+        for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
+#define PC__BOX_TLOOP(TI, TO)                                                                  \
+    for (x = 0; x < w; x++) {                                                                  \
+        const TI *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;                   \
+        TO *o = out + x * PC__BT;                                                              \
+        for (j = 0; j < PC__BT; j++) {                                                         \
+            uint32_t sx = acc[j];                                                              \
+            o[j] = (TO)(PC__BOX_NORM(sx, rh, rl, c, 16));                                      \
+            acc[j] = sx + a[j] - b[j];                                                         \
+        }                                                                                      \
+    }
+
 static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8, uint16_t *PC__RESTRICT out)
 {
-    int width = 2 * r + 1, j, x, k;
-    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
-    uint32_t rl = recip & 255u, rh = recip >> 8, c = 1u << 15;
-    uint32_t acc[PC__BT];
-    for (j = 0; j < PC__BT; j++) acc[j] = 0;
-    for (k = -r; k <= r; k++)
-        for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
+    PC__BOX_TSETUP
     if (q8) { /* u8 pixels, not yet << 8: floor((2^8 s recip + 2^23) / 2^24) =
                  floor((s recip + 2^15) / 2^16), s <= 255 width < 2^16: 16-bit lanes.
                  recip = rh 2^16 + rl: s rh + floor((s rl + 2^15) / 2^16), the
@@ -709,15 +722,21 @@ static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8,
         }
         return;
     }
-    for (x = 0; x < w; x++) {
-        const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
-        uint16_t *o = out + x * PC__BT;
-        for (j = 0; j < PC__BT; j++) {
-            uint32_t sx = acc[j];
-            o[j] = (uint16_t)(PC__BOX_NORM(sx, rh, rl, c, 16));
-            acc[j] = sx + a[j] - b[j];
-        }
-    }
+    PC__BOX_TLOOP(uint16_t, uint16_t)
+}
+
+/* The same for the second pass (u32 out) and the third (u32 in): the tile
+   between them needs no packing or widening. */
+static void pc__box_tpass_to32(const uint16_t *PC__RESTRICT in, int w, int r, uint32_t *PC__RESTRICT out)
+{
+    PC__BOX_TSETUP
+    PC__BOX_TLOOP(uint16_t, uint32_t)
+}
+
+static void pc__box_tpass_from32(const uint32_t *PC__RESTRICT in, int w, int r, uint16_t *PC__RESTRICT out)
+{
+    PC__BOX_TSETUP
+    PC__BOX_TLOOP(uint32_t, uint16_t)
 }
 
 /* Tile transposes as four rounds of two-stream interleaves (each a plain
@@ -789,6 +808,15 @@ static void pc__box_tedge(uint16_t *t, int w, int r)
         for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
 }
 
+static void pc__box_tedge32(uint32_t *t, int w, int r)
+{
+    int i, j;
+    for (i = 1; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
+    for (i = 0; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
+}
+
 /* The box path as a row pipeline: horizontal passes (three running sums
    per row, PC__BT rows at a time), then three vertical running-sum stages,
    each keeping a ring of the input rows it still needs. Memory is O(w r),
@@ -810,6 +838,7 @@ typedef struct pc__boxpipe {
     size_t ds;
     int rad[3], toff; /* toff: columns before column 0 in ta, tb */
     uint16_t *ta, *tb; /* transposed tiles, (w + 2 toff) PC__BT */
+    uint32_t *tc;
     pc__vstage st[3];
 } pc__boxpipe;
 
@@ -821,6 +850,7 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
     pc__vstage *v = &p->st[0];
     int w = p->w, off = p->toff, x, j;
     uint16_t *ta = p->ta + (size_t)off * PC__BT, *tb = p->tb + (size_t)off * PC__BT;
+    uint32_t *tc = p->tc + (size_t)off * PC__BT;
     while (v->got <= upto) {
         int n = p->h - v->got < PC__BT ? p->h - v->got : PC__BT;
         const void *rows[PC__BT];
@@ -835,9 +865,9 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
         pc__box_tedge(ta, w, p->rad[0]);
         pc__box_tpass(ta, w, p->rad[0], !p->is16, tb);
         pc__box_tedge(tb, w, p->rad[1]);
-        pc__box_tpass(tb, w, p->rad[1], 0, ta);
-        pc__box_tedge(ta, w, p->rad[2]);
-        pc__box_tpass(ta, w, p->rad[2], 0, tb);
+        pc__box_tpass_to32(tb, w, p->rad[1], tc);
+        pc__box_tedge32(tc, w, p->rad[2]);
+        pc__box_tpass_from32(tc, w, p->rad[2], tb);
         for (x = 0; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
         v->got += n;
     }
@@ -1044,9 +1074,12 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
         p.toff = rmax + 1;
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
         acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
-        rowb = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
+        /* rowb: the u32 tile tc, then the u16 tile tb */
+        rowb = (uint16_t *)pc__alloc_n(m, 3 * ((size_t)w + 2 * (size_t)p.toff), PC__BT * sizeof(uint16_t));
         if (!ring || !pad || !rowb || !acc) { st = PC_ERR_NOMEM; goto done; }
-        p.ta = pad; p.tb = rowb;
+        p.ta = pad;
+        p.tc = (uint32_t *)(void *)rowb;
+        p.tb = (uint16_t *)(void *)(p.tc + ((size_t)w + 2 * (size_t)p.toff) * PC__BT);
         {
             uint32_t *q32 = (uint32_t *)(void *)ring;
             for (i = 1; i < 3; i++) {
