@@ -997,6 +997,85 @@ static void pc__box_run(pc__boxpipe *p)
     }
 }
 
+/* Exact kernel, the tap sum per pixel in a register (taps t[0..R], t[0]
+   the centre), one kernel per radius R (a constant: the tap loop unrolls,
+   the pixel loop vectorises). Horizontal: one padded row pc[-R..w+R-1],
+   rounded >> hs into o. Vertical: rows[0..2R] (row y-R..y+R), summed into a
+   local chunk (no aliasing with the rows), then rounded >> vs into a u16
+   or u8 row. Sums < 2^14 2^16: no overflow, the same sums in any
+   order. */
+#define PC__GAUSS_KERNELS(R)                                                                   \
+static void pc__gauss_h##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_t *tp, int hs, \
+                           uint16_t *PC__RESTRICT o)                                           \
+{                                                                                              \
+    uint32_t t[R + 1];                                                                         \
+    int x, k;                                                                                  \
+    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sum = t[0] * pc[x];                                                           \
+        for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)pc[x - k] + pc[x + k]);             \
+        o[x] = (uint16_t)((sum + (1u << (hs - 1))) >> hs);                                     \
+    }                                                                                          \
+}                                                                                              \
+static void pc__gauss_v##R(const uint16_t *const *rows, int w, const uint32_t *tp, int vs,     \
+                           void *dst, int out8)                                                \
+{                                                                                              \
+    const uint16_t *q[2 * R + 1];                                                              \
+    uint32_t t[R + 1], sb[PC__CH];                                                             \
+    int x, x0, k;                                                                              \
+    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
+    for (k = 0; k <= 2 * R; k++) q[k] = rows[k];                                               \
+    for (x0 = 0; x0 < w; x0 += PC__CH) {                                                       \
+        int n = w - x0 < PC__CH ? w - x0 : PC__CH;                                             \
+        for (x = 0; x < n; x++) {                                                              \
+            uint32_t sum = t[0] * q[R][x0 + x];                                                \
+            for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)q[R - k][x0 + x] + q[R + k][x0 + x]); \
+            sb[x] = sum;                                                                       \
+        }                                                                                      \
+        if (out8) {                                                                            \
+            unsigned char *d = (unsigned char *)dst + x0;                                      \
+            for (x = 0; x < n; x++) d[x] = (unsigned char)((sb[x] + (1u << (vs - 1))) >> vs);  \
+        } else {                                                                               \
+            uint16_t *d = (uint16_t *)dst + x0;                                                \
+            for (x = 0; x < n; x++) d[x] = (uint16_t)((sb[x] + (1u << (vs - 1))) >> vs);       \
+        }                                                                                      \
+    }                                                                                          \
+}
+PC__GAUSS_KERNELS(1) PC__GAUSS_KERNELS(2) PC__GAUSS_KERNELS(3)
+PC__GAUSS_KERNELS(4) PC__GAUSS_KERNELS(5) PC__GAUSS_KERNELS(6)
+PC__GAUSS_KERNELS(7) PC__GAUSS_KERNELS(8) PC__GAUSS_KERNELS(9)
+
+static void pc__gauss_hrow(const uint16_t *pc, int w, int r, const uint32_t *tp, int hs, uint16_t *o)
+{
+    switch (r) {
+    case 1: pc__gauss_h1(pc, w, tp, hs, o); break;
+    case 2: pc__gauss_h2(pc, w, tp, hs, o); break;
+    case 3: pc__gauss_h3(pc, w, tp, hs, o); break;
+    case 4: pc__gauss_h4(pc, w, tp, hs, o); break;
+    case 5: pc__gauss_h5(pc, w, tp, hs, o); break;
+    case 6: pc__gauss_h6(pc, w, tp, hs, o); break;
+    case 7: pc__gauss_h7(pc, w, tp, hs, o); break;
+    case 8: pc__gauss_h8(pc, w, tp, hs, o); break;
+    default: pc__gauss_h9(pc, w, tp, hs, o); break;
+    }
+}
+
+static void pc__gauss_vrow(const uint16_t *const *rows, int w, int r, const uint32_t *tp, int vs,
+                           void *dst, int out8)
+{
+    switch (r) {
+    case 1: pc__gauss_v1(rows, w, tp, vs, dst, out8); break;
+    case 2: pc__gauss_v2(rows, w, tp, vs, dst, out8); break;
+    case 3: pc__gauss_v3(rows, w, tp, vs, dst, out8); break;
+    case 4: pc__gauss_v4(rows, w, tp, vs, dst, out8); break;
+    case 5: pc__gauss_v5(rows, w, tp, vs, dst, out8); break;
+    case 6: pc__gauss_v6(rows, w, tp, vs, dst, out8); break;
+    case 7: pc__gauss_v7(rows, w, tp, vs, dst, out8); break;
+    case 8: pc__gauss_v8(rows, w, tp, vs, dst, out8); break;
+    default: pc__gauss_v9(rows, w, tp, vs, dst, out8); break;
+    }
+}
+
 /* Gaussian blur of a u8 (is16 = 0) or u16 plane; dst may be src. s8 is the
    range-checked Q8 sigma. Exact sampled kernel up to PC_GAUSS_EXACT_MAX
    (a ring of 2r+1 horizontally filtered rows), three running-sum box passes
@@ -1007,48 +1086,34 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
 {
     uint16_t *ring = NULL, *pad = NULL, *rowb = NULL;
     uint32_t *acc = NULL;
-    int x, y, k, i;
+    int y, k, i;
     pc_status st = PC_OK;
     if (s8 <= PC_GAUSS_EXACT_MAX * 256) {
         int32_t taps[2 * 9 + 1];
+        uint32_t tp[9 + 1];
+        const uint16_t *rows[2 * 9 + 1];
         int r = pc__gauss_radius(s8), L = 2 * r + 1, got = 0;
         int hs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT - 8, vs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT + 8;
         pc__gauss_make_taps(s8, r, taps);
+        for (k = 0; k <= r; k++) tp[k] = (uint32_t)taps[r + k];
         ring = (uint16_t *)pc__alloc_n(m, (size_t)L * (size_t)w, sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)r + 1, sizeof(uint16_t));
-        acc = (uint32_t *)pc__alloc_n(m, (size_t)w, sizeof(uint32_t));
-        if (!ring || !pad || !acc) { st = PC_ERR_NOMEM; goto done; }
+        if (!ring || !pad) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
             int need = y + r < h - 1 ? y + r : h - 1;
-            const uint16_t *c;
-            uint32_t t0 = (uint32_t)taps[r];
             while (got <= need) { /* horizontal pass of source row got */
                 const uint16_t *pc = pad + r;
                 uint16_t *o = ring + (size_t)(got % L) * (size_t)w;
                 pc__load_pad(src, is16, (size_t)got * ss, w, r, 0, pad);
-                for (x = 0; x < w; x++) acc[x] = t0 * pc[x];
-                for (k = 1; k <= r; k++) {
-                    uint32_t tk = (uint32_t)taps[r + k];
-                    for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pc[x - k] + pc[x + k]);
-                }
-                for (x = 0; x < w; x++) o[x] = (uint16_t)((acc[x] + (1u << (hs - 1))) >> hs);
+                pc__gauss_hrow(pc, w, r, tp, hs, o);
                 got++;
             }
-            c = ring + (size_t)(y % L) * (size_t)w;
-            for (x = 0; x < w; x++) acc[x] = t0 * c[x];
-            for (k = 1; k <= r; k++) {
-                int ya = y - k < 0 ? 0 : y - k, yb = y + k >= h ? h - 1 : y + k;
-                const uint16_t *pa = ring + (size_t)(ya % L) * (size_t)w, *pb = ring + (size_t)(yb % L) * (size_t)w;
-                uint32_t tk = (uint32_t)taps[r + k];
-                for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pa[x] + pb[x]);
+            for (k = -r; k <= r; k++) {
+                int yy = y + k < 0 ? 0 : y + k >= h ? h - 1 : y + k;
+                rows[r + k] = ring + (size_t)(yy % L) * (size_t)w;
             }
-            if (is16) {
-                uint16_t *d = (uint16_t *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (uint16_t)((acc[x] + (1u << (vs - 1))) >> vs);
-            } else {
-                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (unsigned char)((acc[x] + (1u << (vs - 1))) >> vs);
-            }
+            if (is16) pc__gauss_vrow(rows, w, r, tp, vs, (uint16_t *)dst + (size_t)y * ds, 0);
+            else pc__gauss_vrow(rows, w, r, tp, vs, (unsigned char *)dst + (size_t)y * ds, 1);
         }
     } else {
         pc__boxpipe p;
