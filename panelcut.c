@@ -663,49 +663,169 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
     for (i = 0; i <= r; i++) p[w + i] = p[w - 1];
 }
 
-/* Box of width 2r+1 (r <= PC__GAUSS_RMAX) over a padded row, normalised with
-   the Q24 reciprocal: out = (s * recip + 2^23) >> 24, s the sum of the
-   width pixels. Per chunk of PC__CH columns: a prefix sum P (the only
-   serial loop, one add a pixel; uint32 wraps, the differences are exact),
-   s = P[x + width] - P[x] and the product in three 32-bit pieces (recip <
-   2^24 = r2 2^16 + r1 2^8 + r0, s < 2^24): floor((a 2^16 + b 2^8 + c) /
-   2^24) = floor((a + floor((b + floor(c / 2^8)) / 2^8)) / 2^8), every term
-   < 2^32. Both vectorise. */
-static void pc__box_row(const uint16_t *PC__RESTRICT pad, int w, int r, uint16_t *PC__RESTRICT out)
-{
-    int width = 2 * r + 1, i, x, x0;
-    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
-    uint32_t r0 = recip & 255u, r1 = (recip >> 8) & 255u, r2 = recip >> 16;
-    uint32_t P[PC__CH + 2 * PC__GAUSS_RMAX + 2];
-    for (x0 = 0; x0 < w; x0 += PC__CH) {
-        int n = w - x0 < PC__CH ? w - x0 : PC__CH, m = n + width - 1;
-        const uint16_t *p = pad + x0;
-        uint32_t acc = 0;
-        P[0] = 0;
-        for (i = 0; i + 4 <= m; i += 4) { /* the serial chain: one add per 4 px */
-            uint32_t a1 = (uint32_t)p[i] + p[i + 1], a2 = a1 + p[i + 2], a3 = a2 + p[i + 3];
-            P[i + 1] = acc + p[i]; P[i + 2] = acc + a1; P[i + 3] = acc + a2;
-            acc += a3;
-            P[i + 4] = acc;
-        }
-        for (; i < m; i++) { acc += p[i]; P[i + 1] = acc; }
-        for (x = 0; x < n; x++) {
-            uint32_t sx = P[x + width] - P[x];
-            uint32_t t = sx * r0 + (1u << 23);
-            t = sx * r1 + (t >> 8);
-            t = sx * r2 + (t >> 8);
-            out[x0 + x] = (uint16_t)(t >> 8);
-        }
+/* Box normalisation: floor((s recip + 2^(sh-1)) / 2^sh), recip the Q24
+   reciprocal of the odd width W (sh = 24, or 32 to fold a final / 2^8), s
+   a sum of W values < 2^16, in two 32-bit products: recip = rh 2^8 + rl,
+   floor((s recip + 2^(sh-1)) / 2^8) = s rh + 2^(sh-9) + floor(s rl / 2^8),
+   then >> (sh - 8). s rl < W 2^24, and the sum is at most (65535 2^24 +
+   32768 W + 2^23) / 2^8 = 2^32 - 2^15 + 128 W: below 2^32 for W < 256 (the
+   widths are at most 67 for sigma <= 32). With the shift a constant the
+   compiler sees the result fit 16 bits. */
+#define PC__BOX_NORM(sx, rh, rl, c, s3) ((((sx) * (rl)) >> 8) + (sx) * (rh) + (c)) >> (s3)
+
+/* The horizontal box passes run on tiles of PC__BT rows in lock step:
+   the tile is transposed (column x of row j at t[x PC__BT + j]), so a
+   running sum per row is one lane of a vector over the tile's rows and the
+   loop over a column's lanes vectorises. Columns -r..w+r of a pass's input
+   are present (the edge columns replicated); out is the box sum normalised
+   as above (sh = 24). */
+#define PC__BT 16
+
+#define PC__BOX_TSETUP                                                                         \
+    int width = 2 * r + 1, j, x, k;                                                            \
+    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);\
+    uint32_t rl = recip & 255u, rh = recip >> 8, c = 1u << 15;                                 \
+    uint32_t acc[PC__BT];                                                                      \
+    for (j = 0; j < PC__BT; j++) acc[j] = 0;                                                   \
+    for (k = -r; k <= r; k++)                                                                  \
+        for (j = 0; j < PC__BT; j++) acc[j] += in[k * PC__BT + j];
+#define PC__BOX_TLOOP(TI, TO)                                                                  \
+    for (x = 0; x < w; x++) {                                                                  \
+        const TI *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;                   \
+        TO *o = out + x * PC__BT;                                                              \
+        for (j = 0; j < PC__BT; j++) {                                                         \
+            uint32_t sx = acc[j];                                                              \
+            o[j] = (TO)(PC__BOX_NORM(sx, rh, rl, c, 16));                                      \
+            acc[j] = sx + a[j] - b[j];                                                         \
+        }                                                                                      \
     }
+
+static void pc__box_tpass(const uint16_t *PC__RESTRICT in, int w, int r, int q8, uint16_t *PC__RESTRICT out)
+{
+    PC__BOX_TSETUP
+    if (q8) { /* u8 pixels, not yet << 8: floor((2^8 s recip + 2^23) / 2^24) =
+                 floor((s recip + 2^15) / 2^16), s <= 255 width < 2^16: 16-bit lanes.
+                 recip = rh 2^16 + rl: s rh + floor((s rl + 2^15) / 2^16), the
+                 latter the high half of s rl plus bit 15 of its low half; s rh
+                 <= out < 2^16 */
+        uint16_t a16[PC__BT], rh16 = (uint16_t)(recip >> 16), rl16 = (uint16_t)(recip & 65535u);
+        for (j = 0; j < PC__BT; j++) a16[j] = (uint16_t)acc[j];
+        for (x = 0; x < w; x++) {
+            const uint16_t *a = in + (x + r + 1) * PC__BT, *b = in + (x - r) * PC__BT;
+            uint16_t *o = out + x * PC__BT;
+            for (j = 0; j < PC__BT; j++) {
+                uint16_t sx = a16[j];
+                uint32_t pl = (uint32_t)sx * rl16;
+                o[j] = (uint16_t)((uint16_t)(sx * rh16) + (uint16_t)(pl >> 16) + (uint16_t)((uint16_t)pl >> 15));
+                a16[j] = (uint16_t)(sx + a[j] - b[j]);
+            }
+        }
+        return;
+    }
+    PC__BOX_TLOOP(uint16_t, uint16_t)
+}
+
+/* The same for the second pass (u32 out) and the third (u32 in): the tile
+   between them needs no packing or widening. */
+static void pc__box_tpass_to32(const uint16_t *PC__RESTRICT in, int w, int r, uint32_t *PC__RESTRICT out)
+{
+    PC__BOX_TSETUP
+    PC__BOX_TLOOP(uint16_t, uint32_t)
+}
+
+static void pc__box_tpass_from32(const uint32_t *PC__RESTRICT in, int w, int r, uint16_t *PC__RESTRICT out)
+{
+    PC__BOX_TSETUP
+    PC__BOX_TLOOP(uint32_t, uint16_t)
+}
+
+/* Tile transposes as four rounds of two-stream interleaves (each a plain
+   loop that vectorises). Forward, rows S_0..S_15: U_j = S_j, S_j+8
+   interleaved (j < 8), V_j = U_j, U_j+4 (j < 4), W_j = V_j, V_j+2, then
+   W_0, W_1, which puts S_j[x] at 16 x + j. PC__TCH columns at a time,
+   through two stack buffers of 16 PC__TCH values. */
+#define PC__TCH 32
+
+static void pc__ilv16(const uint16_t *PC__RESTRICT a, const uint16_t *PC__RESTRICT b, int n,
+                      uint16_t *PC__RESTRICT o)
+{
+    int i;
+    for (i = 0; i < n; i++) { o[2 * i] = a[i]; o[2 * i + 1] = b[i]; }
+}
+
+static void pc__ilv8(const unsigned char *PC__RESTRICT a, const unsigned char *PC__RESTRICT b, int n,
+                     uint16_t *PC__RESTRICT o)
+{
+    int i;
+    for (i = 0; i < n; i++) { o[2 * i] = a[i]; o[2 * i + 1] = b[i]; }
+}
+
+/* Columns x0..x0+n-1 (n <= PC__TCH) of the PC__BT rows at rows[j] (u8 if
+   !is16) into the tile t (column 0 at t). */
+static void pc__tile_in(const void *const *rows, int is16, int x0, int n, uint16_t *t)
+{
+    uint16_t X[PC__BT * PC__TCH], Y[PC__BT * PC__TCH];
+    int j;
+    for (j = 0; j < 8; j++) {
+        if (is16)
+            pc__ilv16((const uint16_t *)rows[j] + x0, (const uint16_t *)rows[j + 8] + x0, n, X + 2 * j * n);
+        else
+            pc__ilv8((const unsigned char *)rows[j] + x0, (const unsigned char *)rows[j + 8] + x0, n, X + 2 * j * n);
+    }
+    for (j = 0; j < 4; j++) pc__ilv16(X + 2 * j * n, X + 2 * (j + 4) * n, 2 * n, Y + 4 * j * n);
+    for (j = 0; j < 2; j++) pc__ilv16(Y + 4 * j * n, Y + 4 * (j + 2) * n, 4 * n, X + 8 * j * n);
+    pc__ilv16(X, X + 8 * n, 8 * n, t + (size_t)x0 * PC__BT);
+}
+
+/* The inverse, columns x0..x0+15 of tile t to rows[j], j < nrows: a 16 x 16
+   block is its own transpose under the same four rounds (the perfect
+   shuffle of 256 values moves index i to 16 i mod 255, so 16 x + j to
+   16 j + x); fewer columns (the right end) one by one. */
+static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows, int nrows)
+{
+    const uint16_t *blk = t + (size_t)x0 * PC__BT;
+    int j, x;
+    if (n == PC__BT) {
+        uint16_t X[PC__BT * PC__BT], Y[PC__BT * PC__BT];
+        pc__ilv16(blk, blk + 128, 128, X);
+        pc__ilv16(X, X + 128, 128, Y);
+        pc__ilv16(Y, Y + 128, 128, X);
+        pc__ilv16(X, X + 128, 128, Y);
+        for (j = 0; j < nrows; j++) memcpy(rows[j] + x0, Y + PC__BT * j, PC__BT * sizeof(uint16_t));
+        return;
+    }
+    for (j = 0; j < nrows; j++)
+        for (x = 0; x < n; x++) rows[j][x0 + x] = blk[x * PC__BT + j];
+}
+
+/* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r. */
+static void pc__box_tedge(uint16_t *t, int w, int r)
+{
+    int i, j;
+    for (i = 1; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
+    for (i = 0; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
+}
+
+static void pc__box_tedge32(uint32_t *t, int w, int r)
+{
+    int i, j;
+    for (i = 1; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
+    for (i = 0; i <= r; i++)
+        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
 }
 
 /* The box path as a row pipeline: horizontal passes (three running sums
-   per row), then three vertical running-sum stages, each keeping a ring of
-   the 2r+2 input rows it still needs. Memory is O(w r), never a plane, and
-   the cost per pixel does not depend on sigma. */
+   per row, PC__BT rows at a time), then three vertical running-sum stages,
+   each keeping a ring of the input rows it still needs. Memory is O(w r),
+   never a plane, and the cost per pixel does not depend on sigma. The last
+   stage's rounding folds the u8 plane's / 2^8 (sh = 32, else 24). */
 typedef struct pc__vstage {
-    int r, L, got, out, sh;
-    uint16_t *ring; /* input row i at slot i % L */
+    int r, L, got, out;
+    uint16_t *ring;   /* stage 0: input row i at slot i % L */
+    uint32_t *ring32; /* stages 1, 2 */
     uint32_t *acc;
     uint64_t recip;
 } pc__vstage;
@@ -714,88 +834,245 @@ typedef struct pc__boxpipe {
     const void *src;
     size_t ss;
     int is16, w, h;
-    int rad[3];
-    uint16_t *pad, *rowb;
+    void *dst; /* the output plane, stride ds */
+    size_t ds;
+    int rad[3], toff; /* toff: columns before column 0 in ta, tb */
+    uint16_t *ta, *tb; /* transposed tiles, (w + 2 toff) PC__BT */
+    uint32_t *tc;
     pc__vstage st[3];
 } pc__boxpipe;
 
 /* Makes source rows up to upto (< h) available to the first vertical stage:
-   the three horizontal passes of each row. */
+   the three horizontal passes of each row, PC__BT rows at a time (lanes
+   past the last row repeat it). */
 static void pc__box_feed_src(pc__boxpipe *p, int upto)
 {
     pc__vstage *v = &p->st[0];
+    int w = p->w, off = p->toff, x, j;
+    uint16_t *ta = p->ta + (size_t)off * PC__BT, *tb = p->tb + (size_t)off * PC__BT;
+    uint32_t *tc = p->tc + (size_t)off * PC__BT;
     while (v->got <= upto) {
-        uint16_t *d = v->ring + (size_t)(v->got % v->L) * (size_t)p->w;
-        pc__load_pad(p->src, p->is16, (size_t)v->got * p->ss, p->w, p->rad[0], p->is16 ? 0 : 8, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[0], p->rowb);
-        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[1], 0, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[1], p->rowb);
-        pc__load_pad(p->rowb, 1, 0, p->w, p->rad[2], 0, p->pad);
-        pc__box_row(p->pad, p->w, p->rad[2], d);
-        v->got++;
+        int n = p->h - v->got < PC__BT ? p->h - v->got : PC__BT;
+        const void *rows[PC__BT];
+        uint16_t *orows[PC__BT];
+        for (j = 0; j < PC__BT; j++) {
+            size_t y = (size_t)(v->got + (j < n ? j : n - 1));
+            rows[j] = p->is16 ? (const void *)((const uint16_t *)p->src + y * p->ss)
+                              : (const void *)((const unsigned char *)p->src + y * p->ss);
+            orows[j] = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
+        }
+        for (x = 0; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
+        pc__box_tedge(ta, w, p->rad[0]);
+        pc__box_tpass(ta, w, p->rad[0], !p->is16, tb);
+        pc__box_tedge(tb, w, p->rad[1]);
+        pc__box_tpass_to32(tb, w, p->rad[1], tc);
+        pc__box_tedge32(tc, w, p->rad[2]);
+        pc__box_tpass_from32(tc, w, p->rad[2], tb);
+        for (x = 0; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
+        v->got += n;
     }
 }
 
-/* The last input row stage s needs for its next output row. */
+/* Output rows a vertical stage makes per step (fewer at the bottom): the
+   running sums stay in registers across them. */
+#define PC__VK 4
+
+/* The last input row stage s needs for its next step. */
 static int pc__box_need(const pc__boxpipe *p, int s)
 {
     const pc__vstage *v = &p->st[s];
-    return v->out + v->r + 1 >= p->h ? p->h - 1 : v->out + v->r + 1;
+    return v->out + v->r + PC__VK >= p->h ? p->h - 1 : v->out + v->r + PC__VK;
 }
 
-/* Next output row of vertical stage s into dst; its input rows up to
-   pc__box_need(p, s) are in its ring. */
-static void pc__box_emit(pc__boxpipe *p, int s, uint16_t *dst)
+/* Vertical stage kernels, per input type TI (u16: stage 0's ring, from the
+   tile transposes; u32: the rings of stages 1 and 2, so their loads and
+   stores need no widening or packing) and output type TO (u32 ring, u16
+   plane, u8 plane with sh = 32: constants C, S3 of PC__BOX_NORM). The four
+   row one: row k is acc + the rows a_j - b_j added for j < k, normalised.
+   Functions, so that the compiler takes the pointers' restrict. */
+#define PC__BOX_VKERNELS(name, TI, TO, C, S3)                                                  \
+static void name##4(const TI *PC__RESTRICT a0, const TI *PC__RESTRICT a1,                     \
+                    const TI *PC__RESTRICT a2, const TI *PC__RESTRICT a3,                     \
+                    const TI *PC__RESTRICT b0, const TI *PC__RESTRICT b1,                     \
+                    const TI *PC__RESTRICT b2, const TI *PC__RESTRICT b3,                     \
+                    TO *PC__RESTRICT o0, TO *PC__RESTRICT o1, TO *PC__RESTRICT o2,            \
+                    TO *PC__RESTRICT o3, uint32_t *PC__RESTRICT acc, int w, uint32_t rh,      \
+                    uint32_t rl)                                                               \
+{                                                                                              \
+    int x;                                                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sx = acc[x];                                                                  \
+        o0[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a0[x] - b0[x];          \
+        o1[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a1[x] - b1[x];          \
+        o2[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a2[x] - b2[x];          \
+        o3[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3)); sx += (uint32_t)a3[x] - b3[x];          \
+        acc[x] = sx;                                                                           \
+    }                                                                                          \
+}                                                                                              \
+static void name##1(const TI *PC__RESTRICT a, const TI *PC__RESTRICT b, TO *PC__RESTRICT o,   \
+                    uint32_t *PC__RESTRICT acc, int w, uint32_t rh, uint32_t rl)              \
+{                                                                                              \
+    int x;                                                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sx = acc[x];                                                                  \
+        o[x] = (TO)(PC__BOX_NORM(sx, rh, rl, C, S3));                                          \
+        acc[x] = sx + a[x] - b[x];                                                             \
+    }                                                                                          \
+}
+
+PC__BOX_VKERNELS(pc__box_v16to32_, uint16_t, uint32_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to32_, uint32_t, uint32_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to16_, uint32_t, uint16_t, 1u << 15, 16)
+PC__BOX_VKERNELS(pc__box_v32to8_, uint32_t, unsigned char, 1u << 23, 24)
+
+/* Ring row i of stage s (u16 for stage 0, else u32). */
+static void *pc__box_ring(const pc__boxpipe *p, int s, int i)
+{
+    const pc__vstage *v = &p->st[s];
+    size_t off = (size_t)(i % v->L) * (size_t)p->w;
+    if (s == 0) return v->ring + off;
+    return v->ring32 + off;
+}
+
+/* Next step of vertical stage s: output rows out..out+n-1 (n = PC__VK, or
+   what is left) into the ring of stage s + 1 or the plane (u8 for a u8
+   plane, sh = 32, else u16); its input rows up to pc__box_need(p, s) are in
+   its ring. Per row: the normalised sum (as in pc__box_tpass), then acc
+   moves one row down. */
+static void pc__box_emit(pc__boxpipe *p, int s)
 {
     pc__vstage *v = &p->st[s];
-    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, lo, hi, sh = v->sh;
-    uint64_t half = (uint64_t)1 << (sh - 1), recip = v->recip;
-    uint32_t *PC__RESTRICT acc = v->acc; /* locals: the loops vectorise */
-    uint16_t *PC__RESTRICT o = dst;
-    const uint16_t *a, *b;
+    int y = v->out, r = v->r, h = p->h, w = p->w, x, k, n = h - y < PC__VK ? h - y : PC__VK;
+    uint32_t rl = (uint32_t)v->recip & 255u, rh = (uint32_t)(v->recip >> 8);
+    uint32_t *PC__RESTRICT acc = v->acc;
+    void *ra[PC__VK], *rb[PC__VK], *ro[PC__VK];
     if (y == 0) {
         for (x = 0; x < w; x++) acc[x] = 0;
         for (k = -r; k <= r; k++) {
             int yy = k < 0 ? 0 : k >= h ? h - 1 : k;
-            const uint16_t *q = v->ring + (size_t)(yy % v->L) * (size_t)w;
-            for (x = 0; x < w; x++) acc[x] += q[x];
+            if (s == 0) {
+                const uint16_t *q = (const uint16_t *)pc__box_ring(p, 0, yy);
+                for (x = 0; x < w; x++) acc[x] += q[x];
+            } else {
+                const uint32_t *q = (const uint32_t *)pc__box_ring(p, s, yy);
+                for (x = 0; x < w; x++) acc[x] += q[x];
+            }
         }
     }
-    { /* (acc * recip + 2^(sh-1)) >> sh in three 32-bit products, as in
-         pc__box_row (acc < 2^24, recip < 2^24, sh = 24 or 32) */
-        uint32_t r0 = (uint32_t)recip & 255u, r1 = ((uint32_t)recip >> 8) & 255u, r2 = (uint32_t)(recip >> 16);
-        uint32_t hf = (uint32_t)half;
-        int s3 = sh - 16;
-        for (x = 0; x < w; x++) {
-            uint32_t sx = acc[x], t = sx * r0 + hf;
-            t = sx * r1 + (t >> 8);
-            t = sx * r2 + (t >> 8);
-            o[x] = (uint16_t)(t >> s3);
-        }
+    for (k = 0; k < n; k++) {
+        int hi = y + k + r + 1 >= h ? h - 1 : y + k + r + 1, lo = y + k - r < 0 ? 0 : y + k - r;
+        ra[k] = pc__box_ring(p, s, hi);
+        rb[k] = pc__box_ring(p, s, lo);
+        if (s < 2) ro[k] = pc__box_ring(p, s + 1, p->st[s + 1].got + k);
+        else if (p->is16) ro[k] = (uint16_t *)p->dst + (size_t)(y + k) * p->ds;
+        else ro[k] = (unsigned char *)p->dst + (size_t)(y + k) * p->ds;
     }
-    hi = pc__box_need(p, s);
-    lo = y - r < 0 ? 0 : y - r;
-    a = v->ring + (size_t)(hi % v->L) * (size_t)w;
-    b = v->ring + (size_t)(lo % v->L) * (size_t)w;
-    for (x = 0; x < w; x++) acc[x] += (uint32_t)a[x] - (uint32_t)b[x];
-    v->out++;
+#define PC__BOX_CALL(name, TI, TO)                                                              \
+    if (n == PC__VK)                                                                           \
+        name##4((const TI *)ra[0], (const TI *)ra[1], (const TI *)ra[2], (const TI *)ra[3],    \
+                (const TI *)rb[0], (const TI *)rb[1], (const TI *)rb[2], (const TI *)rb[3],    \
+                (TO *)ro[0], (TO *)ro[1], (TO *)ro[2], (TO *)ro[3], acc, w, rh, rl);           \
+    else                                                                                       \
+        for (k = 0; k < n; k++) name##1((const TI *)ra[k], (const TI *)rb[k], (TO *)ro[k], acc, w, rh, rl);
+    if (s == 0) { PC__BOX_CALL(pc__box_v16to32_, uint16_t, uint32_t) }
+    else if (s == 1) { PC__BOX_CALL(pc__box_v32to32_, uint32_t, uint32_t) }
+    else if (p->is16) { PC__BOX_CALL(pc__box_v32to16_, uint32_t, uint16_t) }
+    else { PC__BOX_CALL(pc__box_v32to8_, uint32_t, unsigned char) }
+#undef PC__BOX_CALL
+    v->out += n;
+    if (s < 2) p->st[s + 1].got += n;
 }
 
-/* Next output row of the pipeline: each stage emits a row when the stage
-   above waits for it (a loop, not recursion: bounded stack for embedded
-   builds). A ring of 2r + 2 rows holds what a stage still needs. */
-static void pc__box_next(pc__boxpipe *p, uint16_t *dst)
+/* The whole pipeline: each stage steps when the stage below waits for it
+   (a loop, not recursion: bounded stack for embedded builds). Stage s's
+   ring holds the rows it still needs and the next step's: 2r + 2 PC__VK + 1
+   (stage 0: 2r + PC__VK + PC__BT + 2, it gets PC__BT rows at a time). */
+static void pc__box_run(pc__boxpipe *p)
 {
-    for (;;) {
+    while (p->st[2].out < p->h) {
         int s = 2;
         while (s > 0 && p->st[s].got <= pc__box_need(p, s)) s--;
-        if (s == 0) pc__box_feed_src(p, pc__box_need(p, 0));
-        if (s == 2) { pc__box_emit(p, 2, dst); return; }
-        {
-            pc__vstage *up = &p->st[s + 1];
-            pc__box_emit(p, s, up->ring + (size_t)(up->got % up->L) * (size_t)p->w);
-            up->got++;
-        }
+        if (s == 0 && p->st[0].got <= pc__box_need(p, 0)) pc__box_feed_src(p, pc__box_need(p, 0));
+        pc__box_emit(p, s);
+    }
+}
+
+/* Exact kernel, the tap sum per pixel in a register (taps t[0..R], t[0]
+   the centre), one kernel per radius R (a constant: the tap loop unrolls,
+   the pixel loop vectorises). Horizontal: one padded row pc[-R..w+R-1],
+   rounded >> hs into o. Vertical: rows[0..2R] (row y-R..y+R), summed into a
+   local chunk (no aliasing with the rows), then rounded >> vs into a u16
+   or u8 row. Sums < 2^14 2^16: no overflow, the same sums in any
+   order. */
+#define PC__GAUSS_KERNELS(R)                                                                   \
+static void pc__gauss_h##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_t *tp, int hs, \
+                           uint16_t *PC__RESTRICT o)                                           \
+{                                                                                              \
+    uint32_t t[R + 1];                                                                         \
+    int x, k;                                                                                  \
+    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t sum = t[0] * pc[x];                                                           \
+        for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)pc[x - k] + pc[x + k]);             \
+        o[x] = (uint16_t)((sum + (1u << (hs - 1))) >> hs);                                     \
+    }                                                                                          \
+}                                                                                              \
+static void pc__gauss_v##R(const uint16_t *const *rows, int w, const uint32_t *tp, int vs,     \
+                           void *dst, int out8)                                                \
+{                                                                                              \
+    const uint16_t *q[2 * R + 1];                                                              \
+    uint32_t t[R + 1], sb[PC__CH];                                                             \
+    int x, x0, k;                                                                              \
+    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
+    for (k = 0; k <= 2 * R; k++) q[k] = rows[k];                                               \
+    for (x0 = 0; x0 < w; x0 += PC__CH) {                                                       \
+        int n = w - x0 < PC__CH ? w - x0 : PC__CH;                                             \
+        for (x = 0; x < n; x++) {                                                              \
+            uint32_t sum = t[0] * q[R][x0 + x];                                                \
+            for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)q[R - k][x0 + x] + q[R + k][x0 + x]); \
+            sb[x] = sum;                                                                       \
+        }                                                                                      \
+        if (out8) {                                                                            \
+            unsigned char *d = (unsigned char *)dst + x0;                                      \
+            for (x = 0; x < n; x++) d[x] = (unsigned char)((sb[x] + (1u << (vs - 1))) >> vs);  \
+        } else {                                                                               \
+            uint16_t *d = (uint16_t *)dst + x0;                                                \
+            for (x = 0; x < n; x++) d[x] = (uint16_t)((sb[x] + (1u << (vs - 1))) >> vs);       \
+        }                                                                                      \
+    }                                                                                          \
+}
+PC__GAUSS_KERNELS(1) PC__GAUSS_KERNELS(2) PC__GAUSS_KERNELS(3)
+PC__GAUSS_KERNELS(4) PC__GAUSS_KERNELS(5) PC__GAUSS_KERNELS(6)
+PC__GAUSS_KERNELS(7) PC__GAUSS_KERNELS(8) PC__GAUSS_KERNELS(9)
+
+static void pc__gauss_hrow(const uint16_t *pc, int w, int r, const uint32_t *tp, int hs, uint16_t *o)
+{
+    switch (r) {
+    case 1: pc__gauss_h1(pc, w, tp, hs, o); break;
+    case 2: pc__gauss_h2(pc, w, tp, hs, o); break;
+    case 3: pc__gauss_h3(pc, w, tp, hs, o); break;
+    case 4: pc__gauss_h4(pc, w, tp, hs, o); break;
+    case 5: pc__gauss_h5(pc, w, tp, hs, o); break;
+    case 6: pc__gauss_h6(pc, w, tp, hs, o); break;
+    case 7: pc__gauss_h7(pc, w, tp, hs, o); break;
+    case 8: pc__gauss_h8(pc, w, tp, hs, o); break;
+    default: pc__gauss_h9(pc, w, tp, hs, o); break;
+    }
+}
+
+static void pc__gauss_vrow(const uint16_t *const *rows, int w, int r, const uint32_t *tp, int vs,
+                           void *dst, int out8)
+{
+    switch (r) {
+    case 1: pc__gauss_v1(rows, w, tp, vs, dst, out8); break;
+    case 2: pc__gauss_v2(rows, w, tp, vs, dst, out8); break;
+    case 3: pc__gauss_v3(rows, w, tp, vs, dst, out8); break;
+    case 4: pc__gauss_v4(rows, w, tp, vs, dst, out8); break;
+    case 5: pc__gauss_v5(rows, w, tp, vs, dst, out8); break;
+    case 6: pc__gauss_v6(rows, w, tp, vs, dst, out8); break;
+    case 7: pc__gauss_v7(rows, w, tp, vs, dst, out8); break;
+    case 8: pc__gauss_v8(rows, w, tp, vs, dst, out8); break;
+    default: pc__gauss_v9(rows, w, tp, vs, dst, out8); break;
     }
 }
 
@@ -807,50 +1084,36 @@ static void pc__box_next(pc__boxpipe *p, uint16_t *dst)
 static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, size_t ds,
                            int is16, int w, int h, int32_t s8)
 {
-    uint16_t *ring = NULL, *pad = NULL, *rowb = NULL, *orow = NULL;
+    uint16_t *ring = NULL, *pad = NULL, *rowb = NULL;
     uint32_t *acc = NULL;
-    int x, y, k, i;
+    int y, k, i;
     pc_status st = PC_OK;
     if (s8 <= PC_GAUSS_EXACT_MAX * 256) {
         int32_t taps[2 * 9 + 1];
+        uint32_t tp[9 + 1];
+        const uint16_t *rows[2 * 9 + 1];
         int r = pc__gauss_radius(s8), L = 2 * r + 1, got = 0;
         int hs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT - 8, vs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT + 8;
         pc__gauss_make_taps(s8, r, taps);
+        for (k = 0; k <= r; k++) tp[k] = (uint32_t)taps[r + k];
         ring = (uint16_t *)pc__alloc_n(m, (size_t)L * (size_t)w, sizeof(uint16_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)r + 1, sizeof(uint16_t));
-        acc = (uint32_t *)pc__alloc_n(m, (size_t)w, sizeof(uint32_t));
-        if (!ring || !pad || !acc) { st = PC_ERR_NOMEM; goto done; }
+        if (!ring || !pad) { st = PC_ERR_NOMEM; goto done; }
         for (y = 0; y < h; y++) {
             int need = y + r < h - 1 ? y + r : h - 1;
-            const uint16_t *c;
-            uint32_t t0 = (uint32_t)taps[r];
             while (got <= need) { /* horizontal pass of source row got */
                 const uint16_t *pc = pad + r;
                 uint16_t *o = ring + (size_t)(got % L) * (size_t)w;
                 pc__load_pad(src, is16, (size_t)got * ss, w, r, 0, pad);
-                for (x = 0; x < w; x++) acc[x] = t0 * pc[x];
-                for (k = 1; k <= r; k++) {
-                    uint32_t tk = (uint32_t)taps[r + k];
-                    for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pc[x - k] + pc[x + k]);
-                }
-                for (x = 0; x < w; x++) o[x] = (uint16_t)((acc[x] + (1u << (hs - 1))) >> hs);
+                pc__gauss_hrow(pc, w, r, tp, hs, o);
                 got++;
             }
-            c = ring + (size_t)(y % L) * (size_t)w;
-            for (x = 0; x < w; x++) acc[x] = t0 * c[x];
-            for (k = 1; k <= r; k++) {
-                int ya = y - k < 0 ? 0 : y - k, yb = y + k >= h ? h - 1 : y + k;
-                const uint16_t *pa = ring + (size_t)(ya % L) * (size_t)w, *pb = ring + (size_t)(yb % L) * (size_t)w;
-                uint32_t tk = (uint32_t)taps[r + k];
-                for (x = 0; x < w; x++) acc[x] += tk * ((uint32_t)pa[x] + pb[x]);
+            for (k = -r; k <= r; k++) {
+                int yy = y + k < 0 ? 0 : y + k >= h ? h - 1 : y + k;
+                rows[r + k] = ring + (size_t)(yy % L) * (size_t)w;
             }
-            if (is16) {
-                uint16_t *d = (uint16_t *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (uint16_t)((acc[x] + (1u << (vs - 1))) >> vs);
-            } else {
-                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (unsigned char)((acc[x] + (1u << (vs - 1))) >> vs);
-            }
+            if (is16) pc__gauss_vrow(rows, w, r, tp, vs, (uint16_t *)dst + (size_t)y * ds, 0);
+            else pc__gauss_vrow(rows, w, r, tp, vs, (unsigned char *)dst + (size_t)y * ds, 1);
         }
     } else {
         pc__boxpipe p;
@@ -864,41 +1127,38 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
             pc__vstage *v = &p.st[i];
             int width = 2 * p.rad[i] + 1;
             v->r = p.rad[i];
-            v->L = 2 * p.rad[i] + 2;
+            v->L = 2 * p.rad[i] + (i == 0 ? PC__VK + PC__BT + 2 : 2 * PC__VK + 1);
             v->got = v->out = 0;
-            v->sh = i == 2 && !is16 ? 32 : 24;
             v->recip = (((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width;
-            rows += (size_t)v->L;
+            rows += (size_t)v->L * (i == 0 ? 1u : 2u); /* in u16 rows */
         }
         /* same allocation order as the exact path, freed in reverse (stack
            order, for pc_block_allocator) */
+        /* u32 rings of stages 1 and 2 first (aligned), then stage 0's u16 one */
         ring = (uint16_t *)pc__alloc_n(m, rows, (size_t)w * sizeof(uint16_t));
-        pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)rmax + 1, sizeof(uint16_t));
+        p.toff = rmax + 1;
+        pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)p.toff, PC__BT * sizeof(uint16_t));
         acc = (uint32_t *)pc__alloc_n(m, 3 * (size_t)w, sizeof(uint32_t));
-        rowb = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        orow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof(uint16_t));
-        if (!ring || !pad || !rowb || !orow || !acc) { st = PC_ERR_NOMEM; goto done; }
-        p.pad = pad; p.rowb = rowb;
+        /* rowb: the u32 tile tc, then the u16 tile tb */
+        rowb = (uint16_t *)pc__alloc_n(m, 3 * ((size_t)w + 2 * (size_t)p.toff), PC__BT * sizeof(uint16_t));
+        if (!ring || !pad || !rowb || !acc) { st = PC_ERR_NOMEM; goto done; }
+        p.ta = pad;
+        p.tc = (uint32_t *)(void *)rowb;
+        p.tb = (uint16_t *)(void *)(p.tc + ((size_t)w + 2 * (size_t)p.toff) * PC__BT);
         {
-            uint16_t *q = ring;
-            for (i = 0; i < 3; i++) {
-                p.st[i].ring = q;
-                p.st[i].acc = acc + (size_t)i * (size_t)w;
-                q += (size_t)p.st[i].L * (size_t)w;
+            uint32_t *q32 = (uint32_t *)(void *)ring;
+            for (i = 1; i < 3; i++) {
+                p.st[i].ring32 = q32;
+                q32 += (size_t)p.st[i].L * (size_t)w;
             }
+            p.st[0].ring = (uint16_t *)(void *)q32;
+            p.st[0].ring32 = NULL;
+            for (i = 0; i < 3; i++) p.st[i].acc = acc + (size_t)i * (size_t)w;
         }
-        for (y = 0; y < h; y++) {
-            pc__box_next(&p, orow);
-            if (is16) {
-                memcpy((uint16_t *)dst + (size_t)y * ds, orow, (size_t)w * sizeof(uint16_t));
-            } else {
-                unsigned char *d = (unsigned char *)dst + (size_t)y * ds;
-                for (x = 0; x < w; x++) d[x] = (unsigned char)orow[x];
-            }
-        }
+        p.dst = dst; p.ds = ds;
+        pc__box_run(&p);
     }
 done:
-    pc__free(m, orow);
     pc__free(m, rowb);
     pc__free(m, acc);
     pc__free(m, pad);
