@@ -264,8 +264,8 @@ check-fixed: check-fixed-tools
 	$(MAKE) --no-print-directory check-fixed-m0 || rc=1; \
 	echo "== check-fixed 3/5: the FIXED=1 test suite on armel under $(QEMU_ARM)"; \
 	$(MAKE) --no-print-directory FIXED=1 test-armel || rc=1; \
-	echo "== check-fixed 4/5: fixed vs float outlines on every fixture sheet (0.25 px mean, 1 px max, same darts; reported, not a gate: README)"; \
-	$(MAKE) --no-print-directory fixed-agree || echo "check-fixed: fixed-agree over its limits (reported, not counted)"; \
+	echo "== check-fixed 4/5: fixed vs float outlines on every fixture sheet (0.25 px mean, 1 px max, same darts)"; \
+	$(MAKE) --no-print-directory fixed-agree || rc=1; \
 	echo "== check-fixed 5/5: fixed build's JSON byte-identical on x86-64 and armel"; \
 	$(MAKE) --no-print-directory fixed-determinism || rc=1; \
 	if [ $$rc -eq 0 ]; then echo "check-fixed: ok"; else echo "check-fixed: FAILED (see above)"; fi; exit $$rc

@@ -3686,7 +3686,8 @@ static pc_real pc__cos_deg(pc_real deg)
 }
 
 /* Fits both sides of corner i over [k1, k2] points away; *x the meeting point,
-   *cosang the cosine of the angle between the sides. */
+   *cosang the cosine of the angle between the sides. 0: a side has no fit;
+   2: the sides are parallel (no meeting point; *x untouched). */
 static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_point *x,
                           pc_point *ca, pc_point *da, pc_point *cb, pc_point *db, pc_real *cosang)
 {
@@ -3699,17 +3700,18 @@ static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_po
         if (PC__MUL(db->x, pb.x - p[i].x) + PC__MUL(db->y, pb.y - p[i].y) < 0) { db->x = -db->x; db->y = -db->y; }
     }
     *cosang = -(PC__MUL(da->x, db->x) + PC__MUL(da->y, db->y)); /* interior angle between the sides */
-    return pc__intersect(*ca, *da, *cb, *db, x);
+    return pc__intersect(*ca, *da, *cb, *db, x) ? 1 : 2;
 }
 
-/* Is there ink (line mode) or an edge (fill mode) all along a -> b? The
-   weakest sample (best of five across the segment) must reach half the
-   line's darkness, or a fifth of the piece/table step per px. Keeps a
-   corner snap that two curved sides would throw off the line. */
-static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
+/* Is there ink (line mode) or an edge (fill mode) all along a -> b? Each
+   sample (best of five across the segment) must reach half the line's
+   darkness, or a tenth of the piece/table step per px, except in runs of at
+   most `gap` samples inside the segment (a notch on a straight side). Keeps
+   a corner snap that two curved sides would throw off the line. */
+static int pc__ink_gap(const pc__img *im, pc_point a, pc_point b, int gap)
 {
     pc_real len = pc__hypot(b.x - a.x, b.y - a.y), t, nx, ny;
-    int steps, s;
+    int steps, s, run = 0;
     steps = pc_r_round(len) + 1;
     nx = len > 0 ? PC__DIV(-(b.y - a.y), len) : 0;
     ny = len > 0 ? PC__DIV(b.x - a.x, len) : 0;
@@ -3727,9 +3729,15 @@ static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
         /* fill mode: the profile is the edge's step across the segment (a
            photo's soft edge steps by 0.2-0.35 of the contrast per px, the
            piece's or the table's texture by under 0.05) */
-        if (best < (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 10))) return 0;
+        if (best >= (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 10))) run = 0;
+        else if (++run > gap || s == 0 || s == steps) return 0;
     }
     return 1;
+}
+
+static int pc__ink_along(const pc__img *im, pc_point a, pc_point b)
+{
+    return pc__ink_gap(im, a, b, 0);
 }
 
 /* Quadratic side s(t) = a + b t + c t^2 in the frame (o, d) of the side's
@@ -3961,6 +3969,10 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
     int *order = NULL, *k1s = NULL;
     pc_real cthr = -pc__cos_deg(p->corner_deg);   /* cos of (180 - corner_deg) */
     pc_real cdart = pc__cos_deg(p->dart_t1_deg);  /* interior angle below T1 */
+    /* sides fitted away from the turn that meet within half the corner angle
+       of straight: a bump or notch, not a corner (their near-parallel
+       intersection is ill-conditioned and lands anywhere along the side) */
+    pc_real cside = -pc__cos_deg(p->corner_deg / 2);
     int w = pc_r_round(line_w) < 1 ? 1 : pc_r_round(line_w);
     int rr = pc_r_round(round_r);
     pc_status st = PC_OK;
@@ -4007,7 +4019,17 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 k1 += 10; k2 = k1 + 30;
                 ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
             }
-            if (!ok) continue;
+            if (!ok || (ok == 2 && cang > cside)) continue;
+            if (cang <= cside) {
+                /* near-parallel sides: a bump or notch on a straight run.
+                   Their intersection is ill-conditioned (it slides along the
+                   side with the fit's last bits); take the middle of the
+                   turn point's feet on both sides instead */
+                pc_real ta = PC__MUL(q[ci].x - ca.x, da.x) + PC__MUL(q[ci].y - ca.y, da.y);
+                pc_real tb = PC__MUL(q[ci].x - cb.x, db.x) + PC__MUL(q[ci].y - cb.y, db.y);
+                x.x = (ca.x + PC__MUL(ta, da.x) + cb.x + PC__MUL(tb, db.x)) / 2;
+                x.y = (ca.y + PC__MUL(ta, da.y) + cb.y + PC__MUL(tb, db.y)) / 2;
+            }
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
             concave = pc__inside(q, n, x);
@@ -4022,7 +4044,7 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 if (lm + 2 * w > k1) {
                     k1 = lm + 2 * w; k2 = k1 + 30;
                     if (k2 * 4 > n) continue;
-                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang) == 1;
                 }
                 if (ok) {   /* legs may curve (waistcoat darts): meet as quadratics */
                     pc__quad qa, qb;
@@ -4047,7 +4069,8 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             else {   /* the splice S -> X -> E must run on the stroke; straight
                    legs first, then the quadratic meeting point */
                 pc_point sa = q[((ci - k1) % n + n) % n], sb = q[(ci + k1) % n];
-                if (!pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) {
+                if (cang <= cside ? !pc__ink_gap(im, sa, sb, k1)
+                                  : !pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) {
                     if (!have_q || !pc__ink_along(im, sa, xq) || !pc__ink_along(im, xq, sb)) continue;
                     x = xq;
                 }

@@ -157,7 +157,8 @@
             transforms and warps, body views, whole-sheet mode, fixed point;
             pc_parallel (a caller's "parallel for" for pc_find_panels),
             cut-piece darts, dot notches, loop- and hook-free Bezier fits,
-            notch cuts tightened to the line.
+            notch cuts tightened to the line, snips in straight cut edges
+            cut straight across (the same in the fixed build).
 
    License: MIT (see the end of this file).
 */

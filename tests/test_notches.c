@@ -219,6 +219,78 @@ TEST(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click)
     CHECK(worst_area <= 0.001, "area off by %.4f %%", 100 * worst_area);
 }
 
+/* A cut piece (fill mode) with V snips cut into its straight sides: a light
+   rectangle on a dark table, softened like a photo, with a V notch in each
+   side (8 x 4, 6 x 5, 10 x 8 and 8 x 6 px, width x depth). The outline must run straight across each
+   snip: every sample within 0.5 px of the plain rectangle's own outline. */
+static unsigned char *fill_piece(int w, int h, int notched)
+{
+    /* clockwise from the top-left; each side has its snip in the middle */
+    static const int plain[] = {60, 60, 340, 60, 340, 240, 60, 240};
+    static const int snips[] = {60, 60, 196, 60, 200, 64, 204, 60, 340, 60, 340, 147, 335, 150, 340, 153,
+                                340, 240, 205, 240, 200, 232, 195, 240, 60, 240, 60, 154, 66, 150, 60, 146};
+    unsigned char *im = pct_canvas(w, h, 60), *t;
+    int pass, x, y;
+    if (!im) return NULL;
+    if (notched) pct_fill_poly(im, w, h, snips, 16, 200);
+    else pct_fill_poly(im, w, h, plain, 4, 200);
+    t = (unsigned char *)malloc((size_t)w * h);
+    if (!t) { free(im); return NULL; }
+    for (pass = 0; pass < 2; pass++) {   /* two 3x3 box blurs: a soft photo edge */
+        memcpy(t, im, (size_t)w * h);
+        for (y = 1; y < h - 1; y++)
+            for (x = 1; x < w - 1; x++) {
+                int s = 0, dx, dy;
+                for (dy = -1; dy <= 1; dy++)
+                    for (dx = -1; dx <= 1; dx++) s += t[(y + dy) * w + x + dx];
+                im[y * w + x] = (unsigned char)((s + 4) / 9);
+            }
+    }
+    free(t);
+    return im;
+}
+
+TEST(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight)
+{
+    int w = 400, h = 300, k, ok = 1;
+    unsigned char *im[2];
+    pc_panel pn[2];
+    double worst = 0;
+    im[0] = fill_piece(w, h, 0);
+    im[1] = fill_piece(w, h, 1);
+    CHECK(im[0] && im[1], "canvas");
+    for (k = 0; k < 2 && im[0] && im[1]; k++) {
+        pc_image img;
+        pc_extract_params p;
+        img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = im[k];
+        memset(&p, 0, sizeof p);
+        p.edge = PC_EDGE_FILL;
+        p.px_per_mm = R(2.362); /* 60 dpi */
+        if (pc_extract_panel(&img, pc_point_make(R(200), R(150)), &p, NULL, &pn[k]) != PC_OK) {
+            CHECK(0, "%s piece: extraction failed", k ? "snipped" : "plain");
+            ok = 0;
+            if (k) pc_panel_free(&pn[0]);
+            break;
+        }
+    }
+    if (ok && im[0] && im[1]) {
+        pc_point *s = NULL;
+        int n = 0, i;
+        CHECK(pc_panel_sample(&pn[1], R(0.5), NULL, &s, &n) == PC_OK, "sample");
+        for (i = 0; i < n; i++) {
+            double d = dist_to_boundary(&pn[0], D(s[i].x), D(s[i].y));
+            if (d > worst) worst = d;
+        }
+        free(s);
+        NOTE("snipped piece's outline at most %.3f px from the plain piece's", worst);
+        CHECK(worst <= 0.5, "%.3f px off the straight side", worst);
+        pc_panel_free(&pn[0]);
+        pc_panel_free(&pn[1]);
+    }
+    free(im[0]);
+    free(im[1]);
+}
+
 /* a hand-built panel: a 100 x 60 rectangle (clockwise as seen) with one notch */
 static void rect_panel(pc_panel *p, pc_point *bd, pc_notch *nt)
 {
@@ -309,6 +381,7 @@ int main(void)
     RUN(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in);
     RUN(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click);
     RUN(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click);
+    RUN(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight);
     RUN(a_transform_moves_a_notch_and_turns_its_direction);
     RUN(json_and_dxf_carry_the_notch);
     return TEST_SUMMARY();
