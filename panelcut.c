@@ -6680,7 +6680,22 @@ PCDEF pc_status pc_warp_fit(const pc_point *src, const pc_point *dst, int n,
     }
     for (i = k; i < N; i++) B[i * 2] = B[i * 2 + 1] = 0;
     if (pc__tf_gauss(A, B, N, 2)) { st = PC_ERR_SINGULAR; goto done; }
-    for (i = 0; i < N; i++) { out->wx[i] = pc__w_to_r(B[i * 2]); out->wy[i] = pc__w_to_r(B[i * 2 + 1]); }
+    {   /* kernel weights of landmarks a pixel apart reach 1e5-1e6 (they
+           cancel in pairs): past Q16.16 they are stored divided by 2^shift */
+        out->shift = 0;
+#ifdef PANELCUT_FIXED
+        {
+            pc__w big = 0;
+            for (i = 0; i < 2 * k; i++) if (pc__w_abs(B[i]) > big) big = pc__w_abs(B[i]);
+            while (out->shift < 30 && pc__w_ldexp(big, -out->shift) > pc__w_q(16383, 1)) out->shift++;
+        }
+#endif
+    }
+    for (i = 0; i < k; i++) {
+        out->wx[i] = pc__w_to_r(pc__w_ldexp(B[i * 2], -out->shift));
+        out->wy[i] = pc__w_to_r(pc__w_ldexp(B[i * 2 + 1], -out->shift));
+    }
+    for (i = k; i < N; i++) { out->wx[i] = pc__w_to_r(B[i * 2]); out->wy[i] = pc__w_to_r(B[i * 2 + 1]); }
     out->wx[k] = pc__w_to_r(B[k * 2] + nd.c.x);
     out->wy[k] = pc__w_to_r(B[k * 2 + 1] + nd.c.y);
     out->center = pc_point_make(pc__w_to_r(ns.c.x), pc__w_to_r(ns.c.y));
@@ -6708,7 +6723,7 @@ PCDEF pc_point pc_warp_apply(const pc_warp *w, pc_point p)
     sy = pc__w_r(w->wy[k]) + pc__w_mul(pc__w_r(w->wy[k + 1]), u.x) + pc__w_mul(pc__w_r(w->wy[k + 2]), u.y);
     for (i = 0; i < k; i++) {
         pc__wp d = pc__wp_sub(u, pc__wp_of(w->c[i]));
-        pc__w U = pc__tf_tps_u(pc__wp_dot(d, d));
+        pc__w U = pc__w_ldexp(pc__tf_tps_u(pc__wp_dot(d, d)), w->shift);
         sx += pc__w_mul(pc__w_r(w->wx[i]), U);
         sy += pc__w_mul(pc__w_r(w->wy[i]), U);
     }
@@ -6736,6 +6751,73 @@ static int pc__tf_arc_of(const pc__tfmark *mk, int nm, int i)
     return lo;
 }
 
+/* Grading arcs (beyond the paper): a drafted curve keeps the directions of
+   its ends from size to size (its Bezier handles turn only with the sheet),
+   while the similarity that maps an arc's chord turns them with the chord:
+   where an armhole's chord turns by 18 degrees between two sizes, that puts
+   the curve up to 30 px off. So the arc's map becomes L = S + v n^T (n the
+   chord's unit normal: the chord still maps exactly), v fitted by least
+   squares so that L turns both end tangents by the panel's overall
+   rotation `rot` (cos, sin; see pc_panel_warp), with lambda |v / scale|^2 added (lambda
+   1/256): a nearly straight arc, whose tangents lie along the chord and
+   say nothing, keeps S. Tangents are secants over 1/32 of the chord (at
+   least 3 px) measured along the outline from each end. */
+static pc__wp pc__tf_end_tangent(const pc_point *pts, int np, int i0, int len, int dir, pc__w h2)
+{
+    pc__wp o = pc__wp_of(pts[i0]), d = pc__wp_make(0, 0);
+    int k;
+    for (k = 1; k < len; k++) {
+        d = pc__wp_sub(pc__wp_of(pts[((i0 + dir * k) % np + np) % np]), o);
+        if (pc__wp_dot(d, d) >= h2) break;
+    }
+    if (dir < 0) d = pc__wp_make(-d.x, -d.y);
+    return d;
+}
+
+static void pc__tf_arc_tangents(const pc_point *pts, int np, const pc__tfmark *p0, const pc__tfmark *p1,
+                                pc__wp rot, pc_transform *arc)
+{
+    pc__wp c = pc__wp_sub(pc__wp_of(p1->s), pc__wp_of(p0->s)), t[2], nrm;
+    pc__w cl = pc__wp_len(c), h, sc, A00, A01 = 0, A11, b0 = 0, b1 = 0, det, vx, vy;
+    pc__w S0 = pc__w_r(arc->m[0]), S1 = pc__w_r(arc->m[1]), S3 = pc__w_r(arc->m[3]), S4 = pc__w_r(arc->m[4]);
+    pc__w l0, l1, l3, l4;
+    int len = (p1->idx - p0->idx + np) % np, e;
+    if (len < 4 || cl < pc__w_q(4, 1)) return;
+    h = cl / 32;
+    if (h < pc__w_q(3, 1)) h = pc__w_q(3, 1);
+    t[0] = pc__tf_end_tangent(pts, np, p0->idx, len, 1, pc__w_mul(h, h));
+    t[1] = pc__tf_end_tangent(pts, np, p1->idx, len, -1, pc__w_mul(h, h));
+    sc = pc__w_hypot(S0, S1);
+    if (sc <= 0) return;
+    nrm = pc__wp_make(pc__w_div(-c.y, cl), pc__w_div(c.x, cl));
+    A00 = A11 = pc__w_q(1, 256);
+    for (e = 0; e < 2; e++) {
+        pc__w tl = pc__wp_len(t[e]), g, r, ax, ay;
+        pc__wp u, st, tu;
+        if (tl <= 0) return;
+        tu = pc__wp_make(pc__w_div(t[e].x, tl), pc__w_div(t[e].y, tl));
+        u = pc__wp_make(pc__w_mul(rot.x, tu.x) - pc__w_mul(rot.y, tu.y), pc__w_mul(rot.y, tu.x) + pc__w_mul(rot.x, tu.y));
+        st = pc__wp_make(pc__w_div(pc__w_mul(S0, tu.x) + pc__w_mul(S1, tu.y), sc),
+                         pc__w_div(pc__w_mul(S3, tu.x) + pc__w_mul(S4, tu.y), sc));
+        r = pc__w_mul(st.x, u.y) - pc__w_mul(st.y, u.x);  /* sine of S's error at this end */
+        g = pc__wp_dot(nrm, tu);                          /* how far v can turn this tangent */
+        ax = pc__w_mul(g, u.y); ay = -pc__w_mul(g, u.x);  /* residual r + a . (v / sc) */
+        A00 += pc__w_mul(ax, ax); A01 += pc__w_mul(ax, ay); A11 += pc__w_mul(ay, ay);
+        b0 -= pc__w_mul(ax, r); b1 -= pc__w_mul(ay, r);
+    }
+    det = pc__w_mul(A00, A11) - pc__w_mul(A01, A01);
+    if (det <= 0) return;
+    vx = pc__w_mul(pc__w_div(pc__w_mul(A11, b0) - pc__w_mul(A01, b1), det), sc);
+    vy = pc__w_mul(pc__w_div(pc__w_mul(A00, b1) - pc__w_mul(A01, b0), det), sc);
+    l0 = S0 + pc__w_mul(vx, nrm.x); l1 = S1 + pc__w_mul(vx, nrm.y);
+    l3 = S3 + pc__w_mul(vy, nrm.x); l4 = S4 + pc__w_mul(vy, nrm.y);
+    arc->m[0] = pc__w_to_r(l0); arc->m[1] = pc__w_to_r(l1);
+    arc->m[3] = pc__w_to_r(l3); arc->m[4] = pc__w_to_r(l4);
+    arc->m[2] = pc__w_to_r(pc__w_r(p0->d.x) - pc__w_mul(l0, pc__w_r(p0->s.x)) - pc__w_mul(l1, pc__w_r(p0->s.y)));
+    arc->m[5] = pc__w_to_r(pc__w_r(p0->d.y) - pc__w_mul(l3, pc__w_r(p0->s.x)) - pc__w_mul(l4, pc__w_r(p0->s.y)));
+    arc->kind = PC_TRANSFORM_AFFINE;
+}
+
 PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_point *dst, int n,
                               pc_real err_max, const pc_allocator *a, pc_panel *out)
 {
@@ -6745,8 +6827,10 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
     pc__tfmark *mk = NULL;
     pc_transform *arc = NULL;
     char *arc_ok = NULL;
-    int *brk = NULL, np = 0, nm = 0, nb = 0, i, j, have_tps = 0;
+    int *brk = NULL, np = 0, nm = 0, nb = 0, i, j, have_tps = 0, have_rot = 0;
     pc_warp tps;
+    pc_transform glob;
+    pc__wp rot = pc__wp_make(0, 0);
     pc_status st;
     if (out) memset(out, 0, sizeof *out);
     memset(&tps, 0, sizeof tps);
@@ -6778,9 +6862,20 @@ PCDEF pc_status pc_panel_warp(const pc_panel *in, const pc_point *src, const pc_
     for (i = j = 0; i < nm; i++) if (j == 0 || mk[j - 1].idx != mk[i].idx) mk[j++] = mk[i];
     nm = j;
     if (nm < 2 && !have_tps) { st = n < 3 ? PC_ERR_DEGENERATE : PC_ERR_DEGENERATE; goto fail; }
+    if (nm >= 2 && ((n >= 3 && pc_transform_fit_affine(src, dst, n, &glob, NULL, NULL) == PC_OK) ||
+                    pc_transform_fit_similarity(src, dst, n, &glob, NULL) == PC_OK)) {
+        /* the panel's overall rotation: the rotation factor of the least-
+           squares affine map [a b; c d] (polar decomposition: the nearest
+           rotation turns by (a + d, c - b)), so that grading wider than
+           tall does not count as a turn; the similarity with 2 landmarks */
+        pc__w rc = pc__w_r(glob.m[0]) + pc__w_r(glob.m[4]), rs = pc__w_r(glob.m[3]) - pc__w_r(glob.m[1]);
+        pc__w rl = pc__w_hypot(rc, rs);
+        if (rl > 0) { rot = pc__wp_make(pc__w_div(rc, rl), pc__w_div(rs, rl)); have_rot = 1; }
+    }
     for (i = 0; i < nm; i++) {
         const pc__tfmark *p0 = &mk[i], *p1 = &mk[(i + 1) % nm];
         arc_ok[i] = nm >= 2 && pc_transform_similarity_2pt(p0->s, p1->s, p0->d, p1->d, &arc[i]) == PC_OK;
+        if (arc_ok[i] && have_rot) pc__tf_arc_tangents(pts, np, p0, p1, rot, &arc[i]);
         brk[nb++] = p0->idx;
     }
     out->boundary = (pc_point *)pc__alloc_out(&m, (size_t)np, sizeof *out->boundary);

@@ -158,7 +158,8 @@
             pc_parallel (a caller's "parallel for" for pc_find_panels),
             cut-piece darts, dot notches, loop- and hook-free Bezier fits,
             notch cuts tightened to the line, snips in straight cut edges
-            cut straight across (the same in the fixed build).
+            cut straight across (the same in the fixed build), graded arcs
+            that keep their end directions (pc_panel_warp).
 
    License: MIT (see the end of this file).
 */
@@ -675,6 +676,8 @@ typedef struct pc_warp {
     int n;                 /* distinct landmarks */
     pc_point *c;           /* their source positions, normalised */
     pc_real *wx, *wy;      /* n kernel weights + 3 affine terms, per axis */
+    int shift;             /* kernel weights are stored divided by 2^shift
+                              (fixed build, where they pass Q16.16; 0 in float) */
     pc_point center; pc_real scale; /* normalisation: (p - center) / scale */
     pc_allocator alloc;
 } pc_warp;
@@ -687,8 +690,13 @@ PCDEF void pc_warp_free(pc_warp *w);
    patterns-dev/resize.json, see the README: the thin-plate spline alone
    leaves up to ~5 px where a curve's depth changes between sizes). Landmarks
    within 1 px of the panel's outline cut it into arcs; each arc is mapped by
-   the similarity that takes its two end landmarks to theirs (so the curve
-   keeps its shape relative to its chord); landmarks off the outline, darts'
+   the similarity that takes its two end landmarks to theirs, plus a stretch
+   across the chord (the chord still maps exactly) fitted so that the arc's
+   end directions turn only by the panel's overall rotation (the rotation
+   factor of the least-squares affine map of all landmarks): drafted curves
+   keep their end directions between sizes while their chords turn. The
+   stretch is regularised, so a nearly straight arc keeps the similarity.
+   Landmarks off the outline, darts'
    apexes and (with fewer than 2 landmarks on the outline) the whole outline
    use the thin-plate spline (n >= 3). The mapped outline is refitted with
    pc_bezier_fit at err_max (0 = 0.5 px), breakpoints at the landmarks. The

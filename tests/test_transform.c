@@ -533,11 +533,98 @@ TEST(warp_within_one_px_on_resize_pairs)
     }
     NOTE("mean over %d pairs: tape %.2f, affine %.2f, thin-plate spline %.3f, panel warp %.3f px; worst warp %.3f; pairs over 1 px: %d",
          np, sum_tape / np, sum_aff / np, sum_tps / np, sum_warp / np, worst, over);
-    /* Measured: 3 pairs (aaron front/back, breanna back) stay above 1 px: the
-       depth of their armhole curves relative to its chord changes between the
-       sizes (breanna back: 0.10 -> 0.195), which no landmark interpolant sees. */
-    CHECK(over <= 3 && worst < 2.0, "over %d worst %.3f", over, worst);
+    /* Measured: worst 0.72 px (wahid frontLining), mean 0.18 px. Before the
+       arcs kept their end directions, 3 pairs were over 1 px (aaron front
+       1.27 and back 1.25, breanna back 1.77: their armholes' chords turn
+       between the sizes, their ends do not). */
+    CHECK(over == 0 && worst < 1.0, "over %d worst %.3f", over, worst);
+    /* the plain spline (public pc_warp_fit, and the warp's map for darts and
+       landmarks off the outline): 1.08 px in both builds; the fixed build
+       gave 7.58 while its kernel weights (up to 3e5) saturated in Q16.16 */
+    CHECK(sum_tps / np <= 1.2, "thin-plate spline mean %.3f px", sum_tps / np);
     pct_json_free(&r);
+}
+
+/* A drafted panel: a curve from (100, 100) to (100 + W, 100 + H) with a
+   horizontal start and a vertical end (handles 0.55 of the width and
+   height, as pattern software drafts an armhole), then straight down to
+   (100 + W, 400), across to (100, 400) and up; ~1 px spacing. */
+static int drafted_outline(double W, double H, double *xy, int cap)
+{
+    int n = 0, i, k;
+    const double x0 = 100, y0 = 100, x3 = 100 + W, y3 = 100 + H;
+    const double x1 = x0 + 0.55 * W, y1 = y0, x2 = x3, y2 = y3 - 0.55 * H;
+    for (i = 0; i < 400 && n < cap; i++, n++) {
+        double t = i / 400.0, u = 1 - t;
+        xy[2 * n] = u * u * u * x0 + 3 * u * u * t * x1 + 3 * u * t * t * x2 + t * t * t * x3;
+        xy[2 * n + 1] = u * u * u * y0 + 3 * u * u * t * y1 + 3 * u * t * t * y2 + t * t * t * y3;
+    }
+    for (k = 0; k < (int)(400 - y3) && n < cap; k++, n++) { xy[2 * n] = x3; xy[2 * n + 1] = y3 + k; }
+    for (k = 0; k < (int)W && n < cap; k++, n++) { xy[2 * n] = x3 - k; xy[2 * n + 1] = 400; }
+    for (k = 0; k < 300 && n < cap; k++, n++) { xy[2 * n] = 100; xy[2 * n + 1] = 400 - k; }
+    return n;
+}
+
+/* distance from (x, y) to the closed polyline xy[0..n) */
+static double dist_to_poly(const double *xy, int n, double x, double y)
+{
+    double best = 1e18;
+    int i;
+    for (i = 0; i < n; i++) {
+        double ax = xy[2 * i], ay = xy[2 * i + 1], dx = xy[2 * ((i + 1) % n)] - ax, dy = xy[2 * ((i + 1) % n) + 1] - ay;
+        double L = dx * dx + dy * dy, t = L > 0 ? ((x - ax) * dx + (y - ay) * dy) / L : 0, ex, ey;
+        if (t < 0) t = 0;
+        if (t > 1) t = 1;
+        ex = ax + t * dx - x; ey = ay + t * dy - y;
+        if (ex * ex + ey * ey < best) best = ex * ex + ey * ey;
+    }
+    return sqrt(best);
+}
+
+/* Graded 1.5 times wider at the same height, the curve's chord turns by 12
+   degrees but its ends keep their directions: the warp from the four
+   corner landmarks must give the wider curve itself, not the narrow one
+   turned onto the new chord. */
+TEST(warp_keeps_a_drafted_curves_end_directions_when_graded_wider)
+{
+    static double a[2 * 1200], b[2 * 1200];
+    const double W = 120, H = 150, W2 = 180;
+    int na = drafted_outline(W, H, a, 1200), nb = drafted_outline(W2, H, b, 1200), i, ns = 0;
+    pc_point *bd = (pc_point *)malloc((size_t)na * sizeof *bd), *smp = NULL;
+    pc_point src[4], dst[4];
+    pc_panel in, out;
+    pc_status st;
+    double worst = 0, worst_sim = 0;
+    src[0] = P(100, 100); src[1] = P(100 + W, 100 + H); src[2] = P(100 + W, 400); src[3] = P(100, 400);
+    dst[0] = P(100, 100); dst[1] = P(100 + W2, 100 + H); dst[2] = P(100 + W2, 400); dst[3] = P(100, 400);
+    CHECK(bd != NULL, "memory");
+    if (!bd) return;
+    for (i = 0; i < na; i++) bd[i] = P(a[2 * i], a[2 * i + 1]);
+    memset(&in, 0, sizeof in);
+    in.boundary = bd; in.n_boundary = na;
+    st = pc_panel_warp(&in, src, dst, 4, 0, NULL, &out);
+    CHECK(st == PC_OK, "warp %s", pc_status_str(st));
+    if (st == PC_OK && pc_panel_sample(&out, PC_RQ(1, 4), NULL, &smp, &ns) == PC_OK) {
+        for (i = 0; i < ns; i++) {
+            double d = dist_to_poly(b, nb, R2D(smp[i].x), R2D(smp[i].y));
+            if (d > worst) worst = d;
+        }
+        pc_free(NULL, smp);
+    }
+    if (st == PC_OK) pc_panel_free(&out);
+    {   /* the curve moved by the similarity of its chord alone, for comparison */
+        pc_transform t;
+        CHECK(pc_transform_similarity_2pt(src[0], src[1], dst[0], dst[1], &t) == PC_OK, "similarity");
+        for (i = 0; i < 400; i++) {
+            pc_point q = pc_transform_apply(&t, bd[i]);
+            double d = dist_to_poly(b, nb, R2D(q.x), R2D(q.y));
+            if (d > worst_sim) worst_sim = d;
+        }
+    }
+    free(bd);
+    NOTE("graded curve: warp at most %.3f px from the wider draft (its chord's similarity: %.2f px)", worst, worst_sim);
+    CHECK(worst <= 0.6, "%.3f px", worst); /* measured 0.49 (the end secants, lambda) */
+    CHECK(worst_sim >= 4 * worst, "the case must need the end directions: similarity %.2f px", worst_sim);
 }
 
 int main(void)
@@ -550,5 +637,6 @@ int main(void)
     RUN(affine_maps_bezier_control_points_exactly);
     RUN(projective_refit_adds_at_most_err_max);
     RUN(warp_within_one_px_on_resize_pairs);
+    RUN(warp_keeps_a_drafted_curves_end_directions_when_graded_wider);
     return TEST_SUMMARY();
 }
