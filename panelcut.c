@@ -5711,6 +5711,18 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     /* Stage 1: rough boundary */
     if ((st = pc__progress(&p, PC_STAGE_ROUGH, 0, 1)) != PC_OK) goto fail;
     st = pc__rough_find(&m, grey, gstride, W, H, click, &p, &r);
+    if (st == PC_ERR_OPEN_TRACE && p.edge == PC_EDGE_AUTO &&
+        (r.kind == PC_EDGE_LINE || r.kind == PC_EDGE_FILL)) {
+        /* the edge kind guessed from the click's box cannot close a trace:
+           the other kind (print on a cut piece can look like a drawn line
+           in a small box, dense print on paper like a cut edge) */
+        pc_extract_params q = p;
+        q.edge = r.kind == PC_EDGE_LINE ? PC_EDGE_FILL : PC_EDGE_LINE;
+        pc__rough_free(&m, &r);
+        memset(&r, 0, sizeof r);
+        pc_status st2 = pc__rough_find(&m, grey, gstride, W, H, click, &q, &r);
+        if (st2 == PC_OK || st2 == PC_ERR_NOMEM || st2 == PC_ERR_CANCELLED) st = st2;
+    }
     if (st != PC_OK) goto fail;
     out->diag.edge_used = r.kind;
     out->diag.rough_points = r.n;

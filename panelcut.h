@@ -446,7 +446,9 @@ typedef struct pc_dart { pc_point apex; pc_point legs[2]; } pc_dart;
 typedef struct pc_notch { pc_point at; pc_point dir; } pc_notch;
 
 typedef struct pc_extract_params {
-    pc_edge_kind edge;        /* 0 = decide from the image */
+    pc_edge_kind edge;        /* 0 = decide from the image around the click
+                                 (and the other kind when the first one's
+                                 boundary trace cannot close) */
     pc_real px_per_mm;        /* 0 = unknown; scales the defaults when known */
     pc_real rough_sigma;      /* sigma of I_gg; 0 = measured default */
     int search_radius;        /* px around the click for P_e; 0 = 25 */

@@ -2,15 +2,16 @@
    fixtures (analytic panels, exact truth) and copies of patterns-dev sheets
    (FreeSewing patterns rendered as scans). Each TEST is one behaviour; the
    measured values are printed. Fill-mode photos (cut pieces on a table):
-   their darts (wedges cut into the piece) are asserted; their outlines are
-   not within the line targets yet (see the README's accuracy section). */
+   their darts (wedges cut into the piece) and that every piece is found are
+   asserted; 8 of their 14 outlines are within the line targets (see the
+   README's accuracy section). */
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
 #include "panelcut.h"
 #include "pc_test.h"
 #include "pct_eval.h"
 
-typedef struct ex_result { pct_score s; int status; int n_darts; } ex_result;
+typedef struct ex_result { pct_score s; int status; int n_darts; int edge; } ex_result;
 
 #ifdef PANELCUT_FIXED
 #define R2D(r) ((double)(r) / 65536.0)
@@ -40,6 +41,7 @@ static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px,
     p.px_per_mm = PC_R(sh->px_per_mm);
     r.status = pc_extract_panel(&img, pc_point_make(PC_R(cx), PC_R(cy)), &p, NULL, &pn);
     if (r.status == PC_OK) {
+        r.edge = (int)pn.diag.edge_used;
         pc_point *sp; int ns, k; pct_pt *pp, ap[32];
         if (pc_panel_sample(&pn, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
             pp = (pct_pt *)malloc(sizeof *pp * (size_t)ns);
@@ -401,6 +403,43 @@ TEST(snake_in_a_radial_field_settles_on_the_target_circle)
     free(u); free(v); free(m);
 }
 
+/* Cut pieces (fill mode) at the truth's clicks, edge kind left to the
+   library: every piece is found as a cut edge, none missed. A piece with
+   print near the click (wahid pocketFacing: its text is the darkest grey
+   of the click's box and covers little of it) looks like a drawn line to
+   the box test; its trace cannot close, and the other kind is tried. The
+   pieces within every line target are counted (8 of 14 measured). */
+TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
+{
+    static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
+                              "patterns-dev/wahid-m36-fill1.json"};
+    int a, i, total = 0, found = 0, as_fill = 0, within = 0;
+    for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
+        pct_sheet sh; char err[256], path[512]; int w, h;
+        unsigned char *px;
+        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "%s: image", path);
+        if (!px) { pct_sheet_free(&sh); continue; }
+        for (i = 0; i < sh.n_panels; i++) {
+            ex_result r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
+            total++;
+            CHECK(r.status == PC_OK, "%s %s: %s", s[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK) continue;
+            found++;
+            as_fill += r.edge == PC_EDGE_FILL;
+            CHECK(r.edge == PC_EDGE_FILL, "%s %s: edge kind %d", s[a], sh.panels[i].name, r.edge);
+            within += r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3.0;
+        }
+        stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+    NOTE("%d cut pieces: %d found, %d as cut edges, %d within every target", total, found, as_fill, within);
+    CHECK(total == 14 && found == total && as_fill == total, "found %d, as fill %d of %d", found, as_fill, total);
+    CHECK(within >= 8, "%d within every target", within);
+}
+
 int main(void)
 {
     RUN(moore_trace_of_a_square_is_its_clockwise_boundary);
@@ -409,6 +448,7 @@ int main(void)
     RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
+    RUN(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode);
     RUN(fitted_segments_never_loop);
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
