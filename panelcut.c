@@ -798,24 +798,19 @@ static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows
         for (x = 0; x < n; x++) rows[j][x0 + x] = blk[x * PC__BT + j];
 }
 
-/* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r. */
-static void pc__box_tedge(uint16_t *t, int w, int r)
-{
-    int i, j;
-    for (i = 1; i <= r; i++)
-        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
-    for (i = 0; i <= r; i++)
-        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
-}
-
-static void pc__box_tedge32(uint32_t *t, int w, int r)
-{
-    int i, j;
-    for (i = 1; i <= r; i++)
-        for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];
-    for (i = 0; i <= r; i++)
-        for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j];
-}
+/* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r
+   (one body for the 16- and 32-bit tiles). */
+#define PC__BOX_TEDGE(name, T)                                                          \
+    static void name(T *t, int w, int r)                                                \
+    {                                                                                   \
+        int i, j;                                                                       \
+        for (i = 1; i <= r; i++)                                                        \
+            for (j = 0; j < PC__BT; j++) t[-i * PC__BT + j] = t[j];                     \
+        for (i = 0; i <= r; i++)                                                        \
+            for (j = 0; j < PC__BT; j++) t[(w + i) * PC__BT + j] = t[(w - 1) * PC__BT + j]; \
+    }
+PC__BOX_TEDGE(pc__box_tedge, uint16_t)
+PC__BOX_TEDGE(pc__box_tedge32, uint32_t)
 
 /* The box path as a row pipeline: horizontal passes (three running sums
    per row, PC__BT rows at a time), then three vertical running-sum stages,
@@ -3557,6 +3552,12 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
     return moved;
 }
 
+/* Distance of p from the line through a and b (len = |b - a| > 0). */
+static pc_real pc__chord_dist(pc_point a, pc_point b, pc_real len, pc_point p)
+{
+    return PC__DIV(pc_r_abs(PC__MUL(b.x - a.x, p.y - a.y) - PC__MUL(b.y - a.y, p.x - a.x)), len);
+}
+
 /* One point standing out of a straight run of the boundary (a T-junction
    where an inner line meets the outline pulls the stroke's centroid along
    that line): narrower than any drawn feature, it goes back on the chord of
@@ -3572,7 +3573,7 @@ static void pc__refine_despike(pc_point *p, int n)
         pc_real ix = a.x - a2.x, iy = a.y - a2.y, ox = b2.x - b.x, oy = b2.y - b.y;
         pc_real li = pc__hypot(ix, iy), lo = pc__hypot(ox, oy), dev;
         if (l <= 0 || l > PC_RI(2) || li <= 0 || lo <= 0) continue;
-        dev = pc_r_abs(PC__DIV(PC__MUL(ux, c.y - a.y) - PC__MUL(uy, c.x - a.x), l));
+        dev = pc__chord_dist(a, b, l, c);
         if (dev <= PC_RQ(1, 2)) continue;
         /* the runs in and out agree with each other and with the chord
            (within about 30 degrees) */
@@ -4245,7 +4246,9 @@ static pc_status pc__find_notches(pc__mem *m, const pc__img *im, const pc_point 
    go round its outer half. Where the path between two points is more than
    4/3 of their distance and the straight chord between them runs on ink (the
    cutting line continues under the notch), the chord replaces the detour.
-   An open dart's mouth is paper, so darts are left alone. */
+   An open dart's mouth is paper, so darts are left alone. On a cut piece
+   (fill mode) a notch is a snip, a small V cut into the edge: its mouth is
+   cut straight across (pc__snip_at). */
 /* The points of z[ia..ib] farther from the chord z[ia] z[ib] than half a
    line width + 1 px are the detour; the cut's ends move to s points before
    and after it (s = line width + 2: clear of the junction), twice, kept only
@@ -4260,7 +4263,7 @@ static void pc__cut_tighten(const pc_point *z, int n, const pc__img *im, pc_real
         int j, f = -1, l = -1, na, nb;
         if (ch <= 0) return;
         for (j = *ia + 1; j < *ib; j++) {
-            pc_real dev = pc_r_abs(PC__DIV(PC__MUL(b.x - a.x, z[j].y - a.y) - PC__MUL(b.y - a.y, z[j].x - a.x), ch));
+            pc_real dev = pc__chord_dist(a, b, ch, z[j]);
             if (dev > thr) { if (f < 0) f = j; l = j; }
         }
         if (f < 0) return;
@@ -4273,7 +4276,53 @@ static void pc__cut_tighten(const pc_point *z, int n, const pc__img *im, pc_real
     }
 }
 
+/* Does the outline run on along the chord a = z[i] -> b = z[i + L] on both
+   sides (its 4 points before a and after b within 32 degrees of it)? Not
+   the two sides of an acute corner, whose tip is all ink. */
+static int pc__cut_runs_on(const pc_point *z, int n, int i, int L, pc_real chord)
+{
+    pc_point a = z[i], b = z[i + L], a0 = z[(i - 4 + n) % n], b1 = z[(i + L + 4) % n];
+    pc_real ux = PC__DIV(b.x - a.x, chord), uy = PC__DIV(b.y - a.y, chord);
+    pc_real la = pc__hypot(a.x - a0.x, a.y - a0.y), lb = pc__hypot(b1.x - b.x, b1.y - b.y);
+    if (la <= 0 || lb <= 0) return 0;
+    return PC__DIV(PC__MUL(a.x - a0.x, ux) + PC__MUL(a.y - a0.y, uy), la) >= PC_RQ(85, 100) &&
+           PC__DIV(PC__MUL(b1.x - b.x, ux) + PC__MUL(b1.y - b.y, uy), lb) >= PC_RQ(85, 100);
+}
+
+/* The chord a -> b at ~1 px into out (a included, b not); returns no. */
+static int pc__cut_emit(pc_point a, pc_point b, pc_real chord, pc_point *out, int no, int cap)
+{
+    int k, len = pc_r_round(chord);
+    out[no++] = a;
+    for (k = 1; k < len && no < cap - 1; k++) {
+        pc_real t = PC_RQ(k, 1) / len;
+        out[no].x = a.x + PC__MUL(t, b.x - a.x);
+        out[no].y = a.y + PC__MUL(t, b.y - a.y);
+        no++;
+    }
+    return no;
+}
+
+/* A cut piece's snip (fill mode): a V cut into the edge, where the outline
+   dips 2 px and a quarter of the mouth or more; its mouth at most `snip` px
+   and not much deeper than wide (a dart is 4x and more: the dart stage's);
+   the outline running on along the chord both sides, the chord's middle
+   outside the piece (into it only), and the piece's edge along the chord
+   but across the mouth. */
+static int pc__snip_at(const pc_point *z, int n, const pc__img *im, int i, int L, pc_real chord, pc_real snip)
+{
+    pc_point a = z[i], b = z[i + L], c = z[i + L / 2];
+    pc_real dev;
+    if (chord < PC_RI(2) || chord > snip) return 0;
+    dev = pc__chord_dist(a, b, chord, c);
+    if (dev < PC_RI(2) || dev < chord / 4 || dev > PC__MUL(chord, PC_RQ(3, 2)) + PC_RI(2)) return 0;
+    if (!pc__cut_runs_on(z, n, i, L, chord)) return 0;
+    if (pc__inside(z, n, pc_point_make((a.x + b.x) / 2, (a.y + b.y) / 2))) return 0;
+    return pc__ink_gap(im, a, b, pc_r_round(chord) - 4);
+}
+
 /* One pass over z[0..n-1] (no wrap) into out; returns the points written.
+   lw: the line width (line mode) or the largest snip's mouth (fill mode).
    *mark: in, an index of z; out, where that point (or the cut that took
    it) landed in out. */
 static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, pc_real lw,
@@ -4285,6 +4334,13 @@ static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, p
         for (L = lmax; L >= 8 && i + L < n; L--) {
             pc_point a = z[i], b = z[i + L];
             pc_real chord = pc__hypot(b.x - a.x, b.y - a.y);
+            if (im->kind == PC_EDGE_FILL) {
+                if (!pc__snip_at(z, n, im, i, L, chord, lw)) continue;
+                if (mk >= i && mk < i + L) *mark = no;
+                no = pc__cut_emit(a, b, chord, out, no, n);
+                i += L; cut = 1; (*cuts)++;
+                break;
+            }
             /* a half ring is pi/2 times its chord: cut below 3/4; a filled
                dot on the line makes a flatter detour, as far from the chord
                at its middle as a line width + 1 px (a true curve that far
@@ -4293,18 +4349,10 @@ static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, p
             if (chord < PC_RI(2)) continue;
             if (PC__MUL(chord, PC_RI(4)) >= PC_RI(3 * L)) {
                 pc_point c = z[i + L / 2];
-                pc_real dev = PC__DIV(pc_r_abs(PC__MUL(b.x - a.x, c.y - a.y) - PC__MUL(b.y - a.y, c.x - a.x)), chord);
+                pc_real dev = pc__chord_dist(a, b, chord, c);
                 if (dev < lw + PC_RI(1)) continue;
             }
-            {   /* the outline must run on along the chord on both sides (not
-                   the two sides of an acute corner, whose tip is all ink) */
-                pc_point a0 = z[(i - 4 + n) % n], b1 = z[(i + L + 4) % n];
-                pc_real ux = PC__DIV(b.x - a.x, chord), uy = PC__DIV(b.y - a.y, chord);
-                pc_real la = pc__hypot(a.x - a0.x, a.y - a0.y), lb = pc__hypot(b1.x - b.x, b1.y - b.y);
-                if (la <= 0 || lb <= 0) continue;
-                if (PC__DIV(PC__MUL(a.x - a0.x, ux) + PC__MUL(a.y - a0.y, uy), la) < PC_RQ(85, 100)) continue;
-                if (PC__DIV(PC__MUL(b1.x - b.x, ux) + PC__MUL(b1.y - b.y, uy), lb) < PC_RQ(85, 100)) continue;
-            }
+            if (!pc__cut_runs_on(z, n, i, L, chord)) continue;
             if (!pc__ink_along(im, a, b)) continue;
             {   /* the first fit is as long as lmax allows, so its ends can
                    sit in the blob where the notch meets the line: tighten
@@ -4320,16 +4368,7 @@ static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, p
                 chord = pc__hypot(b.x - a.x, b.y - a.y);
             }
             if (mk >= i && mk < i + L) *mark = no;
-            {   /* replace z[i+1 .. i+L-1] by the chord at ~1 px */
-                int k, len = pc_r_round(chord);
-                out[no++] = a;
-                for (k = 1; k < len && no < n - 1; k++) {
-                    pc_real t = PC_RQ(k, 1) / len;
-                    out[no].x = a.x + PC__MUL(t, b.x - a.x);
-                    out[no].y = a.y + PC__MUL(t, b.y - a.y);
-                    no++;
-                }
-            }
+            no = pc__cut_emit(a, b, chord, out, no, n); /* z[i+1 .. i+L-1] -> the chord */
             i += L; cut = 1; (*cuts)++;
             break;
         }
@@ -4345,7 +4384,7 @@ static pc_status pc__cut_notches(pc__mem *m, const pc__img *im, pc_point **pts, 
 {
     pc_point *z = *pts, *out, *rot;
     int n = *np, no, cuts = 0, cuts2 = 0, h, k, mark = 0;
-    if (im->kind != PC_EDGE_LINE || n < 4 * lmax) return PC_OK;
+    if (n < 4 * lmax) return PC_OK;
     out = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *out);
     rot = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *rot);
     if (!out || !rot) { pc__free(m, out); pc__free(m, rot); return PC_ERR_NOMEM; }
@@ -5791,8 +5830,11 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     {
         int lmax = p.px_per_mm > 0 ? pc_r_round(PC__MUL(p.px_per_mm, PC_RI(14)))
                                    : pc_r_round(PC__MUL(r.line_w, PC_RI(28)));
+        /* a cut piece's snips: mouths up to 8 mm (24 px without a scale) */
+        pc_real snip = p.px_per_mm > 0 ? PC__MUL(p.px_per_mm, PC_RI(8)) : PC_RI(24);
         if (lmax < 30) lmax = 30;
-        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax, r.line_w);
+        if (r.kind == PC_EDGE_FILL) lmax = 3 * pc_r_round(snip);
+        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax, r.kind == PC_EDGE_FILL ? snip : r.line_w);
         if (st != PC_OK) goto fail;
     }
     if (!p.no_darts) {

@@ -158,7 +158,9 @@
             pc_parallel (a caller's "parallel for" for pc_find_panels),
             cut-piece darts, dot notches, loop- and hook-free Bezier fits,
             notch cuts tightened to the line, snips in straight cut edges
-            cut straight across (the same in the fixed build), graded arcs
+            cut straight across (the same in the fixed build), deep snips
+            too, AUTO trying the other edge kind when a trace cannot close,
+            graded arcs
             that keep their end directions (pc_panel_warp).
 
    License: MIT (see the end of this file).

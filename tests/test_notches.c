@@ -223,20 +223,17 @@ TEST(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click)
    rectangle on a dark table, softened like a photo, with a V notch in each
    side (8 x 4, 6 x 5, 10 x 8 and 8 x 6 px, width x depth). The outline must run straight across each
    snip: every sample within 0.5 px of the plain rectangle's own outline. */
-static unsigned char *fill_piece(int w, int h, int notched)
+/* The piece polygon xy[0..n) filled light on a dark table, softened by two
+   3x3 box blurs like a photo's edge. */
+static unsigned char *fill_piece_xy(int w, int h, const int *xy, int n)
 {
-    /* clockwise from the top-left; each side has its snip in the middle */
-    static const int plain[] = {60, 60, 340, 60, 340, 240, 60, 240};
-    static const int snips[] = {60, 60, 196, 60, 200, 64, 204, 60, 340, 60, 340, 147, 335, 150, 340, 153,
-                                340, 240, 205, 240, 200, 232, 195, 240, 60, 240, 60, 154, 66, 150, 60, 146};
     unsigned char *im = pct_canvas(w, h, 60), *t;
     int pass, x, y;
     if (!im) return NULL;
-    if (notched) pct_fill_poly(im, w, h, snips, 16, 200);
-    else pct_fill_poly(im, w, h, plain, 4, 200);
+    pct_fill_poly(im, w, h, xy, n, 200);
     t = (unsigned char *)malloc((size_t)w * h);
     if (!t) { free(im); return NULL; }
-    for (pass = 0; pass < 2; pass++) {   /* two 3x3 box blurs: a soft photo edge */
+    for (pass = 0; pass < 2; pass++) {
         memcpy(t, im, (size_t)w * h);
         for (y = 1; y < h - 1; y++)
             for (x = 1; x < w - 1; x++) {
@@ -250,45 +247,75 @@ static unsigned char *fill_piece(int w, int h, int notched)
     return im;
 }
 
-TEST(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight)
+/* Extracts the piece at (cx, cy) of images a (plain) and b (snipped), fill
+   mode, 60 dpi; the largest distance of b's outline from a's, -1 on failure. */
+static double snipped_vs_plain(const unsigned char *a, const unsigned char *b, int w, int h, double cx, double cy)
 {
-    int w = 400, h = 300, k, ok = 1;
-    unsigned char *im[2];
     pc_panel pn[2];
+    int k;
     double worst = 0;
-    im[0] = fill_piece(w, h, 0);
-    im[1] = fill_piece(w, h, 1);
-    CHECK(im[0] && im[1], "canvas");
-    for (k = 0; k < 2 && im[0] && im[1]; k++) {
+    for (k = 0; k < 2; k++) {
         pc_image img;
         pc_extract_params p;
-        img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = im[k];
+        img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = k ? b : a;
         memset(&p, 0, sizeof p);
         p.edge = PC_EDGE_FILL;
         p.px_per_mm = R(2.362); /* 60 dpi */
-        if (pc_extract_panel(&img, pc_point_make(R(200), R(150)), &p, NULL, &pn[k]) != PC_OK) {
-            CHECK(0, "%s piece: extraction failed", k ? "snipped" : "plain");
-            ok = 0;
+        if (pc_extract_panel(&img, pc_point_make(R(cx), R(cy)), &p, NULL, &pn[k]) != PC_OK) {
             if (k) pc_panel_free(&pn[0]);
-            break;
+            return -1;
         }
     }
-    if (ok && im[0] && im[1]) {
+    {
         pc_point *s = NULL;
         int n = 0, i;
-        CHECK(pc_panel_sample(&pn[1], R(0.5), NULL, &s, &n) == PC_OK, "sample");
+        if (pc_panel_sample(&pn[1], R(0.5), NULL, &s, &n) != PC_OK) worst = -1;
         for (i = 0; i < n; i++) {
             double d = dist_to_boundary(&pn[0], D(s[i].x), D(s[i].y));
             if (d > worst) worst = d;
         }
         free(s);
-        NOTE("snipped piece's outline at most %.3f px from the plain piece's", worst);
-        CHECK(worst <= 0.5, "%.3f px off the straight side", worst);
-        pc_panel_free(&pn[0]);
-        pc_panel_free(&pn[1]);
     }
-    free(im[0]);
-    free(im[1]);
+    pc_panel_free(&pn[0]);
+    pc_panel_free(&pn[1]);
+    return worst;
+}
+
+/* The plain piece and the snipped one, 400 x 300, clicked at their middle:
+   every sample of the snipped outline within 0.5 px of the plain one. */
+static void check_snips_cut(const int *plain, int np, const int *snipped, int ns)
+{
+    int w = 400, h = 300;
+    unsigned char *a = fill_piece_xy(w, h, plain, np), *b = fill_piece_xy(w, h, snipped, ns);
+    double worst;
+    CHECK(a && b, "canvas");
+    if (a && b) {
+        worst = snipped_vs_plain(a, b, w, h, 200, 150);
+        NOTE("snipped piece's outline at most %.3f px from the plain piece's", worst);
+        CHECK(worst >= 0 && worst <= 0.5, "%.3f px off the straight side", worst);
+    }
+    free(a);
+    free(b);
+}
+
+static const int plain_piece[] = {60, 60, 340, 60, 340, 240, 60, 240};
+
+TEST(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight)
+{
+    /* clockwise from the top-left; each side has its snip in the middle */
+    static const int snips[] = {60, 60, 196, 60, 200, 64, 204, 60, 340, 60, 340, 147, 335, 150, 340, 153,
+                                340, 240, 205, 240, 200, 232, 195, 240, 60, 240, 60, 154, 66, 150, 60, 146};
+    check_snips_cut(plain_piece, 4, snips, 16);
+}
+
+/* Snips close to a corner (the side before the snip is too short for the
+   corner test to see a straight run): 10 px wide and 9 px deep, 12 px from
+   the corner, as on the wahid-m36-fill1 lining and pocket bag. */
+TEST(snips_beside_a_cut_pieces_corner_are_cut_straight_across)
+{
+    static const int snips[] = {60, 60, 72, 60, 77, 69, 82, 60, 340, 60, 340, 228, 331, 223, 340, 218,
+                                340, 240, 60, 240};
+    check_snips_cut(plain_piece, 4, snips, 10);
 }
 
 /* a hand-built panel: a 100 x 60 rectangle (clockwise as seen) with one notch */
@@ -382,6 +409,7 @@ int main(void)
     RUN(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click);
     RUN(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click);
     RUN(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight);
+    RUN(snips_beside_a_cut_pieces_corner_are_cut_straight_across);
     RUN(a_transform_moves_a_notch_and_turns_its_direction);
     RUN(json_and_dxf_carry_the_notch);
     return TEST_SUMMARY();
