@@ -4034,6 +4034,22 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
             concave = pc__inside(q, n, x);
+            if (cang <= PC_RQ(1, 2)) {
+                /* ... and so on the side the trace's own turn says: where
+                   not, a side's fit reached into the rounding (a shadow or
+                   print at a cut piece's corner rounds it over 10 px):
+                   fit the sides twice as far out */
+                int tc, k1b = 2 * k1, k2b = 2 * k1 + (k2 - k1);
+                pc_point xb, cab, dab, cbb, dbb;
+                pc_real cangb;
+                (void)pc__cos_at(q, n, ci, k, &tc);
+                if (tc != concave && k2b * 4 <= n &&
+                    pc__corner_fit(q, n, ci, k1b, k2b, &xb, &cab, &dab, &cbb, &dbb, &cangb) == 1 &&
+                    pc__inside(q, n, xb) == tc) {
+                    x = xb; ca = cab; da = dab; cb = cbb; db = dbb; cang = cangb;
+                    k1 = k1b; k2 = k2b; concave = tc;
+                }
+            }
             dartlike = concave && cang > cdart; /* legs meet at less than T1 */
             if (dartlike || cang > PC_RQ(1, 2)) { /* a dart, or any corner sharper than 60 deg */
                 pc_real s2, c2, tanh2;
@@ -5756,10 +5772,11 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
            the other kind (print on a cut piece can look like a drawn line
            in a small box, dense print on paper like a cut edge) */
         pc_extract_params q = p;
+        pc_status st2;
         q.edge = r.kind == PC_EDGE_LINE ? PC_EDGE_FILL : PC_EDGE_LINE;
         pc__rough_free(&m, &r);
         memset(&r, 0, sizeof r);
-        pc_status st2 = pc__rough_find(&m, grey, gstride, W, H, click, &q, &r);
+        st2 = pc__rough_find(&m, grey, gstride, W, H, click, &q, &r);
         if (st2 == PC_OK || st2 == PC_ERR_NOMEM || st2 == PC_ERR_CANCELLED) st = st2;
     }
     if (st != PC_OK) goto fail;
@@ -6812,10 +6829,10 @@ static int pc__tf_arc_of(const pc__tfmark *mk, int nm, int i)
    the curve up to 30 px off. So the arc's map becomes L = S + v n^T (n the
    chord's unit normal: the chord still maps exactly), v fitted by least
    squares so that L turns both end tangents by the panel's overall
-   rotation `rot` (cos, sin; see pc_panel_warp), with lambda |v / scale|^2 added (lambda
-   1/256): a nearly straight arc, whose tangents lie along the chord and
-   say nothing, keeps S. Tangents are secants over 1/32 of the chord (at
-   least 3 px) measured along the outline from each end. */
+   rotation `rot` (cos, sin; see pc_panel_warp), plus lambda |v / scale|^2
+   (lambda 1/256): a nearly straight arc, whose tangents lie along the
+   chord and say nothing, keeps S. Tangents are secants over 1/32 of the
+   chord (at least 3 px) measured along the outline from each end. */
 static pc__wp pc__tf_end_tangent(const pc_point *pts, int np, int i0, int len, int dir, pc__w h2)
 {
     pc__wp o = pc__wp_of(pts[i0]), d = pc__wp_make(0, 0);

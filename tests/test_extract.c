@@ -3,7 +3,7 @@
    (FreeSewing patterns rendered as scans). Each TEST is one behaviour; the
    measured values are printed. Fill-mode photos (cut pieces on a table):
    their darts (wedges cut into the piece) and that every piece is found are
-   asserted; 10 of their 14 outlines are within the line targets (see the
+   asserted; 11 of their 14 outlines are within the line targets (see the
    README's accuracy section). */
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
@@ -408,7 +408,7 @@ TEST(snake_in_a_radial_field_settles_on_the_target_circle)
    print near the click (wahid pocketFacing: its text is the darkest grey
    of the click's box and covers little of it) looks like a drawn line to
    the box test; its trace cannot close, and the other kind is tried. The
-   pieces within every line target are counted (10 of 14 measured). */
+   pieces within every line target are counted (11 of 14 measured). */
 TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
 {
     static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
@@ -437,7 +437,7 @@ TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
     }
     NOTE("%d cut pieces: %d found, %d as cut edges, %d within every target", total, found, as_fill, within);
     CHECK(total == 14 && found == total && as_fill == total, "found %d, as fill %d of %d", found, as_fill, total);
-    CHECK(within >= 10, "%d within every target", within);
+    CHECK(within >= 11, "%d within every target", within);
 }
 
 int main(void)

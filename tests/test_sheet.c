@@ -338,6 +338,36 @@ TEST(fill_sheets_every_piece_found_nothing_else)
     check_fill_sheet(&gmat, PCT_FIXTURES "gen-fill-mat.json", "gen-fill-mat");
 }
 
+/* Whole-sheet mode on the fill sheets: each piece scored against its truth
+   (the same pipeline as a click, seeded by the sheet): pieces within every
+   target of the extraction issue (mean <= 0.25, p95 <= 0.75, Hausdorff <= 3
+   px) counted, as many as with clicks (11 of the 14 measured). */
+TEST(fill_sheets_pieces_within_the_targets_in_sheet_mode)
+{
+    Run *runs[4];
+    const char *names[4] = {"breanna-f40-fill1", "wahid-m36-fill1", "gen-fill-wood", "gen-fill-mat"};
+    int k, i, scored = 0, within = 0;
+    runs[0] = &bfill; runs[1] = &wfill; runs[2] = &gwood; runs[3] = &gmat;
+    if (SEEDS_ONLY) { NOTE("fixed build: extraction accuracy is asserted in the float build"); return; }
+    for (k = 0; k < 4; k++) {
+        Run *R = runs[k];
+        CHECK(R->st == PC_OK, "%s: %s", names[k], pc_status_str(R->st));
+        if (R->st != PC_OK) continue;
+        for (i = 0; i < R->sh.n_panels; i++) {
+            pct_score sc;
+            if (R->pair[i] < 0) continue;
+            if (pct_score_panel(&R->sh.panels[i], R->pp[R->pair[i]].outline, R->pp[R->pair[i]].n_outline, NULL, 0, &sc)) continue;
+            scored++;
+            within += sc.mean_sym <= 0.25 && sc.p95_sym <= 0.75 && sc.hausdorff <= 3.0;
+            NOTE("%-18s %-18s mean %.3f px  p95 %.3f  hausdorff %.2f", names[k], R->sh.panels[i].name,
+                 sc.mean_sym, sc.p95_sym, sc.hausdorff);
+        }
+    }
+    NOTE("%d pieces scored, %d within every target", scored, within);
+    CHECK(scored == 14, "%d scored", scored);
+    CHECK(within >= 11, "%d within every target", within);
+}
+
 int main(void)
 {
     RUN(charlie_multi_every_panel_found_nothing_else);
@@ -352,6 +382,7 @@ int main(void)
     RUN(progress_cancels_and_frees);
     RUN(caps_and_bad_arguments);
     RUN(fill_sheets_every_piece_found_nothing_else);
+    RUN(fill_sheets_pieces_within_the_targets_in_sheet_mode);
     run_free(&charlie);
     run_free(&gen);
     run_free(&bfill);
