@@ -14,9 +14,11 @@
      ==== gvf             pc_gvf
      ==== snake           pc_snake
      ==== refine          sub-pixel boundary refinement
-     ==== darts           pc_find_darts
+     ==== corners and darts  notches, closed darts, corners, open darts
      ==== bezier          pc_bezier_fit
-     ==== panel           pc_extract_panel, pc_panel_*
+     ==== panel           pc_extract_panel; the later stages as public calls
+                          (pc_edge_map, pc_refine_boundary, pc_find_darts);
+                          pc_panel_*
      ==== writers         pc_write_json, pc_write_svg
 */
 #include "panelcut.h"
@@ -2903,6 +2905,55 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
     return st;
 }
 
+/* pc__rough_find, and in AUTO mode the other edge kind when the one guessed
+   from the click's box cannot close a trace (print on a cut piece can look
+   like a drawn line in a small box, dense print on paper like a cut edge). */
+static pc_status pc__rough_find_any(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
+                                    pc_point click, const pc_extract_params *p, pc__rough *r)
+{
+    pc_status st = pc__rough_find(m, grey, gstride, W, H, click, p, r);
+    if (st == PC_ERR_OPEN_TRACE && p->edge == PC_EDGE_AUTO &&
+        (r->kind == PC_EDGE_LINE || r->kind == PC_EDGE_FILL)) {
+        pc_extract_params q = *p;
+        pc_status st2;
+        q.edge = r->kind == PC_EDGE_LINE ? PC_EDGE_FILL : PC_EDGE_LINE;
+        pc__rough_free(m, r);
+        memset(r, 0, sizeof *r);
+        st2 = pc__rough_find(m, grey, gstride, W, H, click, &q, r);
+        if (st2 == PC_OK || st2 == PC_ERR_NOMEM || st2 == PC_ERR_CANCELLED) st = st2;
+    }
+    return st;
+}
+
+/* Margin (px) of the GVF region around the rough contour's bounding box. */
+static int pc__region_margin(pc_real line_w) { return 3 * pc_r_round(line_w) + 8; }
+
+/* What the rough stage measured, as the later stages read it: the edge kind
+   and levels, and the GVF region (the contour's box plus a margin, inside
+   the stage's window). */
+static void pc__rough_diag(const pc__rough *r, pc_extract_diag *d)
+{
+    pc_real minx = r->pts[0].x, maxx = minx, miny = r->pts[0].y, maxy = miny;
+    int i, margin = pc__region_margin(r->line_w), rx, ry, rw, rh;
+    for (i = 1; i < r->n; i++) {
+        if (r->pts[i].x < minx) minx = r->pts[i].x;
+        if (r->pts[i].x > maxx) maxx = r->pts[i].x;
+        if (r->pts[i].y < miny) miny = r->pts[i].y;
+        if (r->pts[i].y > maxy) maxy = r->pts[i].y;
+    }
+    rx = pc_r_floor(minx) - margin; ry = pc_r_floor(miny) - margin;
+    rw = pc_r_floor(maxx) + margin - rx + 1; rh = pc_r_floor(maxy) + margin - ry + 1;
+    if (rx < r->x0) { rw -= r->x0 - rx; rx = r->x0; }
+    if (ry < r->y0) { rh -= r->y0 - ry; ry = r->y0; }
+    if (rx + rw > r->x0 + r->w) rw = r->x0 + r->w - rx;
+    if (ry + rh > r->y0 + r->h) rh = r->y0 + r->h - ry;
+    d->edge_used = r->kind;
+    d->rough_points = r->n;
+    d->line_width = r->line_w;
+    d->paper_level = r->paper; d->ink_level = r->ink;
+    d->region_x = rx; d->region_y = ry; d->region_w = rw; d->region_h = rh;
+}
+
 PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int stride,
                                  pc_point click, const pc_extract_params *p,
                                  const pc_allocator *a, pc_contour *out, pc_extract_diag *diag)
@@ -2922,11 +2973,11 @@ PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int st
         !(click.x < PC_RI(w) - PC_RQ(1, 2)) || !(click.y < PC_RI(h) - PC_RQ(1, 2)))
         return PC_ERR_OUTSIDE;
     m = pc__mem_make(a, d.max_memory);
-    st = pc__rough_find(&m, grey, stride, w, h, click, &d, &r);
+    st = pc__rough_find_any(&m, grey, stride, w, h, click, &d, &r);
     if (st != PC_OK) return st;
+    if (diag) pc__rough_diag(&r, diag);
     out->pts = r.pts; out->n = r.n; out->alloc = m.a;
     r.pts = NULL;
-    if (diag) { diag->rough_points = r.n; diag->edge_used = r.kind; }
     pc__rough_free(&m, &r);
     return PC_OK;
 }
@@ -5714,6 +5765,75 @@ static pc_status pc__fit_panel(pc__mem *m, pc_panel *out, const pc_point *pts, i
     return PC_OK;
 }
 
+/* Stage 4 (beyond the paper): each point of z to the stroke's centre (line
+   mode) or the step edge (fill mode); line mode then drops lone spikes. */
+static pc_status pc__refine_stage(pc__mem *m, const pc__img *im, pc_real line_w, pc_point *pts, int n,
+                                  int *refined)
+{
+    pc_point *tmp = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *tmp);
+    if (!tmp) return PC_ERR_NOMEM;
+    *refined = pc__refine_points(im, pts, n, line_w, PC_RI(pc_r_round(line_w) + 2), tmp);
+    if (im->kind == PC_EDGE_LINE) pc__refine_despike(pts, n);
+    pc__free(m, tmp);
+    return PC_OK;
+}
+
+/* Stage 5: notches cut across (line mode's rings, a cut piece's snips),
+   closed darts spliced in, then corners and open darts (Sec. 2, steps 1-7),
+   then the notches' positions on the final z. */
+static pc_status pc__dart_stage(pc__mem *m, const pc__img *im, pc_real line_w, const pc_extract_params *p,
+                                pc_point **pts, int *n, pc__cornerset *cs, pc_notch *notch, int *n_notch)
+{
+    pc_status st;
+    {
+        int lmax = p->px_per_mm > 0 ? pc_r_round(PC__MUL(p->px_per_mm, PC_RI(14)))
+                                    : pc_r_round(PC__MUL(line_w, PC_RI(28)));
+        /* a cut piece's snips: mouths up to 8 mm (24 px without a scale) */
+        pc_real snip = p->px_per_mm > 0 ? PC__MUL(p->px_per_mm, PC_RI(8)) : PC_RI(24);
+        if (lmax < 30) lmax = 30;
+        if (im->kind == PC_EDGE_FILL) lmax = 3 * pc_r_round(snip);
+        st = pc__cut_notches(m, im, pts, n, lmax, im->kind == PC_EDGE_FILL ? snip : line_w);
+        if (st != PC_OK) return st;
+    }
+    if (!p->no_darts) {
+        int nclosed = 0, pass;
+        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass, legs fitted on the ink */
+            st = pc__closed_darts(m, im, pts, n, line_w, p, &nclosed);
+            if (st != PC_OK) return st;
+            if (!nclosed) break;
+        }
+    }
+    if ((st = pc__progress(p, PC_STAGE_DARTS, 0, 1)) != PC_OK) return st;
+    {
+        pc_real round_r = im->kind == PC_EDGE_LINE ? PC_RI(pc_r_round(line_w) + 1) : PC_RI(PC__FILL_OPEN);
+        st = pc__corners_and_darts(m, pts, n, im, line_w, round_r, p, cs);
+        if (st != PC_OK) return st;
+    }
+    return pc__find_notches(m, im, *pts, *n, line_w, notch, PC__MAX_NOTCHES, n_notch);
+}
+
+/* The darts of a corner set: each dart's apex, and the nearest corners
+   either side as its leg ends (a plain allocation of m's allocator). */
+static pc_status pc__darts_of_corners(pc__mem *m, const pc__cornerset *cs, pc_dart **darts, int *n_darts)
+{
+    int nd = 0, i;
+    *darts = NULL; *n_darts = 0;
+    for (i = 0; i < cs->n; i++) nd += cs->c[i].dart;
+    if (!nd) return PC_OK;
+    *darts = (pc_dart *)pc__alloc_out(m, (size_t)nd, sizeof **darts);
+    if (!*darts) return PC_ERR_NOMEM;
+    for (i = 0; i < cs->n; i++) {
+        const pc__corner *pv = &cs->c[(i - 1 + cs->n) % cs->n], *nx = &cs->c[(i + 1) % cs->n];
+        pc_dart *d = &(*darts)[*n_darts];
+        if (!cs->c[i].dart) continue;
+        d->apex = cs->c[i].at;
+        d->legs[0] = cs->n > 1 ? pv->at : cs->c[i].at;
+        d->legs[1] = cs->n > 1 ? nx->at : cs->c[i].at;
+        (*n_darts)++;
+    }
+    return PC_OK;
+}
+
 PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
                                  const pc_extract_params *params, const pc_allocator *a,
                                  pc_panel *out)
@@ -5724,10 +5844,9 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     pc_status st;
     unsigned char *greybuf = NULL;
     const unsigned char *grey;
-    int gstride, W, H, rx, ry, rw, rh, i, margin;
+    int gstride, W, H, rx, ry, rw, rh, margin;
     pc_real *f = NULL, *u = NULL, *v = NULL;
     pc_contour c;
-    pc_point *tmp = NULL;
     pc__cornerset cs;
     pc__img im;
     pc__band band;
@@ -5765,43 +5884,14 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
 
     /* Stage 1: rough boundary */
     if ((st = pc__progress(&p, PC_STAGE_ROUGH, 0, 1)) != PC_OK) goto fail;
-    st = pc__rough_find(&m, grey, gstride, W, H, click, &p, &r);
-    if (st == PC_ERR_OPEN_TRACE && p.edge == PC_EDGE_AUTO &&
-        (r.kind == PC_EDGE_LINE || r.kind == PC_EDGE_FILL)) {
-        /* the edge kind guessed from the click's box cannot close a trace:
-           the other kind (print on a cut piece can look like a drawn line
-           in a small box, dense print on paper like a cut edge) */
-        pc_extract_params q = p;
-        pc_status st2;
-        q.edge = r.kind == PC_EDGE_LINE ? PC_EDGE_FILL : PC_EDGE_LINE;
-        pc__rough_free(&m, &r);
-        memset(&r, 0, sizeof r);
-        st2 = pc__rough_find(&m, grey, gstride, W, H, click, &q, &r);
-        if (st2 == PC_OK || st2 == PC_ERR_NOMEM || st2 == PC_ERR_CANCELLED) st = st2;
-    }
+    st = pc__rough_find_any(&m, grey, gstride, W, H, click, &p, &r);
     if (st != PC_OK) goto fail;
-    out->diag.edge_used = r.kind;
-    out->diag.rough_points = r.n;
+    pc__rough_diag(&r, &out->diag);
 
     /* Stage 2: GVF over the panel's region only */
     if ((st = pc__progress(&p, PC_STAGE_GVF, 0, 1)) != PC_OK) goto fail;
-    {
-        pc_real minx = r.pts[0].x, maxx = minx, miny = r.pts[0].y, maxy = miny;
-        for (i = 1; i < r.n; i++) {
-            if (r.pts[i].x < minx) minx = r.pts[i].x;
-            if (r.pts[i].x > maxx) maxx = r.pts[i].x;
-            if (r.pts[i].y < miny) miny = r.pts[i].y;
-            if (r.pts[i].y > maxy) maxy = r.pts[i].y;
-        }
-        margin = 3 * pc_r_round(r.line_w) + 8;
-        rx = pc_r_floor(minx) - margin; ry = pc_r_floor(miny) - margin;
-        rw = pc_r_floor(maxx) + margin - rx + 1; rh = pc_r_floor(maxy) + margin - ry + 1;
-        if (rx < r.x0) { rw -= r.x0 - rx; rx = r.x0; }
-        if (ry < r.y0) { rh -= r.y0 - ry; ry = r.y0; }
-        if (rx + rw > r.x0 + r.w) rw = r.x0 + r.w - rx;
-        if (ry + rh > r.y0 + r.h) rh = r.y0 + r.h - ry;
-    }
-    out->diag.region_x = rx; out->diag.region_y = ry; out->diag.region_w = rw; out->diag.region_h = rh;
+    rx = out->diag.region_x; ry = out->diag.region_y; rw = out->diag.region_w; rh = out->diag.region_h;
+    margin = pc__region_margin(r.line_w);
     st = pc__contour_band(&m, r.pts, r.n, rx, ry, rw, rh, margin, &band);
     if (st != PC_OK) goto fail;
     f = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *f);
@@ -5836,62 +5926,19 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     if ((st = pc__progress(&p, PC_STAGE_REFINE, 0, 1)) != PC_OK) goto fail;
     im.g = r.gs; im.w = r.w; im.h = r.h; im.stride = r.w; im.x0 = r.x0; im.y0 = r.y0;
     im.paper = r.paper; im.ink = r.ink; im.kind = r.kind;
-    tmp = (pc_point *)pc__alloc_n(&m, (size_t)c.n, sizeof *tmp);
-    if (!tmp) { st = PC_ERR_NOMEM; goto fail; }
-    out->diag.refine_points = pc__refine_points(&im, c.pts, c.n, r.line_w,
-                                                PC_RI(pc_r_round(r.line_w) + 2), tmp);
-    if (r.kind == PC_EDGE_LINE) pc__refine_despike(c.pts, c.n);
-    pc__free(&m, tmp); tmp = NULL;
+    st = pc__refine_stage(&m, &im, r.line_w, c.pts, c.n, &out->diag.refine_points);
+    if (st != PC_OK) goto fail;
 
-    /* Stage 5: notches, then corners and darts (closed darts spliced in first) */
-    {
-        int lmax = p.px_per_mm > 0 ? pc_r_round(PC__MUL(p.px_per_mm, PC_RI(14)))
-                                   : pc_r_round(PC__MUL(r.line_w, PC_RI(28)));
-        /* a cut piece's snips: mouths up to 8 mm (24 px without a scale) */
-        pc_real snip = p.px_per_mm > 0 ? PC__MUL(p.px_per_mm, PC_RI(8)) : PC_RI(24);
-        if (lmax < 30) lmax = 30;
-        if (r.kind == PC_EDGE_FILL) lmax = 3 * pc_r_round(snip);
-        st = pc__cut_notches(&m, &im, &c.pts, &c.n, lmax, r.kind == PC_EDGE_FILL ? snip : r.line_w);
-        if (st != PC_OK) goto fail;
-    }
-    if (!p.no_darts) {
-        int nclosed = 0, pass;
-        for (pass = 0; pass < 4; pass++) {   /* one closed dart per pass, legs fitted on the ink */
-            st = pc__closed_darts(&m, &im, &c.pts, &c.n, r.line_w, &p, &nclosed);
-            if (st != PC_OK) goto fail;
-            if (!nclosed) break;
-        }
-    }
-    if ((st = pc__progress(&p, PC_STAGE_DARTS, 0, 1)) != PC_OK) goto fail;
-    {
-        pc_real round_r = r.kind == PC_EDGE_LINE ? PC_RI(pc_r_round(r.line_w) + 1) : PC_RI(PC__FILL_OPEN);
-        st = pc__corners_and_darts(&m, &c.pts, &c.n, &im, r.line_w, round_r, &p, &cs);
-        if (st != PC_OK) goto fail;
-    }
-
-    st = pc__find_notches(&m, &im, c.pts, c.n, r.line_w, notch, PC__MAX_NOTCHES, &n_notch);
+    /* Stage 5: notches, closed darts, corners and darts */
+    st = pc__dart_stage(&m, &im, r.line_w, &p, &c.pts, &c.n, &cs, notch, &n_notch);
     if (st != PC_OK) goto fail;
 
     /* Stage 6: Bezier fit */
     if ((st = pc__progress(&p, PC_STAGE_BEZIER, 0, 1)) != PC_OK) goto fail;
     st = pc__fit_panel(&m, out, c.pts, c.n, &cs, p.err_max);
     if (st != PC_OK) goto fail;
-    {   /* darts: apex and the nearest corners either side as leg ends */
-        int nd = 0;
-        for (i = 0; i < cs.n; i++) nd += cs.c[i].dart;
-        if (nd) {
-            out->darts = (pc_dart *)pc__alloc_out(&m, (size_t)nd, sizeof *out->darts);
-            if (!out->darts) { st = PC_ERR_NOMEM; goto fail; }
-            for (i = 0; i < cs.n; i++) {
-                pc__corner *pv = &cs.c[(i - 1 + cs.n) % cs.n], *nx = &cs.c[(i + 1) % cs.n];
-                if (!cs.c[i].dart) continue;
-                out->darts[out->n_darts].apex = cs.c[i].at;
-                out->darts[out->n_darts].legs[0] = cs.n > 1 ? pv->at : cs.c[i].at;
-                out->darts[out->n_darts].legs[1] = cs.n > 1 ? nx->at : cs.c[i].at;
-                out->n_darts++;
-            }
-        }
-    }
+    st = pc__darts_of_corners(&m, &cs, &out->darts, &out->n_darts);
+    if (st != PC_OK) goto fail;
     if (n_notch) {
         out->notches = (pc_notch *)pc__alloc_out(&m, (size_t)n_notch, sizeof *out->notches);
         if (!out->notches) { st = PC_ERR_NOMEM; goto fail; }
@@ -5913,7 +5960,6 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     return PC_OK;
 fail:
     pc__free(&m, cs.c);
-    pc__free(&m, tmp);
     pc__free(&m, c.pts);
     pc__free(&m, v);
     pc__free(&m, u);
@@ -5923,6 +5969,196 @@ fail:
     pc__free(&m, greybuf);
     pc_panel_free(out);
     memset(out, 0, sizeof *out);
+    return st;
+}
+
+/* ---- the later stages as public calls ------------------------------------
+   Each builds what the whole job keeps from its rough stage (the sigma-1
+   grey of a window, the edge kind and levels) from the grey image and the
+   rough stage's pc_extract_diag, then runs the whole job's own code. */
+
+/* The levels a later stage reads, checked. */
+static pc_status pc__levels_ok(const pc_extract_diag *d)
+{
+    if (!d) return PC_ERR_ARG;
+    if (d->edge_used != PC_EDGE_LINE && d->edge_used != PC_EDGE_FILL) return PC_ERR_RANGE;
+    if (!(d->line_width > 0) || d->line_width > PC_RI(255)) return PC_ERR_RANGE;
+    if (d->ink_level < 0 || d->paper_level > 255 || d->ink_level >= d->paper_level) return PC_ERR_RANGE;
+    return PC_OK;
+}
+
+/* The sigma-1 grey of the box (x0, y0)-(x1, y1) grown by margin, inside the
+   image, as the rough stage keeps it: its pixels farther than the kernel's
+   reach from a cut edge of the window are the whole job's. */
+static pc_status pc__stage_window(pc__mem *m, const unsigned char *grey, int W, int H, int stride,
+                                  const pc_extract_diag *d, int x0, int y0, int x1, int y1, int margin,
+                                  pc__img *im, unsigned char **buf)
+{
+    pc_status st;
+    int w, h;
+    *buf = NULL;
+    x0 = x0 - margin < 0 ? 0 : x0 - margin; y0 = y0 - margin < 0 ? 0 : y0 - margin;
+    x1 = x1 + margin > W - 1 ? W - 1 : x1 + margin; y1 = y1 + margin > H - 1 ? H - 1 : y1 + margin;
+    if (x1 < x0 || y1 < y0) return PC_ERR_OUTSIDE;
+    w = x1 - x0 + 1; h = y1 - y0 + 1;
+    *buf = (unsigned char *)pc__alloc_n(m, (size_t)w, (size_t)h);
+    if (!*buf) return PC_ERR_NOMEM;
+    { pc_allocator ma = pc__mem_view(m);
+      st = pc_gaussian_u8(grey + (size_t)y0 * stride + x0, w, h, stride, *buf, w, PC_RI(1), &ma); }
+    if (st != PC_OK) { pc__free(m, *buf); *buf = NULL; return st; }
+    im->g = *buf; im->w = w; im->h = h; im->stride = w; im->x0 = x0; im->y0 = y0;
+    im->paper = d->paper_level; im->ink = d->ink_level; im->kind = d->edge_used;
+    return PC_OK;
+}
+
+/* The contour's points checked, and their box (pixels, may lie outside). */
+static pc_status pc__contour_box(const pc_contour *z, int *box)
+{
+    int i;
+    if (!z || !z->pts) return PC_ERR_ARG;
+    if (z->n < 3 || z->n > (1 << 20)) return PC_ERR_SIZE;
+    for (i = 0; i < z->n; i++) {
+        int x, y;
+#ifndef PANELCUT_FIXED
+        if (!(z->pts[i].x > -PC_RI(PC_MAX_SIDE) && z->pts[i].x < PC_RI(PC_MAX_SIDE) &&
+              z->pts[i].y > -PC_RI(PC_MAX_SIDE) && z->pts[i].y < PC_RI(PC_MAX_SIDE))) return PC_ERR_ARG;
+#endif
+        x = pc_r_floor(z->pts[i].x); y = pc_r_floor(z->pts[i].y);
+        if (i == 0 || x < box[0]) box[0] = x;
+        if (i == 0 || y < box[1]) box[1] = y;
+        if (i == 0 || x + 1 > box[2]) box[2] = x + 1;
+        if (i == 0 || y + 1 > box[3]) box[3] = y + 1;
+    }
+    return PC_OK;
+}
+
+PCDEF pc_status pc_contour_make(const pc_point *pts, int n, const pc_allocator *a, pc_contour *out)
+{
+    pc__mem m;
+    if (!out) return PC_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    if (!pts) return PC_ERR_ARG;
+    if (n < 1 || n > (1 << 24)) return PC_ERR_SIZE;
+    m = pc__mem_make(a, 0);
+    out->pts = (pc_point *)pc__alloc_n(&m, (size_t)n, sizeof *pts);
+    if (!out->pts) return PC_ERR_NOMEM;
+    memcpy(out->pts, pts, (size_t)n * sizeof *pts);
+    out->n = n;
+    out->alloc = m.a;
+    return PC_OK;
+}
+
+PCDEF pc_status pc_edge_map(const unsigned char *grey, int w, int h, int stride, const pc_extract_diag *rough,
+                            int rx, int ry, int rw, int rh, const pc_allocator *a, pc_real *f)
+{
+    pc__mem m;
+    pc__rough r;
+    pc__band bd;
+    pc__img im;
+    unsigned char *buf = NULL;
+    pc_status st;
+    int y;
+    if (!grey || !f) return PC_ERR_ARG;
+    if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
+    if ((st = pc__levels_ok(rough)) != PC_OK) return st;
+    if (rw < 2 || rh < 2 || rx < 0 || ry < 0 || rx > w - rw || ry > h - rh) return PC_ERR_RANGE;
+    m = pc__mem_make(a, 0);
+    memset(&bd, 0, sizeof bd);
+    st = pc__stage_window(&m, grey, w, h, stride, rough, rx, ry, rx + rw - 1, ry + rh - 1, PC__LEVEL_HALO,
+                          &im, &buf);
+    if (st != PC_OK) return st;
+    /* the band as plain rows: f is rw x rh, row-major */
+    bd.w = rw; bd.h = rh; bd.nspan = rh; bd.nd = (size_t)rw * rh;
+    bd.row0 = (int32_t *)pc__alloc_n(&m, (size_t)rh + 1, sizeof *bd.row0);
+    bd.sx = (int32_t *)pc__alloc_n(&m, 2 * (size_t)rh, sizeof *bd.sx);
+    bd.soff = (int32_t *)pc__alloc_n(&m, (size_t)rh, sizeof *bd.soff);
+    if (!bd.row0 || !bd.sx || !bd.soff) { st = PC_ERR_NOMEM; goto done; }
+    for (y = 0; y <= rh; y++) bd.row0[y] = y;
+    for (y = 0; y < rh; y++) { bd.sx[2 * y] = 0; bd.sx[2 * y + 1] = rw; bd.soff[y] = (int32_t)((size_t)y * rw); }
+    memset(&r, 0, sizeof r);
+    r.x0 = im.x0; r.y0 = im.y0; r.w = im.w; r.h = im.h; r.gs = buf;
+    r.kind = rough->edge_used; r.paper = rough->paper_level; r.ink = rough->ink_level;
+    r.line_w = rough->line_width;
+    st = pc__edge_map(&m, &r, rx, ry, rw, rh, &bd, f);
+done:
+    pc__band_free(&m, &bd);
+    pc__free(&m, buf);
+    return st;
+}
+
+PCDEF pc_status pc_refine_boundary(const unsigned char *grey, int w, int h, int stride,
+                                   const pc_extract_diag *rough, pc_contour *z, int *n_refined)
+{
+    pc__mem m;
+    pc__img im;
+    unsigned char *buf = NULL;
+    int box[4], refined = 0;
+    pc_status st;
+    if (n_refined) *n_refined = 0;
+    if (!grey) return PC_ERR_ARG;
+    if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
+    if ((st = pc__levels_ok(rough)) != PC_OK) return st;
+    if ((st = pc__contour_box(z, box)) != PC_OK) return st;
+    m = pc__mem_make(&z->alloc, 0);
+    st = pc__stage_window(&m, grey, w, h, stride, rough, box[0], box[1], box[2], box[3],
+                          PC__ROUGH_MARGIN + PC__LEVEL_HALO, &im, &buf);
+    if (st != PC_OK) return st;
+    st = pc__refine_stage(&m, &im, rough->line_width, z->pts, z->n, &refined);
+    pc__free(&m, buf);
+    if (n_refined) *n_refined = refined;
+    return st;
+}
+
+PCDEF void pc_dart_set_free(pc_dart_set *s)
+{
+    if (!s) return;
+    if (s->breaks) s->alloc.free(s->alloc.user, s->breaks);
+    if (s->darts) s->alloc.free(s->alloc.user, s->darts);
+    if (s->notches) s->alloc.free(s->alloc.user, s->notches);
+    memset(s, 0, sizeof *s);
+}
+
+PCDEF pc_status pc_find_darts(const unsigned char *grey, int w, int h, int stride,
+                              const pc_extract_diag *rough, const pc_extract_params *params,
+                              pc_contour *z, pc_dart_set *out)
+{
+    pc_extract_params p;
+    pc__mem m;
+    pc__img im;
+    pc__cornerset cs;
+    pc_notch notch[PC__MAX_NOTCHES];
+    unsigned char *buf = NULL;
+    int box[4], n_notch = 0, i;
+    pc_status st;
+    if (!out) return PC_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    memset(&cs, 0, sizeof cs);
+    if (!grey) return PC_ERR_ARG;
+    if (!pc__plane_ok(w, h, stride)) return PC_ERR_SIZE;
+    if ((st = pc__levels_ok(rough)) != PC_OK) return st;
+    if ((st = pc__params_resolve(params, &p)) != PC_OK) return st;
+    if ((st = pc__contour_box(z, box)) != PC_OK) return st;
+    m = pc__mem_make(&z->alloc, p.max_memory);
+    out->alloc = m.a;
+    st = pc__stage_window(&m, grey, w, h, stride, rough, box[0], box[1], box[2], box[3],
+                          PC__ROUGH_MARGIN + PC__LEVEL_HALO, &im, &buf);
+    if (st != PC_OK) return st;
+    st = pc__dart_stage(&m, &im, rough->line_width, &p, &z->pts, &z->n, &cs, notch, &n_notch);
+    if (st == PC_OK) st = pc__darts_of_corners(&m, &cs, &out->darts, &out->n_darts);
+    if (st == PC_OK && cs.n) {
+        out->breaks = (int *)pc__alloc_out(&m, (size_t)cs.n, sizeof *out->breaks);
+        if (!out->breaks) st = PC_ERR_NOMEM;
+        else for (i = 0; i < cs.n; i++) out->breaks[i] = cs.c[i].i;
+        out->n_breaks = out->breaks ? cs.n : 0;
+    }
+    if (st == PC_OK && n_notch) {
+        out->notches = (pc_notch *)pc__alloc_out(&m, (size_t)n_notch, sizeof *out->notches);
+        if (!out->notches) st = PC_ERR_NOMEM;
+        else { memcpy(out->notches, notch, (size_t)n_notch * sizeof *notch); out->n_notches = n_notch; }
+    }
+    pc__free(&m, cs.c);
+    pc__free(&m, buf);
+    if (st != PC_OK) pc_dart_set_free(out);
     return st;
 }
 

@@ -21,12 +21,16 @@
    Pipeline (panelcut.c has one section per stage, in this order)
      image view -> grey (pc_grey) -> integer kernels (pc_gaussian_*,
      pc_gradient, pc_canny_*, pc_harris, pc_hough_lines) -> rough contour
-     (pc_nearest_edge, pc_trace_boundary, pc_rough_contour) -> edge map and
-     GVF over the panel's region (pc_gvf) -> snake (pc_snake) -> sub-pixel
-     refinement -> notches, closed darts, corners and open darts -> Bezier
-     fit (pc_bezier_fit) -> pc_panel. Writers (pc_write_json, pc_write_svg,
-     pc_write_dxf) go through a write callback. The refinement, notch and
-     dart steps are internal for now (pc_extract_panel runs them).
+     (pc_nearest_edge, pc_trace_boundary, pc_rough_contour) -> edge map
+     (pc_edge_map) and GVF over the panel's region (pc_gvf) -> snake
+     (pc_snake) -> sub-pixel refinement (pc_refine_boundary) -> notches,
+     closed darts, corners and open darts (pc_find_darts) -> Bezier fit
+     (pc_bezier_fit) -> pc_panel. Writers (pc_write_json, pc_write_svg,
+     pc_write_dxf) go through a write callback. Each stage is a public call
+     (an app can tune or replace one): run in turn with the rough stage's
+     pc_extract_diag passed on, they give pc_extract_panel's curves (which
+     runs GVF on a band of the region only: tests/test_stages.c measures
+     the two 0.000 px apart on 13 fixture panels).
 
    Notes on the method (where panelcut departs from the paper, and why)
      - Rough boundary. The paper traces Canny(G_sigma * |grad I|) from the
@@ -473,6 +477,9 @@ typedef struct pc_extract_params {
 typedef struct pc_extract_diag {
     pc_edge_kind edge_used;
     int rough_points;         /* length of the rough trace */
+    pc_real line_width;       /* stroke width the rough stage measured, px */
+    int paper_level, ink_level; /* grey of paper and line (fill mode: the
+                                   brighter and darker side of the edge) */
     int region_x, region_y, region_w, region_h; /* GVF region */
     int gvf_iterations;
     int snake_iterations;
@@ -524,10 +531,31 @@ PCDEF pc_status pc_trace_boundary(const unsigned char *mask, int w, int h, int s
 typedef struct pc_contour { pc_point *pts; int n; pc_allocator alloc; } pc_contour;
 PCDEF void pc_contour_free(pc_contour *c);
 
-/* Stage 1: the rough boundary around the panel near the click (grey image). */
+/* A contour holding a copy of pts[0..n-1], allocated with a (for a boundary
+   an app made itself: the stages below reallocate z->pts through z->alloc,
+   so its points must come from panelcut). PC_ERR_SIZE n < 1 or > 2^24. */
+PCDEF pc_status pc_contour_make(const pc_point *pts, int n, const pc_allocator *a, pc_contour *out);
+
+/* Stage 1: the rough boundary around the panel near the click (grey image).
+   diag (may be NULL) receives what the later stages read: edge_used,
+   line_width, paper_level, ink_level, and region_* (the GVF region the whole
+   job uses: the contour's box plus 3 line widths + 8 px). An app that
+   replaces this stage fills those fields itself. */
 PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int stride,
                                  pc_point click, const pc_extract_params *p,
                                  const pc_allocator *a, pc_contour *out, pc_extract_diag *diag);
+
+/* Stage 2's edge map f (Sec. 2: normalised to [0, 1]) of the region
+   (rx, ry, rw, rh) of the grey image, row-major in f[rw * rh]. Line mode:
+   the stroke's darkness (paper_level to ink_level), whose ridge is the
+   line's centre; fill mode: |grad I| (capped at 4 x the levels' contrast),
+   normalised over the region. rough: the rough stage's diag (edge_used
+   LINE or FILL, line_width, paper_level > ink_level; PC_ERR_RANGE
+   otherwise). PC_ERR_RANGE also for a region not inside the image or under
+   2 x 2. The whole job computes the same values on a band of the region. */
+PCDEF pc_status pc_edge_map(const unsigned char *grey, int w, int h, int stride,
+                            const pc_extract_diag *rough, int rx, int ry, int rw, int rh,
+                            const pc_allocator *a, pc_real *f);
 
 /* Stage 2: GVF (Xu & Prince 1998, eq. (6)) of edge map f (values in [0,1])
    on a w x h grid: u, v (caller buffers of w*h) start at grad f. */
@@ -547,6 +575,40 @@ typedef struct pc_snake_params {
 PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int w, int h,
                          int ox, int oy, const pc_snake_params *p, int *iterations_used,
                          pc_real *last_motion);
+
+/* Stage 4 (beyond the paper): sub-pixel refinement of the snake's boundary
+   z (image coordinates): each point moves along its normal, by at most the
+   line width + 2 px, to the centroid of the stroke's darkness (line mode:
+   the line's centre) or of |dI/dn| (fill mode: the step edge); line mode
+   then puts lone one-point spikes back on their neighbours' chord.
+   *n_refined (may be NULL) = moves made (two passes: up to 2 per point).
+   rough as for pc_edge_map.
+   Temporaries through z->alloc. PC_ERR_SIZE z->n < 3 or > 2^20,
+   PC_ERR_OUTSIDE z entirely outside the image. */
+PCDEF pc_status pc_refine_boundary(const unsigned char *grey, int w, int h, int stride,
+                                   const pc_extract_diag *rough, pc_contour *z, int *n_refined);
+
+/* Stage 5: corners, darts and notches of the refined boundary z (Sec. 2,
+   steps 1-7, and beyond): notches cut straight across (line mode's rings,
+   a cut piece's snips), closed darts (both legs drawn inside the panel)
+   spliced in, corners snapped to their sides' intersection, open darts
+   spliced as b_i -> q_p -> b_j, notch positions found on the result. z is
+   rewritten in place (through z->alloc; on failure it stays a valid
+   contour, possibly partly processed). breaks are indices into the new z:
+   pass them to pc_bezier_fit to keep corners and dart points sharp.
+   p as for pc_extract_panel (dart_t1_deg, corner_deg, px_per_mm, no_darts,
+   max_memory, progress; NULL = defaults). Everything in the set is a plain
+   allocation of z->alloc; pc_dart_set_free frees it. */
+typedef struct pc_dart_set {
+    int *breaks; int n_breaks;            /* corners, ascending indices into z */
+    pc_dart *darts; int n_darts;
+    pc_notch *notches; int n_notches;
+    pc_allocator alloc;
+} pc_dart_set;
+PCDEF pc_status pc_find_darts(const unsigned char *grey, int w, int h, int stride,
+                              const pc_extract_diag *rough, const pc_extract_params *p,
+                              pc_contour *z, pc_dart_set *out);
+PCDEF void pc_dart_set_free(pc_dart_set *s);
 
 /* Cubic Bezier fit of a closed polyline (eqs. 10-15, steps a-h) with
    chord-length parameters and Newton re-parameterisation: breakpoints at the

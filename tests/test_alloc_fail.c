@@ -351,6 +351,37 @@ static pc_status s_snake(const pc_allocator *a, pct_falloc *f, void *v)
     return s;
 }
 
+/* The later stages on the rough contour and levels of pc_rough_contour:
+   pc_edge_map over the GVF region, pc_refine_boundary and pc_find_darts
+   (which rewrite the contour through its allocator: on failure it stays
+   a contour that pc_contour_free frees, and the dart set stays empty). */
+static pc_status s_later(const pc_allocator *a, pct_falloc *f, void *v)
+{
+    sctx *c = (sctx *)v;
+    pc_contour ct;
+    pc_extract_diag d;
+    pc_dart_set ds;
+    pc_real *fm;
+    pc_status s;
+    long k = disarm(f);
+    s = pc_rough_contour(c->g, c->w, c->h, c->w, c->click, NULL, a, &ct, &d);
+    if (s != PC_OK) return PC_ERR_ARG;
+    fm = (pc_real *)malloc(sizeof *fm * (size_t)d.region_w * (size_t)d.region_h);
+    arm(f, k);
+    s = pc_edge_map(c->g, c->w, c->h, c->w, &d, d.region_x, d.region_y, d.region_w, d.region_h, a, fm);
+    if (s == PC_OK) s = pc_refine_boundary(c->g, c->w, c->h, c->w, &d, &ct, NULL);
+    if (s == PC_OK) {
+        s = pc_find_darts(c->g, c->w, c->h, c->w, &d, NULL, &ct, &ds);
+        if (s != PC_OK && (ds.darts || ds.breaks || ds.notches || ds.n_breaks)) s = PC_ERR_ARG;
+        if (s == PC_OK && ds.n_darts != 1) s = PC_ERR_ARG;
+        pc_dart_set_free(&ds);
+    }
+    f->fail_at = 0;
+    pc_contour_free(&ct);
+    free(fm);
+    return s;
+}
+
 static pc_status s_bezier(const pc_allocator *a, pct_falloc *f, void *v)
 {
     pc_point pts[200];
@@ -399,6 +430,7 @@ TEST(stages_fail_cleanly_at_every_allocation)
     sweep_call("pc_rough_contour", s_rough, &c, 0);
     sweep_call("pc_gvf", s_gvf, &c, 0);
     sweep_call("pc_snake", s_snake, &c, 0);
+    sweep_call("pc_edge_map, refine, find_darts", s_later, &c, 0);
     sweep_call("pc_bezier_fit + pc_bezier_sample", s_bezier, NULL, 0);
     img.width = c.w; img.height = c.h; img.stride = c.w; img.channels = 1; img.data = g;
     CHECK(pc_extract_panel(&img, c.click, NULL, NULL, &pn) == PC_OK, "extract");
