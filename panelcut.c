@@ -4005,6 +4005,20 @@ static int pc__fill_dart_apex(const pc__img *im, pc_point q, pc_point da, pc_poi
     return 1;
 }
 
+/* A corner's side fit (pc__corner_fit) with the ranges it used, as one
+   value: the corner stage fits again farther out in three places (a U-turn
+   inside a dart's merge zone, a meeting point on the wrong side of the
+   trace, a sharp corner's merge zone). */
+typedef struct pc__sidefit { int ok, k1, k2; pc_point x, ca, da, cb, db; pc_real cang; } pc__sidefit;
+static pc__sidefit pc__side_fit(const pc_point *q, int n, int ci, int k1, int k2)
+{
+    pc__sidefit f;
+    memset(&f, 0, sizeof f);
+    f.k1 = k1; f.k2 = k2;
+    f.ok = pc__corner_fit(q, n, ci, k1, k2, &f.x, &f.ca, &f.da, &f.cb, &f.db, &f.cang);
+    return f;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
@@ -4058,104 +4072,103 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             order[j + 1] = v;
         }
         for (j = 0; j < nc && cs->n < cs->cap; j++) {
-            int ci = order[j], concave, k1, k2, ok, t, clash = 0, dartlike, have_q = 0;
-            pc_point x, xq, ca, da, cb, db;
-            pc_real cang, reach;
-            k1 = 2 * w + 2 + rr;
-            k2 = k1 + (k1 > 12 ? k1 : 12);
-            if (k2 * 4 > n) continue;
-            ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+            int ci = order[j], concave, ok, t, clash = 0, dartlike, have_q = 0;
+            pc_point xq;
+            pc_real reach;
+            pc__sidefit f;
+            {
+                int k1 = 2 * w + 2 + rr, k2 = k1 + (k1 > 12 ? k1 : 12);
+                if (k2 * 4 > n) continue;
+                f = pc__side_fit(q, n, ci, k1, k2);
+            }
+            ok = f.ok;
             /* a U-turn whose sides are fitted inside a dart's merge zone is
                one line (the bisector): move out along the legs until they part */
-            while ((!ok || cang > PC_RQ(998, 1000)) && (k1 + 40) * 4 <= n && k1 < 200) {
-                k1 += 10; k2 = k1 + 30;
-                ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang);
+            while ((!ok || f.cang > PC_RQ(998, 1000)) && (f.k1 + 40) * 4 <= n && f.k1 < 200) {
+                f = pc__side_fit(q, n, ci, f.k1 + 10, f.k1 + 40);
+                ok = f.ok;
             }
-            if (!ok || (ok == 2 && cang > cside)) continue;
-            if (cang <= cside) {
+            if (!ok || (ok == 2 && f.cang > cside)) continue;
+            if (f.cang <= cside) {
                 /* near-parallel sides: a bump or notch on a straight run.
                    Their intersection is ill-conditioned (it slides along the
                    side with the fit's last bits); take the middle of the
                    turn point's feet on both sides instead */
-                pc_real ta = PC__MUL(q[ci].x - ca.x, da.x) + PC__MUL(q[ci].y - ca.y, da.y);
-                pc_real tb = PC__MUL(q[ci].x - cb.x, db.x) + PC__MUL(q[ci].y - cb.y, db.y);
-                x.x = (ca.x + PC__MUL(ta, da.x) + cb.x + PC__MUL(tb, db.x)) / 2;
-                x.y = (ca.y + PC__MUL(ta, da.y) + cb.y + PC__MUL(tb, db.y)) / 2;
+                pc_real ta = PC__MUL(q[ci].x - f.ca.x, f.da.x) + PC__MUL(q[ci].y - f.ca.y, f.da.y);
+                pc_real tb = PC__MUL(q[ci].x - f.cb.x, f.db.x) + PC__MUL(q[ci].y - f.cb.y, f.db.y);
+                f.x.x = (f.ca.x + PC__MUL(ta, f.da.x) + f.cb.x + PC__MUL(tb, f.db.x)) / 2;
+                f.x.y = (f.ca.y + PC__MUL(ta, f.da.y) + f.cb.y + PC__MUL(tb, f.db.y)) / 2;
             }
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
-            concave = pc__inside(q, n, x);
-            if (cang <= PC_RQ(1, 2)) {
+            concave = pc__inside(q, n, f.x);
+            if (f.cang <= PC_RQ(1, 2)) {
                 /* ... and so on the side the trace's own turn says: where
                    not, a side's fit reached into the rounding (a shadow or
                    print at a cut piece's corner rounds it over 10 px):
                    fit the sides twice as far out */
-                int tc, k1b = 2 * k1, k2b = 2 * k1 + (k2 - k1);
-                pc_point xb, cab, dab, cbb, dbb;
-                pc_real cangb;
+                int tc, k1b = 2 * f.k1, k2b = 2 * f.k1 + (f.k2 - f.k1);
                 (void)pc__cos_at(q, n, ci, k, &tc);
-                if (tc != concave && k2b * 4 <= n &&
-                    pc__corner_fit(q, n, ci, k1b, k2b, &xb, &cab, &dab, &cbb, &dbb, &cangb) == 1 &&
-                    pc__inside(q, n, xb) == tc) {
-                    x = xb; ca = cab; da = dab; cb = cbb; db = dbb; cang = cangb;
-                    k1 = k1b; k2 = k2b; concave = tc;
+                if (tc != concave && k2b * 4 <= n) {
+                    pc__sidefit fb = pc__side_fit(q, n, ci, k1b, k2b);
+                    if (fb.ok == 1 && pc__inside(q, n, fb.x) == tc) { f = fb; concave = tc; }
                 }
             }
-            dartlike = concave && cang > cdart; /* legs meet at less than T1 */
-            if (dartlike || cang > PC_RQ(1, 2)) { /* a dart, or any corner sharper than 60 deg */
+            dartlike = concave && f.cang > cdart; /* legs meet at less than T1 */
+            if (dartlike || f.cang > PC_RQ(1, 2)) { /* a dart, or any corner sharper than 60 deg */
                 pc_real s2, c2, tanh2;
                 int lm;
                 /* merge zone where the two legs' strokes touch: w / (2 tan(theta/2)) */
-                s2 = PC__DIV(PC_RI(1) - cang, PC_RI(2)); /* sin^2(theta/2) */
+                s2 = PC__DIV(PC_RI(1) - f.cang, PC_RI(2)); /* sin^2(theta/2) */
                 c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
                 lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
-                if (lm + 2 * w > k1) {
-                    k1 = lm + 2 * w; k2 = k1 + 30;
-                    if (k2 * 4 > n) continue;
-                    ok = pc__corner_fit(q, n, ci, k1, k2, &x, &ca, &da, &cb, &db, &cang) == 1;
+                if (lm + 2 * w > f.k1) {
+                    if ((lm + 2 * w + 30) * 4 > n) continue;
+                    f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + 30);
+                    ok = f.ok == 1;
                 }
                 if (ok) {   /* legs may curve (waistcoat darts): meet as quadratics */
                     pc__quad qa, qb;
-                    int e2 = k1 + 3 * (k2 - k1);
-                    xq = x;
-                    if (e2 * 3 < n && pc__fit_quad(q, n, ci - e2, ci - k1, ca, da, &qa) &&
-                        pc__fit_quad(q, n, ci + k1, ci + e2, cb, db, &qb) && pc__quad_meet(&qa, &qb, &xq) &&
-                        pc__hypot(xq.x - x.x, xq.y - x.y) < PC_RI(2 * w + 4))
+                    int e2 = f.k1 + 3 * (f.k2 - f.k1);
+                    xq = f.x;
+                    if (e2 * 3 < n && pc__fit_quad(q, n, ci - e2, ci - f.k1, f.ca, f.da, &qa) &&
+                        pc__fit_quad(q, n, ci + f.k1, ci + e2, f.cb, f.db, &qb) && pc__quad_meet(&qa, &qb, &xq) &&
+                        pc__hypot(xq.x - f.x.x, xq.y - f.x.y) < PC_RI(2 * w + 4))
                         have_q = 1;
                 }
-                reach = PC_RI(2 * k1 + 3 * w); /* the trace may stop short of the apex */
+                reach = PC_RI(2 * f.k1 + 3 * w); /* the trace may stop short of the apex */
             } else {
-                reach = PC_RI(k1 + 2 * w);
+                reach = PC_RI(f.k1 + 2 * w);
             }
             if (!ok) continue;
             if (im->kind == PC_EDGE_FILL && dartlike) {
                 /* a cut wedge: the apex where its width runs out */
                 pc_point xa;
-                if (!pc__fill_dart_apex(im, q[ci], da, db, PC_RI(256), &xa)) continue;
-                x = xa;
-            } else if (pc__hypot(x.x - q[ci].x, x.y - q[ci].y) > reach) continue;
+                if (!pc__fill_dart_apex(im, q[ci], f.da, f.db, PC_RI(256), &xa)) continue;
+                f.x = xa;
+            } else if (pc__hypot(f.x.x - q[ci].x, f.x.y - q[ci].y) > reach) continue;
             else {   /* the splice S -> X -> E must run on the stroke; straight
                    legs first, then the quadratic meeting point */
-                pc_point sa = q[((ci - k1) % n + n) % n], sb = q[(ci + k1) % n];
-                if (cang <= cside ? !pc__ink_gap(im, sa, sb, k1)
-                                  : !pc__ink_along(im, sa, x) || !pc__ink_along(im, x, sb)) {
+                pc_point sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
+                if (f.cang <= cside ? !pc__ink_gap(im, sa, sb, f.k1)
+                                  : !pc__ink_along(im, sa, f.x) || !pc__ink_along(im, f.x, sb)) {
                     if (!have_q || !pc__ink_along(im, sa, xq) || !pc__ink_along(im, xq, sb)) continue;
-                    x = xq;
+                    f.x = xq;
                 }
             }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;
                 if (d < 0) d = -d;
                 if (n - d < d) d = n - d;
-                if (d <= k1 + k1s[t] + 2) clash = 1;
+                if (d <= f.k1 + k1s[t] + 2) clash = 1;
             }
             if (clash) continue;
             cs->c[cs->n].i = ci;
-            cs->c[cs->n].at = x;
+            cs->c[cs->n].at = f.x;
             cs->c[cs->n].concave = concave;
-            cs->c[cs->n].cosang = cang;
-            cs->c[cs->n].dart = dartlike && cang > cdart && !p->no_darts;
-            k1s[cs->n] = k1;
+            cs->c[cs->n].cosang = f.cang;
+            cs->c[cs->n].dart = dartlike && f.cang > cdart && !p->no_darts;
+            k1s[cs->n] = f.k1;
             cs->n++;
         }
     }
@@ -4233,7 +4246,7 @@ static pc_real pc__notch_score(const pc__img *im, const pc_point *z, int n, int 
     *nrm = t;
     if (r0 < PC_RI(2)) r0 = PC_RI(2);
     pc_real at[PC__NOTCH_RAYS], lo[2], hi[2];
-    int na = 0;
+    int na = 0, weak[2] = {0, 0};
     for (s = 0; s < 2; s++) side[s][0] = side[s][1] = PC_RI(2);
     for (j = 0; j < PC__NOTCH_RAYS; j++) {
         pc_real c = PC__MUL(ray[j].x, tg.x) + PC__MUL(ray[j].y, tg.y), best = 0, bestr = r0, rr;
@@ -4245,6 +4258,10 @@ static pc_real pc__notch_score(const pc__img *im, const pc_point *z, int n, int 
         }
         at[na++] = bestr;
         s = on > 0;
+        /* two rays of a side under half the notch threshold: the score (the
+           sides' second-weakest ray) is below it too, and a score that low
+           neither makes a peak nor widens one (pc__find_notches), so stop */
+        if (best < PC__NOTCH_MIN / 2 && ++weak[s] >= 2) return 0;
         if (best < side[s][0]) { side[s][1] = side[s][0]; side[s][0] = best; }
         else if (best < side[s][1]) side[s][1] = best;
     }

@@ -69,11 +69,18 @@ static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px,
     return r;
 }
 
-/* Line-drawn sheets: every panel within the accuracy targets. */
-static void check_line_sheets(const char **sheets, int n, int want_darts)
+/* The cut-piece photos (fill mode): generated and FreeSewing. */
+static const char *fill_sheets[] = {"gen-fill-mat.json", "gen-fill-wood.json",
+                                    "patterns-dev/breanna-f40-fill1.json", "patterns-dev/wahid-m36-fill1.json"};
+#define N_FILL_SHEETS ((int)(sizeof fill_sheets / sizeof *fill_sheets))
+
+/* Calls fn for every true panel of each sheet (a: the sheet's index), with
+   the sheet's grey image loaded. */
+typedef void (*panel_fn)(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                         const unsigned char *px, int w, int h);
+static void for_each_panel(const char **sheets, int n, panel_fn fn, void *ctx)
 {
-    int a, i, total = 0;
-    double sum = 0, worst_mean = 0, worst_haus = 0;
+    int a, i;
     for (a = 0; a < n; a++) {
         pct_sheet sh; char err[256], path[512]; int w, h;
         unsigned char *px;
@@ -82,29 +89,45 @@ static void check_line_sheets(const char **sheets, int n, int want_darts)
         px = load_grey(path, &w, &h);
         CHECK(px != NULL, "%s: image", path);
         if (!px) { pct_sheet_free(&sh); continue; }
-        for (i = 0; i < sh.n_panels; i++) {
-            ex_result r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
-            CHECK(r.status == PC_OK, "%s %s: %s", sheets[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
-            if (r.status != PC_OK) continue;
-            NOTE("%-28s %-22s mean %.3f p95 %.3f haus %.2f darts %d/%d false %d", sheets[a], sh.panels[i].name,
-                 r.s.mean_sym, r.s.p95_sym, r.s.hausdorff, r.s.darts_found, r.s.darts_true, r.s.false_darts);
-            CHECK(r.s.mean_sym <= 0.25, "%s %s mean %.3f", sheets[a], sh.panels[i].name, r.s.mean_sym);
-            CHECK(r.s.p95_sym <= 0.75, "%s %s p95 %.3f", sheets[a], sh.panels[i].name, r.s.p95_sym);
-            CHECK(r.s.hausdorff <= 3.0, "%s %s hausdorff %.2f", sheets[a], sh.panels[i].name, r.s.hausdorff);
-            CHECK(r.s.false_darts == 0, "%s %s false darts %d", sheets[a], sh.panels[i].name, r.s.false_darts);
-            if (want_darts)
-                CHECK(r.s.darts_found == r.s.darts_true, "%s %s darts %d/%d", sheets[a], sh.panels[i].name,
-                      r.s.darts_found, r.s.darts_true);
-            sum += r.s.mean_sym; total++;
-            if (r.s.mean_sym > worst_mean) worst_mean = r.s.mean_sym;
-            if (r.s.hausdorff > worst_haus) worst_haus = r.s.hausdorff;
-        }
+        for (i = 0; i < sh.n_panels; i++) fn(ctx, a, sheets[a], &sh, i, px, w, h);
         stbi_image_free(px);
         pct_sheet_free(&sh);
     }
-    NOTE("%d panels: mean of means %.3f, worst mean %.3f, worst hausdorff %.2f", total, total ? sum / total : 0,
-         worst_mean, worst_haus);
-    CHECK(total > 0 && sum / total <= 0.12, "set mean %.3f", total ? sum / total : 0);
+}
+
+/* Line-drawn sheets: every panel within the accuracy targets. */
+typedef struct line_acc { int want_darts, total; double sum, worst_mean, worst_haus; } line_acc;
+static void line_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                       const unsigned char *px, int w, int h)
+{
+    line_acc *c = (line_acc *)ctx;
+    ex_result r = extract_at(sh, i, px, w, h, sh->panels[i].click.x, sh->panels[i].click.y);
+    const char *name = sh->panels[i].name;
+    (void)a;
+    CHECK(r.status == PC_OK, "%s %s: %s", sheet, name, pc_status_str((pc_status)r.status));
+    if (r.status != PC_OK) return;
+    NOTE("%-28s %-22s mean %.3f p95 %.3f haus %.2f darts %d/%d false %d", sheet, name,
+         r.s.mean_sym, r.s.p95_sym, r.s.hausdorff, r.s.darts_found, r.s.darts_true, r.s.false_darts);
+    CHECK(r.s.mean_sym <= 0.25, "%s %s mean %.3f", sheet, name, r.s.mean_sym);
+    CHECK(r.s.p95_sym <= 0.75, "%s %s p95 %.3f", sheet, name, r.s.p95_sym);
+    CHECK(r.s.hausdorff <= 3.0, "%s %s hausdorff %.2f", sheet, name, r.s.hausdorff);
+    CHECK(r.s.false_darts == 0, "%s %s false darts %d", sheet, name, r.s.false_darts);
+    if (c->want_darts)
+        CHECK(r.s.darts_found == r.s.darts_true, "%s %s darts %d/%d", sheet, name, r.s.darts_found, r.s.darts_true);
+    c->sum += r.s.mean_sym; c->total++;
+    if (r.s.mean_sym > c->worst_mean) c->worst_mean = r.s.mean_sym;
+    if (r.s.hausdorff > c->worst_haus) c->worst_haus = r.s.hausdorff;
+}
+
+static void check_line_sheets(const char **sheets, int n, int want_darts)
+{
+    line_acc c;
+    memset(&c, 0, sizeof c);
+    c.want_darts = want_darts;
+    for_each_panel(sheets, n, line_panel, &c);
+    NOTE("%d panels: mean of means %.3f, worst mean %.3f, worst hausdorff %.2f", c.total,
+         c.total ? c.sum / c.total : 0, c.worst_mean, c.worst_haus);
+    CHECK(c.total > 0 && c.sum / c.total <= 0.12, "set mean %.3f", c.total ? c.sum / c.total : 0);
 }
 
 /* Generated line panels with darts, notches, seams, JPEG and a neighbour. */
@@ -126,6 +149,22 @@ TEST(patterns_dev_panels_meet_the_accuracy_targets)
     check_line_sheets(ok, (int)(sizeof ok / sizeof *ok), 0);
 }
 
+typedef struct dart_acc { int found, total, falsed; double worst_gen_haus; } dart_acc;
+static void dart_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                       const unsigned char *px, int w, int h)
+{
+    dart_acc *c = (dart_acc *)ctx;
+    ex_result r;
+    if (sh->panels[i].n_darts == 0) return;
+    r = extract_at(sh, i, px, w, h, sh->panels[i].click.x, sh->panels[i].click.y);
+    CHECK(r.status == PC_OK, "%s %s: %s", sheet, sh->panels[i].name, pc_status_str((pc_status)r.status));
+    if (r.status != PC_OK) return;
+    NOTE("%-36s %-8s darts %d/%d false %d, mean %.3f haus %.2f", sheet, sh->panels[i].name, r.s.darts_found,
+         r.s.darts_true, r.s.false_darts, r.s.mean_sym, r.s.hausdorff);
+    c->found += r.s.darts_found; c->total += r.s.darts_true; c->falsed += r.s.false_darts;
+    if (a < 2 && r.s.hausdorff > c->worst_gen_haus) c->worst_gen_haus = r.s.hausdorff;
+}
+
 /* Cut pieces on a table (fill mode): each dart is a wedge cut into the
    piece; its apex is found where the wedge's width runs out. All 9 darts of
    the fill sheets (3 generated, 6 FreeSewing); one, breanna's back shoulder
@@ -134,40 +173,17 @@ TEST(patterns_dev_panels_meet_the_accuracy_targets)
    false. */
 TEST(cut_piece_darts_are_found_at_their_apex)
 {
-    static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
-                              "patterns-dev/wahid-m36-fill1.json"};
-    int a, i, found = 0, total = 0, falsed = 0;
-    double worst_gen_haus = 0;
-    for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
-        pct_sheet sh; char err[256], path[512]; int w, h;
-        unsigned char *px;
-        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "%s: image", path);
-        if (!px) { pct_sheet_free(&sh); continue; }
-        for (i = 0; i < sh.n_panels; i++) {
-            ex_result r;
-            if (sh.panels[i].n_darts == 0) continue;
-            r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
-            CHECK(r.status == PC_OK, "%s %s: %s", s[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
-            if (r.status != PC_OK) continue;
-            NOTE("%-36s %-8s darts %d/%d false %d, mean %.3f haus %.2f", s[a], sh.panels[i].name, r.s.darts_found,
-                 r.s.darts_true, r.s.false_darts, r.s.mean_sym, r.s.hausdorff);
-            found += r.s.darts_found; total += r.s.darts_true; falsed += r.s.false_darts;
-            if (a < 2 && r.s.hausdorff > worst_gen_haus) worst_gen_haus = r.s.hausdorff;
-        }
-        stbi_image_free(px);
-        pct_sheet_free(&sh);
-    }
-    NOTE("cut-piece darts: %d of %d within 2 px, %d false; generated pieces' worst Hausdorff %.2f px", found, total,
-         falsed, worst_gen_haus);
-    CHECK(total == 9 && found >= 8, "darts found %d of %d", found, total);
-    CHECK(falsed == 0, "%d false darts", falsed);
+    dart_acc c;
+    memset(&c, 0, sizeof c);
+    for_each_panel(fill_sheets, N_FILL_SHEETS, dart_panel, &c);
+    NOTE("cut-piece darts: %d of %d within 2 px, %d false; generated pieces' worst Hausdorff %.2f px", c.found,
+         c.total, c.falsed, c.worst_gen_haus);
+    CHECK(c.total == 9 && c.found >= 8, "darts found %d of %d", c.found, c.total);
+    CHECK(c.falsed == 0, "%d false darts", c.falsed);
     /* a missed wedge spans its opening: tens of px (31-58 before); a found
        one leaves its tip's rounding (4.61 px, 5.10 px since the soft-edge
        refinement of 18 Dec moved the tip's points onto the edge) */
-    CHECK(worst_gen_haus <= 6.0, "generated cut pieces: Hausdorff %.2f px", worst_gen_haus);
+    CHECK(c.worst_gen_haus <= 6.0, "generated cut pieces: Hausdorff %.2f px", c.worst_gen_haus);
 }
 
 /* does the sampled curve of segment b cross itself? (brute force over 128
@@ -403,6 +419,22 @@ TEST(snake_in_a_radial_field_settles_on_the_target_circle)
     free(u); free(v); free(m);
 }
 
+typedef struct found_acc { int total, found, as_fill, within; } found_acc;
+static void found_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                        const unsigned char *px, int w, int h)
+{
+    found_acc *c = (found_acc *)ctx;
+    ex_result r = extract_at(sh, i, px, w, h, sh->panels[i].click.x, sh->panels[i].click.y);
+    (void)a;
+    c->total++;
+    CHECK(r.status == PC_OK, "%s %s: %s", sheet, sh->panels[i].name, pc_status_str((pc_status)r.status));
+    if (r.status != PC_OK) return;
+    c->found++;
+    c->as_fill += r.edge == PC_EDGE_FILL;
+    CHECK(r.edge == PC_EDGE_FILL, "%s %s: edge kind %d", sheet, sh->panels[i].name, r.edge);
+    c->within += r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3.0;
+}
+
 /* Cut pieces (fill mode) at the truth's clicks, edge kind left to the
    library: every piece is found as a cut edge, none missed. A piece with
    print near the click (wahid pocketFacing: its text is the darkest grey
@@ -411,33 +443,13 @@ TEST(snake_in_a_radial_field_settles_on_the_target_circle)
    pieces within every line target are counted (11 of 14 measured). */
 TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
 {
-    static const char *s[] = {"gen-fill-mat.json", "gen-fill-wood.json", "patterns-dev/breanna-f40-fill1.json",
-                              "patterns-dev/wahid-m36-fill1.json"};
-    int a, i, total = 0, found = 0, as_fill = 0, within = 0;
-    for (a = 0; a < (int)(sizeof s / sizeof *s); a++) {
-        pct_sheet sh; char err[256], path[512]; int w, h;
-        unsigned char *px;
-        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "%s: image", path);
-        if (!px) { pct_sheet_free(&sh); continue; }
-        for (i = 0; i < sh.n_panels; i++) {
-            ex_result r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
-            total++;
-            CHECK(r.status == PC_OK, "%s %s: %s", s[a], sh.panels[i].name, pc_status_str((pc_status)r.status));
-            if (r.status != PC_OK) continue;
-            found++;
-            as_fill += r.edge == PC_EDGE_FILL;
-            CHECK(r.edge == PC_EDGE_FILL, "%s %s: edge kind %d", s[a], sh.panels[i].name, r.edge);
-            within += r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3.0;
-        }
-        stbi_image_free(px);
-        pct_sheet_free(&sh);
-    }
-    NOTE("%d cut pieces: %d found, %d as cut edges, %d within every target", total, found, as_fill, within);
-    CHECK(total == 14 && found == total && as_fill == total, "found %d, as fill %d of %d", found, as_fill, total);
-    CHECK(within >= 11, "%d within every target", within);
+    found_acc c;
+    memset(&c, 0, sizeof c);
+    for_each_panel(fill_sheets, N_FILL_SHEETS, found_panel, &c);
+    NOTE("%d cut pieces: %d found, %d as cut edges, %d within every target", c.total, c.found, c.as_fill, c.within);
+    CHECK(c.total == 14 && c.found == c.total && c.as_fill == c.total, "found %d, as fill %d of %d", c.found,
+          c.as_fill, c.total);
+    CHECK(c.within >= 11, "%d within every target", c.within);
 }
 
 int main(void)
