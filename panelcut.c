@@ -2312,54 +2312,74 @@ static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char st
 }
 
 /* Chamfer (3-4) distance to the nearest pixel where in[p] == 0, in thirds of
-   a pixel, capped at cap (<= 60000): min(distance, cap), so any test
+   a pixel, capped at cap (<= 16383): min(distance, cap), so any test
    "dist <= T" or "dist > T" with T < cap is the uncapped one's. Each sweep
    takes the row above (below) first, a loop the compiler vectorises, then
    the left (right) neighbours: d[x] = min_k d[x - k] + 3k, by doubling
    steps (k < 2s after the step of s, each step reading the old values: the
    loop runs against the step's direction) up to the k that can still beat
-   the cap; min is order-free, so this is the two-pass transform exactly. */
-static uint16_t pc__min16(uint16_t a, unsigned b) { return b < a ? (uint16_t)b : a; }
+   the cap; min is order-free, so this is the two-pass transform exactly.
+   The sums stay below 2 cap < 2^15, so the loops run on signed 16-bit
+   lanes (SSE2 has a signed 16-bit min, not an unsigned one: on unsigned
+   values the compiler widened every lane to 32 bits, 5x the instructions);
+   the caller's uint16_t buffers are read as int16_t, the same object type's
+   signed variant. */
+static int16_t pc__min16(int16_t a, int16_t b) { return b < a ? b : a; }
 
 /* d[x] = min(start, n[x] + 3, n[x-1] + 4, n[x+1] + 4), start = big where
    r[x] (0 elsewhere), or d[x] itself when r is NULL. */
-static void pc__chamfer_row(uint16_t *PC__RESTRICT d, const unsigned char *PC__RESTRICT r,
-                            const uint16_t *PC__RESTRICT nb, int w, uint16_t big)
+static void pc__chamfer_row(int16_t *PC__RESTRICT d, const unsigned char *PC__RESTRICT r,
+                            const int16_t *PC__RESTRICT nb, int w, int16_t big)
 {
     int x;
-    for (x = 0; x < w; x++) {
-        uint16_t v = r ? (r[x] ? big : 0) : d[x];
-        d[x] = pc__min16(v, (unsigned)nb[x] + 3);
-    }
-    for (x = 1; x < w; x++) d[x] = pc__min16(d[x], (unsigned)nb[x - 1] + 4);
-    for (x = 0; x < w - 1; x++) d[x] = pc__min16(d[x], (unsigned)nb[x + 1] + 4);
+    int16_t v0 = r ? (r[0] ? big : 0) : d[0], vl;
+    if (w == 1) { d[0] = pc__min16(v0, (int16_t)(nb[0] + 3)); return; }
+    vl = r ? (r[w - 1] ? big : 0) : d[w - 1];
+    vl = pc__min16(pc__min16(vl, (int16_t)(nb[w - 1] + 3)), (int16_t)(nb[w - 2] + 4));
+    d[0] = pc__min16(pc__min16(v0, (int16_t)(nb[0] + 3)), (int16_t)(nb[1] + 4));
+    /* the inner columns without a branch, so the loop vectorises */
+    if (r)
+        for (x = 1; x < w - 1; x++) {
+            int16_t v = r[x] ? big : 0;
+            v = pc__min16(v, (int16_t)(nb[x] + 3));
+            v = pc__min16(v, (int16_t)(nb[x - 1] + 4));
+            d[x] = pc__min16(v, (int16_t)(nb[x + 1] + 4));
+        }
+    else
+        for (x = 1; x < w - 1; x++) {
+            int16_t v = pc__min16(d[x], (int16_t)(nb[x] + 3));
+            v = pc__min16(v, (int16_t)(nb[x - 1] + 4));
+            d[x] = pc__min16(v, (int16_t)(nb[x + 1] + 4));
+        }
+    d[w - 1] = vl;
 }
 
 /* One doubling step along a row: d[x] = min(d[x], d[x -+ s] + 3s) from the
    old values (kept in tmp, w entries), from the left (left = 1) or right. */
-static void pc__chamfer_step(uint16_t *PC__RESTRICT d, uint16_t *PC__RESTRICT tmp, int w, int s, int left)
+static void pc__chamfer_step(int16_t *PC__RESTRICT d, int16_t *PC__RESTRICT tmp, int w, int s, int left)
 {
     int x;
-    unsigned c = 3u * (unsigned)s;
+    int16_t c = (int16_t)(3 * s);
     memcpy(tmp, d, (size_t)w * sizeof *tmp);
-    if (left) for (x = s; x < w; x++) d[x] = pc__min16(tmp[x], (unsigned)tmp[x - s] + c);
-    else for (x = 0; x + s < w; x++) d[x] = pc__min16(tmp[x], (unsigned)tmp[x + s] + c);
+    if (left) for (x = s; x < w; x++) d[x] = pc__min16(tmp[x], (int16_t)(tmp[x - s] + c));
+    else for (x = 0; x + s < w; x++) d[x] = pc__min16(tmp[x], (int16_t)(tmp[x + s] + c));
 }
 
-static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, unsigned cap,
-                        uint16_t *tmp)
+static void pc__chamfer(const unsigned char *in, uint16_t *dist_u, int w, int h, unsigned cap,
+                        uint16_t *tmp_u)
 {
+    int16_t *dist = (int16_t *)(void *)dist_u, *tmp = (int16_t *)(void *)tmp_u;
     int x, y, sx, kmax;
-    uint16_t big;
-    if (cap > 60000) cap = 60000;
+    int16_t big;
+    if (cap > 16383) cap = 16383;
     if (cap < 4) cap = 4;
-    big = (uint16_t)cap;
+    big = (int16_t)cap;
     kmax = (int)((cap - 1) / 3); /* d[x - k] + 3k < cap needs k <= kmax */
     if (kmax > w) kmax = w;
     for (y = 0; y < h; y++) {
-        uint16_t *d = dist + (size_t)y * w;
+        int16_t *d = dist + (size_t)y * w;
         const unsigned char *r = in + (size_t)y * w;
-        const uint16_t *u = d - w;
+        const int16_t *u = d - w;
         if (y == 0) for (x = 0; x < w; x++) d[x] = r[x] ? 3 : 0; /* border */
         else {
             pc__chamfer_row(d, r, u, w, big);
@@ -2375,8 +2395,8 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist, int w, int h, u
         }
     }
     for (y = h - 1; y >= 0; y--) {
-        uint16_t *d = dist + (size_t)y * w;
-        const uint16_t *b = d + w;
+        int16_t *d = dist + (size_t)y * w;
+        const int16_t *b = d + w;
         if (y < h - 1) pc__chamfer_row(d, NULL, b, w, 0);
         for (sx = 1; sx <= kmax; sx *= 2) {
             pc__chamfer_step(d, tmp, w, sx, 0);
