@@ -2542,6 +2542,16 @@ done:
     return st;
 }
 
+/* lab = PC__L_MASK where g is below thr (above: above thr), else
+   PC__L_OUT; restrict pointers so the loop vectorises. */
+static void pc__threshold_u8(const unsigned char *PC__RESTRICT g, unsigned char *PC__RESTRICT lab, size_t n,
+                             int thr, int above)
+{
+    size_t k;
+    if (above) for (k = 0; k < n; k++) lab[k] = g[k] > thr ? PC__L_MASK : PC__L_OUT;
+    else for (k = 0; k < n; k++) lab[k] = g[k] < thr ? PC__L_MASK : PC__L_OUT;
+}
+
 static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
                                   int W, int H, pc_point click, const pc_extract_params *p,
                                   pc__rough *r, int dilate)
@@ -2597,7 +2607,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     crow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof *crow);
     if (!lab || !stack || !dist || !crow) { st = PC_ERR_NOMEM; goto done; }
     if (r->kind == PC_EDGE_LINE) {
-        for (k = 0; k < n; k++) lab[k] = r->gs[k] < thr ? PC__L_MASK : PC__L_OUT;
+        pc__threshold_u8(r->gs, lab, n, thr, 0);
     } else {
         int lo = 0, hi = 255;
         thr = pc__otsu(hist, (uint32_t)n);
@@ -2611,7 +2621,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         r->paper = hi; r->ink = lo;
         if (hi - lo < 16) { st = PC_ERR_NO_EDGE; goto done; }
         thr = (hi + lo + 1) / 2;
-        for (k = 0; k < n; k++) lab[k] = r->gs[k] > thr ? PC__L_MASK : PC__L_OUT;
+        pc__threshold_u8(r->gs, lab, n, thr, 1);
         /* drop bright streaks of the table (wood grain, mat lines), then
            bridge print inside the piece */
         pc__open_region(lab, dist, crow, w, h, PC__FILL_OPEN);
@@ -2666,7 +2676,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         }
         /* fill holes: everything not reachable from the window edge */
         pc__flood_outside(lab, w, h, PC__L_COMP, PC__L_BG, stack);
-        for (k = 0; k < n; k++) if (lab[k] != PC__L_BG) area_f++;
+        for (k = 0; k < n; k++) area_f += lab[k] != PC__L_BG;
         if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
             /* line mode: the stroke's width; fill mode: the edge's blur scale */
             lw = r->kind == PC_EDGE_LINE ? pc__stroke_width_robust(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
@@ -2704,7 +2714,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         }
         if (best < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
         pc__flood8(lab, w, h, best, 2, 1, stack, &touch);
-        for (k = 0; k < n; k++) if (lab[k] == 2) lab[k] = 0;
+        for (k = 0; k < n; k++) lab[k] = (unsigned char)(lab[k] == 2 ? 0 : lab[k]);
         best_seed = -1;
         for (k = 0; k < n; k++) if (lab[k] == 1) { best_seed = (int)k; break; }
         if (best_seed < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
