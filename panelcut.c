@@ -649,8 +649,10 @@ static void pc__box_radii(int32_t s8, int *rad)
             }
 }
 
-/* pad[r..r+w-1] = row << shl, replicated r to the left and r+1 to the right. */
-static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, int shl, uint16_t *pad)
+/* The padded source row of the exact kernel (u16 for either plane, so the
+   kernels load 16-bit lanes): pad[r..r+w-1] = the row, replicated r to
+   the left and r to the right. */
+static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, uint16_t *pad)
 {
     int i;
     uint16_t *p = pad + r;
@@ -659,10 +661,9 @@ static void pc__load_pad(const void *src, int is16, size_t off, int w, int r, in
         for (i = 0; i < w; i++) p[i] = s[i];
     } else {
         const unsigned char *s = (const unsigned char *)src + off;
-        for (i = 0; i < w; i++) p[i] = (uint16_t)(s[i] << shl);
+        for (i = 0; i < w; i++) p[i] = s[i];
     }
-    for (i = 0; i < r; i++) pad[i] = p[0];
-    for (i = 0; i <= r; i++) p[w + i] = p[w - 1];
+    for (i = 0; i < r; i++) { pad[i] = p[0]; p[w + i] = p[w - 1]; }
 }
 
 /* Box normalisation: floor((s recip + 2^(sh-1)) / 2^sh), recip the Q24
@@ -994,16 +995,34 @@ static void pc__box_run(pc__boxpipe *p)
     }
 }
 
-/* Exact kernel, the tap sum per pixel in a register (taps t[0..R], t[0]
-   the centre), one kernel per radius R (a constant: the tap loop unrolls,
-   the pixel loop vectorises). Horizontal: one padded row pc[-R..w+R-1],
-   rounded >> hs into o. Vertical: rows[0..2R] (row y-R..y+R), summed into a
-   local chunk (no aliasing with the rows), then rounded >> vs into a u16
-   or u8 row. Sums < 2^14 2^16: no overflow, the same sums in any
-   order. */
-#define PC__GAUSS_KERNELS(R)                                                                   \
-static void pc__gauss_h##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_t *tp, int hs, \
-                           uint16_t *PC__RESTRICT o)                                           \
+/* Exact kernel (sigma <= PC_GAUSS_EXACT_MAX), taps t[0..R] (t[0] the
+   centre), one set of kernels per radius R (a constant: the tap loop
+   unrolls, the pixel loop vectorises), picked from tables by R. The rows
+   between the passes are u32 (the horizontal results, < 2^16): the vertical
+   kernel's loads then need no widening (with u16 rows gcc widens every load
+   by halves, in more instructions than the arithmetic).
+
+   Horizontal, u16 pixels: one padded row pc[-R..w+R-1], the tap sum in a
+   32-bit register, rounded >> 14 into o.
+
+   Horizontal, u8 pixels (in pc as u16), in 16-bit lanes and exact: with
+   s_0 = p[x], s_k = p[x-k] + p[x+k] <= 510 and S = sum t_k s_k < 2^22, the
+   result is (S + 2^5) >> 6. The low 16 bits of S are lo = sum t_k s_k mod
+   2^16 (16-bit products and sums, wrapping); e = sum floor(t_k s_k / 2^7)
+   (the high halves of (4 t_k) (s_k 2^7): both factors < 2^16, as every tap
+   is below 2^14: the centre is 2^14 minus the others, and t_1 > 1000 for
+   sigma >= 0.5) is at most R below F = floor(S / 2^7), and F = e + ((lo >>
+   7) - e mod 2^9), since lo >> 7 = F mod 2^9. Then (S + 2^5) >> 6 = 2 F +
+   ((lo mod 2^7 + 2^5) >> 6) < 2^16. e < 2^15 and no sum but lo wraps.
+
+   Vertical: rows y-R..y+R+1 of the ring (at ring + off[0..2R+1]), two
+   output rows (y, y+1) per step from the same loads, rounded >> VS (14 for
+   u16 planes, 22 for u8: the u8 horizontal pass kept 8 more bits). Sums <
+   2^30: no overflow, the same sums in any order, so the same results as
+   one row at a time. */
+#define PC__GAUSS_HKERNELS(R)                                                                  \
+static void pc__gauss_h##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_t *tp,        \
+                           uint32_t *PC__RESTRICT o)                                           \
 {                                                                                              \
     uint32_t t[R + 1];                                                                         \
     int x, k;                                                                                  \
@@ -1011,71 +1030,69 @@ static void pc__gauss_h##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_
     for (x = 0; x < w; x++) {                                                                  \
         uint32_t sum = t[0] * pc[x];                                                           \
         for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)pc[x - k] + pc[x + k]);             \
-        o[x] = (uint16_t)((sum + (1u << (hs - 1))) >> hs);                                     \
+        o[x] = (sum + (1u << (PC_GAUSS_SHIFT - 1))) >> PC_GAUSS_SHIFT;                         \
     }                                                                                          \
 }                                                                                              \
-static void pc__gauss_v##R(const uint16_t *const *rows, int w, const uint32_t *tp, int vs,     \
-                           void *dst, int out8)                                                \
+static void pc__gauss_hb##R(const uint16_t *PC__RESTRICT pc, int w, const uint32_t *tp,       \
+                            uint32_t *PC__RESTRICT o)                                          \
 {                                                                                              \
-    const uint16_t *q[2 * R + 1];                                                              \
-    uint32_t t[R + 1], sb[PC__CH];                                                             \
-    int x, x0, k;                                                                              \
-    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
-    for (k = 0; k <= 2 * R; k++) q[k] = rows[k];                                               \
-    for (x0 = 0; x0 < w; x0 += PC__CH) {                                                       \
-        int n = w - x0 < PC__CH ? w - x0 : PC__CH;                                             \
-        for (x = 0; x < n; x++) {                                                              \
-            uint32_t sum = t[0] * q[R][x0 + x];                                                \
-            for (k = 1; k <= R; k++) sum += t[k] * ((uint32_t)q[R - k][x0 + x] + q[R + k][x0 + x]); \
-            sb[x] = sum;                                                                       \
+    uint16_t tl[R + 1], th[R + 1];                                                             \
+    int x, k;                                                                                  \
+    for (k = 0; k <= R; k++) { tl[k] = (uint16_t)tp[k]; th[k] = (uint16_t)(tp[k] << 2); }     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint16_t s = pc[x], lo, e, d;                                                          \
+        lo = (uint16_t)((uint32_t)tl[0] * s);                                                  \
+        e = (uint16_t)(((uint32_t)th[0] * (uint16_t)(s << 7)) >> 16);                          \
+        for (k = 1; k <= R; k++) {                                                             \
+            s = (uint16_t)(pc[x - k] + pc[x + k]);                                             \
+            lo = (uint16_t)(lo + (uint16_t)((uint32_t)tl[k] * s));                             \
+            e = (uint16_t)(e + (uint16_t)(((uint32_t)th[k] * (uint16_t)(s << 7)) >> 16));      \
         }                                                                                      \
-        if (out8) {                                                                            \
-            unsigned char *d = (unsigned char *)dst + x0;                                      \
-            for (x = 0; x < n; x++) d[x] = (unsigned char)((sb[x] + (1u << (vs - 1))) >> vs);  \
-        } else {                                                                               \
-            uint16_t *d = (uint16_t *)dst + x0;                                                \
-            for (x = 0; x < n; x++) d[x] = (uint16_t)((sb[x] + (1u << (vs - 1))) >> vs);       \
-        }                                                                                      \
+        d = (uint16_t)((uint16_t)((lo >> 7) - e) & 511u);                                      \
+        o[x] = (uint16_t)(2u * (uint16_t)(e + d) + (((lo & 127u) + 32u) >> 6));                \
     }                                                                                          \
 }
+#define PC__GAUSS_VKERNEL(R, SFX, TO, VS)                                                      \
+static void pc__gauss_v##SFX##R(const uint32_t *PC__RESTRICT ring, const size_t *off, int w,   \
+                                const uint32_t *tp, TO *PC__RESTRICT d0, TO *PC__RESTRICT d1)  \
+{                                                                                              \
+    const uint32_t *q[2 * R + 2];                                                              \
+    uint32_t t[R + 1];                                                                         \
+    int x, k;                                                                                  \
+    for (k = 0; k <= R; k++) t[k] = tp[k];                                                     \
+    for (k = 0; k <= 2 * R + 1; k++) q[k] = ring + off[k];                                     \
+    for (x = 0; x < w; x++) {                                                                  \
+        uint32_t a = t[0] * q[R][x], b = t[0] * q[R + 1][x];                                   \
+        for (k = 1; k <= R; k++) {                                                             \
+            a += t[k] * (q[R - k][x] + q[R + k][x]);                                           \
+            b += t[k] * (q[R + 1 - k][x] + q[R + 1 + k][x]);                                   \
+        }                                                                                      \
+        d0[x] = (TO)((a + (1u << (VS - 1))) >> VS);                                            \
+        d1[x] = (TO)((b + (1u << (VS - 1))) >> VS);                                            \
+    }                                                                                          \
+}
+#define PC__GAUSS_KERNELS(R) PC__GAUSS_HKERNELS(R)                                             \
+    PC__GAUSS_VKERNEL(R, 16_, uint16_t, PC_GAUSS_SHIFT)                                        \
+    PC__GAUSS_VKERNEL(R, 8_, unsigned char, (PC_GAUSS_SHIFT + 8))
 PC__GAUSS_KERNELS(1) PC__GAUSS_KERNELS(2) PC__GAUSS_KERNELS(3)
 PC__GAUSS_KERNELS(4) PC__GAUSS_KERNELS(5) PC__GAUSS_KERNELS(6)
 PC__GAUSS_KERNELS(7) PC__GAUSS_KERNELS(8) PC__GAUSS_KERNELS(9)
 
-static void pc__gauss_hrow(const uint16_t *pc, int w, int r, const uint32_t *tp, int hs, uint16_t *o)
-{
-    switch (r) {
-    case 1: pc__gauss_h1(pc, w, tp, hs, o); break;
-    case 2: pc__gauss_h2(pc, w, tp, hs, o); break;
-    case 3: pc__gauss_h3(pc, w, tp, hs, o); break;
-    case 4: pc__gauss_h4(pc, w, tp, hs, o); break;
-    case 5: pc__gauss_h5(pc, w, tp, hs, o); break;
-    case 6: pc__gauss_h6(pc, w, tp, hs, o); break;
-    case 7: pc__gauss_h7(pc, w, tp, hs, o); break;
-    case 8: pc__gauss_h8(pc, w, tp, hs, o); break;
-    default: pc__gauss_h9(pc, w, tp, hs, o); break;
-    }
-}
-
-static void pc__gauss_vrow(const uint16_t *const *rows, int w, int r, const uint32_t *tp, int vs,
-                           void *dst, int out8)
-{
-    switch (r) {
-    case 1: pc__gauss_v1(rows, w, tp, vs, dst, out8); break;
-    case 2: pc__gauss_v2(rows, w, tp, vs, dst, out8); break;
-    case 3: pc__gauss_v3(rows, w, tp, vs, dst, out8); break;
-    case 4: pc__gauss_v4(rows, w, tp, vs, dst, out8); break;
-    case 5: pc__gauss_v5(rows, w, tp, vs, dst, out8); break;
-    case 6: pc__gauss_v6(rows, w, tp, vs, dst, out8); break;
-    case 7: pc__gauss_v7(rows, w, tp, vs, dst, out8); break;
-    case 8: pc__gauss_v8(rows, w, tp, vs, dst, out8); break;
-    default: pc__gauss_v9(rows, w, tp, vs, dst, out8); break;
-    }
-}
+typedef void (*pc__gauss_hfn)(const uint16_t *, int, const uint32_t *, uint32_t *);
+typedef pc__gauss_hfn pc__gauss_hbfn;
+typedef void (*pc__gauss_v16fn)(const uint32_t *, const size_t *, int, const uint32_t *, uint16_t *, uint16_t *);
+typedef void (*pc__gauss_v8fn)(const uint32_t *, const size_t *, int, const uint32_t *, unsigned char *,
+                               unsigned char *);
+#define PC__GAUSS_TABLE(type, name, pre)                                                       \
+    static const type name[9] = { pre##1, pre##2, pre##3, pre##4, pre##5, pre##6, pre##7, pre##8, pre##9 };
+PC__GAUSS_TABLE(pc__gauss_hfn, pc__gauss_htab, pc__gauss_h)
+PC__GAUSS_TABLE(pc__gauss_hbfn, pc__gauss_hbtab, pc__gauss_hb)
+PC__GAUSS_TABLE(pc__gauss_v16fn, pc__gauss_v16tab, pc__gauss_v16_)
+PC__GAUSS_TABLE(pc__gauss_v8fn, pc__gauss_v8tab, pc__gauss_v8_)
 
 /* Gaussian blur of a u8 (is16 = 0) or u16 plane; dst may be src. s8 is the
    range-checked Q8 sigma. Exact sampled kernel up to PC_GAUSS_EXACT_MAX
-   (a ring of 2r+1 horizontally filtered rows), three running-sum box passes
+   (a ring of 2r+2 horizontally filtered rows), three running-sum box passes
    above. Both stream rows, so in-place works: row y of dst is written after
    every source row it depends on has been read, and later reads are below. */
 static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, size_t ds,
@@ -1088,29 +1105,42 @@ static pc_status pc__gauss(pc__mem *m, const void *src, size_t ss, void *dst, si
     if (s8 <= PC_GAUSS_EXACT_MAX * 256) {
         int32_t taps[2 * 9 + 1];
         uint32_t tp[9 + 1];
-        const uint16_t *rows[2 * 9 + 1];
-        int r = pc__gauss_radius(s8), L = 2 * r + 1, got = 0;
-        int hs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT - 8, vs = is16 ? PC_GAUSS_SHIFT : PC_GAUSS_SHIFT + 8;
+        size_t off[2 * 9 + 2];
+        uint32_t *ring32;
+        int r = pc__gauss_radius(s8), L = 2 * r + 2, got = 0;
+        pc__gauss_hfn hf = pc__gauss_htab[r - 1];
+        pc__gauss_hbfn hbf = pc__gauss_hbtab[r - 1];
+        pc__gauss_v16fn v16 = pc__gauss_v16tab[r - 1];
+        pc__gauss_v8fn v8 = pc__gauss_v8tab[r - 1];
         pc__gauss_make_taps(s8, r, taps);
         for (k = 0; k <= r; k++) tp[k] = (uint32_t)taps[r + k];
-        ring = (uint16_t *)pc__alloc_n(m, (size_t)L * (size_t)w, sizeof(uint16_t));
+        ring = (uint16_t *)pc__alloc_n(m, (size_t)L * (size_t)w, sizeof(uint32_t));
         pad = (uint16_t *)pc__alloc_n(m, (size_t)w + 2 * (size_t)r + 1, sizeof(uint16_t));
         if (!ring || !pad) { st = PC_ERR_NOMEM; goto done; }
-        for (y = 0; y < h; y++) {
-            int need = y + r < h - 1 ? y + r : h - 1;
+        ring32 = (uint32_t *)(void *)ring;
+        /* two output rows a step (rows y, y + 1; a ring of 2r + 2 rows);
+           when h is odd the last step's second row goes to pad, which the
+           horizontal passes no longer need */
+        for (y = 0; y < h; y += 2) {
+            int need = y + 1 + r < h - 1 ? y + 1 + r : h - 1;
             while (got <= need) { /* horizontal pass of source row got */
-                const uint16_t *pc = pad + r;
-                uint16_t *o = ring + (size_t)(got % L) * (size_t)w;
-                pc__load_pad(src, is16, (size_t)got * ss, w, r, 0, pad);
-                pc__gauss_hrow(pc, w, r, tp, hs, o);
+                uint32_t *o = ring32 + (size_t)(got % L) * (size_t)w;
+                pc__load_pad(src, is16, (size_t)got * ss, w, r, pad);
+                if (is16) hf(pad + r, w, tp, o);
+                else hbf(pad + r, w, tp, o);
                 got++;
             }
-            for (k = -r; k <= r; k++) {
+            for (k = -r; k <= r + 1; k++) {
                 int yy = y + k < 0 ? 0 : y + k >= h ? h - 1 : y + k;
-                rows[r + k] = ring + (size_t)(yy % L) * (size_t)w;
+                off[r + k] = (size_t)(yy % L) * (size_t)w;
             }
-            if (is16) pc__gauss_vrow(rows, w, r, tp, vs, (uint16_t *)dst + (size_t)y * ds, 0);
-            else pc__gauss_vrow(rows, w, r, tp, vs, (unsigned char *)dst + (size_t)y * ds, 1);
+            if (is16) {
+                uint16_t *d0 = (uint16_t *)dst + (size_t)y * ds;
+                v16(ring32, off, w, tp, d0, y + 1 < h ? d0 + ds : pad);
+            } else {
+                unsigned char *d0 = (unsigned char *)dst + (size_t)y * ds;
+                v8(ring32, off, w, tp, d0, y + 1 < h ? d0 + ds : (unsigned char *)(void *)pad);
+            }
         }
     } else {
         pc__boxpipe p;
