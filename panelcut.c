@@ -4677,6 +4677,14 @@ static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len
     return 1;
 }
 
+/* m = 255 where the pixel is deeper than deep inside z and ink (g < ti). */
+static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const uint16_t *PC__RESTRICT d,
+                             const unsigned char *PC__RESTRICT g, int n, int deep, int ti)
+{
+    int x;
+    for (x = 0; x < n; x++) m[x] = (unsigned char)(d[x] > deep && g[x] < ti ? 255 : 0);
+}
+
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
                                   pc_real line_w, const pc_extract_params *p, int *found)
 {
@@ -4690,7 +4698,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     pc_hough_params hp;
     pc_status st = PC_OK;
     pc_real minx = z[0].x, maxx = z[0].x, miny = z[0].y, maxy = z[0].y;
-    pc_real tcos = pc__cos_deg(p->dart_t1_deg), ink_thr = PC_RI((im->paper + im->ink) / 2);
+    pc_real tcos = pc__cos_deg(p->dart_t1_deg);
     *found = 0;
     if (w < 1) w = 1;
     if (im->kind != PC_EDGE_LINE) return PC_OK;
@@ -4737,14 +4745,21 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
     pc__chamfer(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow);
-    for (y = 0; y < bh; y++)
-        for (x = 0; x < bw; x++) {
-            size_t k = (size_t)y * bw + x;
-            int gx = bx0 + x - im->x0, gy = by0 + y - im->y0, ink = 0;
-            if (gx >= 0 && gy >= 0 && gx < im->w && gy < im->h)
-                ink = PC_RI(im->g[(size_t)gy * im->stride + gx]) < ink_thr;
-            mask[k] = (unsigned char)(dist[k] > 3 * (2 * w + 3) && ink ? 255 : 0);
+    {   /* ink: grey below the mid level (an integer, so compared as one) */
+        int ti = (im->paper + im->ink) / 2, deep = 3 * (2 * w + 3);
+        int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
+        if (xa < 0) xa = 0;
+        if (xb > bw) xb = bw;
+        for (y = 0; y < bh; y++) {
+            unsigned char *mr = mask + (size_t)y * bw;
+            int gy = by0 + y - im->y0;
+            if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)bw); continue; }
+            memset(mr, 0, (size_t)xa);
+            memset(mr + xb, 0, (size_t)(bw - xb));
+            pc__deep_ink_row(mr + xa, dist + (size_t)y * bw + xa,
+                             im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, deep, ti);
         }
+    }
     memset(&hp, 0, sizeof hp);
     hp.theta_steps = 360;
     hp.min_votes = 24 * w > 60 ? 24 * w : 60;
