@@ -4433,7 +4433,12 @@ static int pc__cut_runs_on(const pc_point *z, int n, int i, int L, pc_real chord
            PC__DIV(PC__MUL(b1.x - b.x, ux) + PC__MUL(b1.y - b.y, uy), lb) >= PC_RQ(85, 100);
 }
 
-/* The chord a -> b at ~1 px into out (a included, b not); returns no. */
+/* The chord a -> b (a included, b not) written at out[no..], returning the
+   new count: points about 1 px apart, but never past out[cap - 2], cap the
+   index after the points the chord replaces. So the output never runs
+   ahead of the input (a chord longer than its detour's point count, as a
+   snip on a sparse outline can be, gets fewer points) and out needs no
+   more room than z. */
 static int pc__cut_emit(pc_point a, pc_point b, pc_real chord, pc_point *out, int no, int cap)
 {
     int k, len = pc_r_round(chord);
@@ -4481,7 +4486,7 @@ static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, p
             if (im->kind == PC_EDGE_FILL) {
                 if (!pc__snip_at(z, n, im, i, L, chord, lw)) continue;
                 if (mk >= i && mk < i + L) *mark = no;
-                no = pc__cut_emit(a, b, chord, out, no, n);
+                no = pc__cut_emit(a, b, chord, out, no, i + L);
                 i += L; cut = 1; (*cuts)++;
                 break;
             }
@@ -4512,7 +4517,7 @@ static int pc__cut_pass(const pc_point *z, int n, const pc__img *im, int lmax, p
                 chord = pc__hypot(b.x - a.x, b.y - a.y);
             }
             if (mk >= i && mk < i + L) *mark = no;
-            no = pc__cut_emit(a, b, chord, out, no, n); /* z[i+1 .. i+L-1] -> the chord */
+            no = pc__cut_emit(a, b, chord, out, no, i + L); /* z[i+1 .. i+L-1] -> the chord */
             i += L; cut = 1; (*cuts)++;
             break;
         }
