@@ -10,22 +10,9 @@
 #include "panelcut.h"
 #include "pc_test.h"
 #include "pct_eval.h"
+#include "pct_sheets.h"
 
 typedef struct ex_result { pct_score s; int status; int n_darts; int edge; } ex_result;
-
-#ifdef PANELCUT_FIXED
-#define R2D(r) ((double)(r) / 65536.0)
-#else
-#define R2D(r) ((double)(r))
-#endif
-
-static unsigned char *load_grey(const char *json, int *w, int *h)
-{
-    char png[512];
-    int c;
-    snprintf(png, sizeof png, "%.*s.png", (int)(strlen(json) - 5), json);
-    return stbi_load(png, w, h, &c, 1);
-}
 
 /* Extracts panel i of sheet at click (cx, cy) and scores it. */
 static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px, int w, int h,
@@ -73,27 +60,6 @@ static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px,
 static const char *fill_sheets[] = {"gen-fill-mat.json", "gen-fill-wood.json",
                                     "patterns-dev/breanna-f40-fill1.json", "patterns-dev/wahid-m36-fill1.json"};
 #define N_FILL_SHEETS ((int)(sizeof fill_sheets / sizeof *fill_sheets))
-
-/* Calls fn for every true panel of each sheet (a: the sheet's index), with
-   the sheet's grey image loaded. */
-typedef void (*panel_fn)(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
-                         const unsigned char *px, int w, int h);
-static void for_each_panel(const char **sheets, int n, panel_fn fn, void *ctx)
-{
-    int a, i;
-    for (a = 0; a < n; a++) {
-        pct_sheet sh; char err[256], path[512]; int w, h;
-        unsigned char *px;
-        snprintf(path, sizeof path, PCT_FIXTURES "%s", sheets[a]);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "%s: image", path);
-        if (!px) { pct_sheet_free(&sh); continue; }
-        for (i = 0; i < sh.n_panels; i++) fn(ctx, a, sheets[a], &sh, i, px, w, h);
-        stbi_image_free(px);
-        pct_sheet_free(&sh);
-    }
-}
 
 /* Line-drawn sheets: every panel within the accuracy targets. */
 typedef struct line_acc { int want_darts, total; double sum, worst_mean, worst_haus; } line_acc;

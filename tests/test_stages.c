@@ -9,20 +9,7 @@
 #include "pc_test.h"
 #include "pct_eval.h"
 #include "pct_synth.h"
-
-#ifdef PANELCUT_FIXED
-#define R2D(r) ((double)(r) / 65536.0)
-#else
-#define R2D(r) ((double)(r))
-#endif
-
-static unsigned char *load_grey(const char *json, int *w, int *h)
-{
-    char png[512];
-    int c;
-    snprintf(png, sizeof png, "%.*s.png", (int)(strlen(json) - 5), json);
-    return stbi_load(png, w, h, &c, 1);
-}
+#include "pct_sheets.h"
 
 static pct_pt *to_pct(const pc_point *p, int n)
 {
@@ -89,6 +76,58 @@ static chain_out run_chain(const unsigned char *g, int w, int h, pc_point click,
     return o;
 }
 
+typedef struct stage_acc { int total, same; double worst_mean, worst_haus, worst_gap; } stage_acc;
+static void stage_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                        const unsigned char *px, int w, int h)
+{
+    stage_acc *c = (stage_acc *)ctx;
+    const char *name = sh->panels[i].name;
+    pc_extract_params p;
+    pc_image img;
+    pc_panel pn;
+    pc_point click = pc_point_make(PC_R(sh->panels[i].click.x), PC_R(sh->panels[i].click.y));
+    chain_out o;
+    pct_score sc;
+    (void)a;
+    memset(&p, 0, sizeof p);
+    p.px_per_mm = PC_R(sh->px_per_mm);
+    img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
+    o = run_chain(px, w, h, click, &p);
+    CHECK(o.st == PC_OK, "%s %s: chain %s", sheet, name, pc_status_str(o.st));
+    if (o.st == PC_OK && pc_extract_panel(&img, click, &p, NULL, &pn) == PC_OK) {
+        pc_point *sp; int ns, k; pct_pt ap[32], *pp;
+        double gap = curves_mean_dist(o.segs, o.n_segs, pn.segments, pn.n_segments);
+        if (pc_bezier_sample(o.segs, o.n_segs, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
+            pp = to_pct(sp, ns);
+            for (k = 0; k < o.ds.n_darts && k < 32; k++) {
+                ap[k].x = R2D(o.ds.darts[k].apex.x); ap[k].y = R2D(o.ds.darts[k].apex.y);
+            }
+            pct_score_panel(&sh->panels[i], pp, ns, ap, o.ds.n_darts < 32 ? o.ds.n_darts : 32, &sc);
+            NOTE("%-22s %-10s stages: mean %.3f p95 %.3f haus %.2f darts %d/%d false %d; "
+                 "whole job's darts %d, curves %.3f px apart", sheet, name, sc.mean_sym,
+                 sc.p95_sym, sc.hausdorff, sc.darts_found, sc.darts_true, sc.false_darts, pn.n_darts, gap);
+            CHECK(sc.mean_sym <= 0.25 && sc.p95_sym <= 0.75 && sc.hausdorff <= 3.0,
+                  "%s %s: mean %.3f p95 %.3f haus %.2f", sheet, name, sc.mean_sym, sc.p95_sym, sc.hausdorff);
+            CHECK(sc.darts_found == sc.darts_true && sc.false_darts == 0, "%s %s: darts %d/%d false %d",
+                  sheet, name, sc.darts_found, sc.darts_true, sc.false_darts);
+            CHECK(o.ds.n_darts == pn.n_darts, "%s %s: %d darts, whole job %d", sheet, name, o.ds.n_darts,
+                  pn.n_darts);
+            CHECK(gap <= 0.01, "%s %s: %.3f px from the whole job's curves", sheet, name, gap);
+            if (sc.mean_sym > c->worst_mean) c->worst_mean = sc.mean_sym;
+            if (sc.hausdorff > c->worst_haus) c->worst_haus = sc.hausdorff;
+            if (gap > c->worst_gap) c->worst_gap = gap;
+            c->total++;
+            c->same += o.n_segs == pn.n_segments &&
+                       memcmp(o.segs, pn.segments, sizeof *o.segs * (size_t)o.n_segs) == 0;
+            free(pp);
+            pc_free(NULL, sp);
+        }
+        pc_panel_free(&pn);
+    }
+    pc_free(NULL, o.segs);
+    pc_dart_set_free(&o.ds);
+}
+
 /* Every panel of a generated line sheet (darts, notches, seam lines) and of
    a cut-piece photo, extracted stage by stage: within the accuracy targets
    of the truth, every dart found, and within a small distance of the whole
@@ -100,68 +139,13 @@ TEST(public_stages_in_turn_give_the_whole_jobs_panel)
                               "gen-line-block.json", "gen-line-jpeg.json", "gen-line-seam-near.json",
                               "gen-line-thick.json", "gen-line-thin.json", "gen-fill-wood.json",
                               "patterns-dev/brian-m36-2.json"};
-    int a, i, total = 0, same = 0, nsheets = pct_quick() ? 3 : (int)(sizeof s / sizeof *s);
-    double worst_mean = 0, worst_haus = 0, worst_gap = 0;
-    for (a = 0; a < nsheets; a++) {
-        pct_sheet sh; char err[256], path[512]; int w, h;
-        unsigned char *px;
-        snprintf(path, sizeof path, PCT_FIXTURES "%s", s[a]);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s: %s", path, err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "%s: image", path);
-        if (!px) { pct_sheet_free(&sh); continue; }
-        for (i = 0; i < sh.n_panels; i++) {
-            pc_extract_params p;
-            pc_image img;
-            pc_panel pn;
-            pc_point click = pc_point_make(PC_R(sh.panels[i].click.x), PC_R(sh.panels[i].click.y));
-            chain_out o;
-            pct_score sc;
-            memset(&p, 0, sizeof p);
-            p.px_per_mm = PC_R(sh.px_per_mm);
-            img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
-            o = run_chain(px, w, h, click, &p);
-            CHECK(o.st == PC_OK, "%s %s: chain %s", s[a], sh.panels[i].name, pc_status_str(o.st));
-            if (o.st == PC_OK && pc_extract_panel(&img, click, &p, NULL, &pn) == PC_OK) {
-                pc_point *sp; int ns, k; pct_pt ap[32], *pp;
-                double gap = curves_mean_dist(o.segs, o.n_segs, pn.segments, pn.n_segments);
-                if (pc_bezier_sample(o.segs, o.n_segs, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
-                    pp = to_pct(sp, ns);
-                    for (k = 0; k < o.ds.n_darts && k < 32; k++) {
-                        ap[k].x = R2D(o.ds.darts[k].apex.x); ap[k].y = R2D(o.ds.darts[k].apex.y);
-                    }
-                    pct_score_panel(&sh.panels[i], pp, ns, ap, o.ds.n_darts < 32 ? o.ds.n_darts : 32, &sc);
-                    NOTE("%-22s %-10s stages: mean %.3f p95 %.3f haus %.2f darts %d/%d false %d; "
-                         "whole job's darts %d, curves %.3f px apart", s[a], sh.panels[i].name, sc.mean_sym,
-                         sc.p95_sym, sc.hausdorff, sc.darts_found, sc.darts_true, sc.false_darts, pn.n_darts, gap);
-                    CHECK(sc.mean_sym <= 0.25 && sc.p95_sym <= 0.75 && sc.hausdorff <= 3.0,
-                          "%s %s: mean %.3f p95 %.3f haus %.2f", s[a], sh.panels[i].name, sc.mean_sym, sc.p95_sym,
-                          sc.hausdorff);
-                    CHECK(sc.darts_found == sc.darts_true && sc.false_darts == 0, "%s %s: darts %d/%d false %d",
-                          s[a], sh.panels[i].name, sc.darts_found, sc.darts_true, sc.false_darts);
-                    CHECK(o.ds.n_darts == pn.n_darts, "%s %s: %d darts, whole job %d", s[a], sh.panels[i].name,
-                          o.ds.n_darts, pn.n_darts);
-                    CHECK(gap <= 0.01, "%s %s: %.3f px from the whole job's curves", s[a], sh.panels[i].name, gap);
-                    if (sc.mean_sym > worst_mean) worst_mean = sc.mean_sym;
-                    if (sc.hausdorff > worst_haus) worst_haus = sc.hausdorff;
-                    if (gap > worst_gap) worst_gap = gap;
-                    total++;
-                    same += o.n_segs == pn.n_segments &&
-                            memcmp(o.segs, pn.segments, sizeof *o.segs * (size_t)o.n_segs) == 0;
-                    free(pp);
-                    pc_free(NULL, sp);
-                }
-                pc_panel_free(&pn);
-            }
-            pc_free(NULL, o.segs);
-            pc_dart_set_free(&o.ds);
-        }
-        stbi_image_free(px);
-        pct_sheet_free(&sh);
-    }
+    int nsheets = pct_quick() ? 3 : (int)(sizeof s / sizeof *s);
+    stage_acc c;
+    memset(&c, 0, sizeof c);
+    for_each_panel(s, nsheets, stage_panel, &c);
     NOTE("%d panels stage by stage: worst mean %.3f, worst hausdorff %.2f, curves at most %.3f px from the "
-         "whole job's, %d identical to it", total, worst_mean, worst_haus, worst_gap, same);
-    CHECK(total >= (nsheets < 10 ? 3 : 13), "%d panels compared", total);
+         "whole job's, %d identical to it", c.total, c.worst_mean, c.worst_haus, c.worst_gap, c.same);
+    CHECK(c.total >= (nsheets < 10 ? 3 : 13), "%d panels compared", c.total);
 }
 
 /* A circle of radius 80 drawn as a 3 px line (coverage-weighted grey), a
