@@ -3820,28 +3820,35 @@ static int pc__corner_fit(const pc_point *p, int n, int i, int k1, int k2, pc_po
    darkness, or a tenth of the piece/table step per px, except in runs of at
    most `gap` samples inside the segment (a notch on a straight side). Keeps
    a corner snap that two curved sides would throw off the line. */
+static int pc__ink_at(const pc__img *im, pc_point a, pc_point b, pc_point n, int s, int steps)
+{
+    pc_point p;
+    pc_real best = 0, d, o, t = PC_RQ(s, 1) / steps;
+    p.x = a.x + PC__MUL(t, b.x - a.x);
+    p.y = a.y + PC__MUL(t, b.y - a.y);
+    for (o = -PC_RI(1); o <= PC_RI(1); o += PC_RQ(1, 2)) {
+        d = pc__profile(im, p, n, o);
+        if (d > best) best = d;
+    }
+    /* fill mode: the profile is the edge's step across the segment (a
+       photo's soft edge steps by 0.2-0.35 of the contrast per px, the
+       piece's or the table's texture by under 0.05) */
+    return best >= (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 10));
+}
+
 static int pc__ink_gap(const pc__img *im, pc_point a, pc_point b, int gap)
 {
-    pc_real len = pc__hypot(b.x - a.x, b.y - a.y), t, nx, ny;
+    pc_real len = pc__hypot(b.x - a.x, b.y - a.y);
+    pc_point n;
     int steps, s, run = 0;
     steps = pc_r_round(len) + 1;
-    nx = len > 0 ? PC__DIV(-(b.y - a.y), len) : 0;
-    ny = len > 0 ? PC__DIV(b.x - a.x, len) : 0;
+    n.x = len > 0 ? PC__DIV(-(b.y - a.y), len) : 0;
+    n.y = len > 0 ? PC__DIV(b.x - a.x, len) : 0;
+    /* with no gap allowed any bare sample decides: the middle one first,
+       where a chord that leaves the line is farthest from it */
+    if (gap <= 0 && !pc__ink_at(im, a, b, n, steps / 2, steps)) return 0;
     for (s = 0; s <= steps; s++) {
-        pc_point p, n;
-        pc_real best = 0, d, o;
-        t = PC_RQ(s, 1) / steps;
-        p.x = a.x + PC__MUL(t, b.x - a.x);
-        p.y = a.y + PC__MUL(t, b.y - a.y);
-        n.x = nx; n.y = ny;
-        for (o = -PC_RI(1); o <= PC_RI(1); o += PC_RQ(1, 2)) {
-            d = pc__profile(im, p, n, o);
-            if (d > best) best = d;
-        }
-        /* fill mode: the profile is the edge's step across the segment (a
-           photo's soft edge steps by 0.2-0.35 of the contrast per px, the
-           piece's or the table's texture by under 0.05) */
-        if (best >= (im->kind == PC_EDGE_LINE ? PC_RQ(1, 2) : PC_RQ(1, 10))) run = 0;
+        if (pc__ink_at(im, a, b, n, s, steps)) run = 0;
         else if (++run > gap || s == 0 || s == steps) return 0;
     }
     return 1;
@@ -5083,19 +5090,19 @@ static void pc__bz_solve(const pc__wp *z, const pc__w *t, int m, const pc__wp *t
     t1 = tan0 ? *tan0 : pc__wp_make(0, 0);
     t2 = tan3 ? pc__wp_make(-tan3->x, -tan3->y) : pc__wp_make(0, 0);
     d1 = d2 = pc__wp_make(0, 0);
-    for (i = 1; i <= mi; i++) {
-        pc__w ti = t[i], u = PC__W_ONE - ti, tu = pc__w_mul(ti, u);
-        pc__w b1 = 3 * pc__w_mul(tu, u), b2 = 3 * pc__w_mul(tu, ti), b3 = pc__w_mul(pc__w_mul(ti, ti), ti);
-        pc__w wx = z[i].x - pc__w_mul(b2 + b3, p3.x), wy = z[i].y - pc__w_mul(b2 + b3, p3.y);
-        a1 += pc__w_mul(b1, b1);
-        a2 += pc__w_mul(b1, b2);
-        a3 += pc__w_mul(b2, b2);
-        c1.x += pc__w_mul(b1, wx); c1.y += pc__w_mul(b1, wy);
-        c2.x += pc__w_mul(b2, wx); c2.y += pc__w_mul(b2, wy);
-    }
     if (refine && pc__bz_tdm(z, t, m, tan0, tan3, c, &d1, &d2)) {
         ok = 1;
     } else if (mi > 0) {
+        for (i = 1; i <= mi; i++) {   /* eq. (15)'s sums */
+            pc__w ti = t[i], u = PC__W_ONE - ti, tu = pc__w_mul(ti, u);
+            pc__w b1 = 3 * pc__w_mul(tu, u), b2 = 3 * pc__w_mul(tu, ti), b3 = pc__w_mul(pc__w_mul(ti, ti), ti);
+            pc__w wx = z[i].x - pc__w_mul(b2 + b3, p3.x), wy = z[i].y - pc__w_mul(b2 + b3, p3.y);
+            a1 += pc__w_mul(b1, b1);
+            a2 += pc__w_mul(b1, b2);
+            a3 += pc__w_mul(b2, b2);
+            c1.x += pc__w_mul(b1, wx); c1.y += pc__w_mul(b1, wy);
+            c2.x += pc__w_mul(b2, wx); c2.y += pc__w_mul(b2, wy);
+        }
         a1 /= mi; a2 /= mi; a3 /= mi;
         c1.x /= mi; c1.y /= mi; c2.x /= mi; c2.y /= mi;
         det = pc__w_mul(a1, a3) - pc__w_mul(a2, a2);
@@ -5310,6 +5317,8 @@ typedef struct pc__bzbrk {
     pc__w err;       /* its error, px */
     int worst;       /* its worst point (offset from at) */
     int dirty;       /* needs a fit */
+    int nomerge[2];  /* merge pass: the neighbours' at with which dropping
+                        this breakpoint failed (the same fit would fail) */
 } pc__bzbrk;
 
 static int pc__bz_seg_len(int nq, int nb, int s, int e) { return nb == 1 ? nq + 1 : (e - s + nq) % nq + 1; }
@@ -5427,6 +5436,7 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
 
     /* merge pass: drop each breakpoint that is not a given corner when the
        two segments it joins fit as one within err_max */
+    for (j = 0; j < nb; j++) b[j].nomerge[0] = b[j].nomerge[1] = -1;
     for (iter = 1; iter && nb > 2;) {
         iter = 0;
         for (j = 0; j < nb && nb > 2; j++) {
@@ -5434,10 +5444,11 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
             pc_bezier sg;
             pc__w e;
             if (b[j].kind == PC__BZ_CORNER) continue;
+            if (b[j].nomerge[0] == b[pj].at && b[j].nomerge[1] == b[nj].at) continue;
             pc__bz_fit_seg(&f, b[pj].at, pc__bz_seg_len(nq, nb, b[pj].at, b[nj].at),
                            b[pj].kind == PC__BZ_SMOOTH ? &b[pj].tan : NULL,
                            b[nj].kind == PC__BZ_SMOOTH ? &b[nj].tan : NULL, em, 0, &sg, &e, &w);
-            if (e > em) continue;
+            if (e > em) { b[j].nomerge[0] = b[pj].at; b[j].nomerge[1] = b[nj].at; continue; }
             b[pj].seg = sg;
             b[pj].err = e;
             b[pj].worst = w;
