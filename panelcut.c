@@ -1851,7 +1851,7 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     int32_t *ct = NULL, *stt = NULL;
     int64_t dmax;
     int q = 20;
-    int32_t *bins = NULL;
+    int32_t *bins = NULL, *ys = NULL, *tro = NULL;
     size_t cells;
     pc_status st = PC_OK;
     if (n_out) *n_out = 0;
@@ -1883,7 +1883,9 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     ct = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     stt = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     bins = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
-    if (!acc || !ct || !stt || !bins) { st = PC_ERR_NOMEM; goto done; }
+    ys = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
+    tro = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
+    if (!acc || !ct || !stt || !bins || !ys || !tro) { st = PC_ERR_NOMEM; goto done; }
     memset(acc, 0, cells * sizeof(int32_t));
     /* per-theta steps in Qq rho bins per px: cos(theta) * 2^q / rho_res, q
        as large as keeps x cos + y sin + offset (< 2 nb + 2 bins) in int32 */
@@ -1896,34 +1898,86 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     }
     {
         int32_t off = (int32_t)(((int64_t)nb << q) + ((int64_t)1 << (q - 1)));
+        /* the cell index t nrho + bin folded into the bin when every cell
+           index fits in int32 (one load and an add per vote); otherwise a
+           row pointer per theta */
+        int fold = cells <= (size_t)INT32_MAX;
+        if (fold) for (t = 0; t < nt; t++) tro[t] = t * nrho;
         for (y = 0; y < h; y++) {
             const unsigned char *er = edges + (size_t)y * (size_t)stride;
             const unsigned char *mk = mask ? mask + (size_t)y * (size_t)mask_stride : NULL;
-            for (x = 0; x < w; x++) {
-                if (!er[x] || (mk && !mk[x])) continue;
-                for (t = 0; t < nt; t++) bins[t] = (x * ct[t] + y * stt[t] + off) >> q;
-                for (t = 0; t < nt; t++) acc[(size_t)t * (size_t)nrho + (size_t)bins[t]]++;
+            int row_done = 0, xe;
+            for (x = 0; x < w; ) {
+                /* edge maps are mostly zero: skip 8 bare pixels at a time */
+                if (x <= w - 8) {
+                    uint64_t wd;
+                    memcpy(&wd, er + x, 8);
+                    if (!wd) { x += 8; continue; }
+                    xe = x + 8;
+                } else xe = w;
+                for (; x < xe; x++) {
+                    if (!er[x] || (mk && !mk[x])) continue;
+                    if (!row_done) {
+                        /* y sin + offset once per row; x cos + this is the same
+                           sum (the value at x = 0, in int32 like any pixel's) */
+                        for (t = 0; t < nt; t++) ys[t] = y * stt[t] + off;
+                        row_done = 1;
+                    }
+                    if (fold) {
+                        for (t = 0; t < nt; t++) bins[t] = ((x * ct[t] + ys[t]) >> q) + tro[t];
+                        /* unrolled: the loop's own steps were half of a vote */
+                        for (t = 0; t + 4 <= nt; t += 4) {
+                            acc[bins[t]]++; acc[bins[t + 1]]++;
+                            acc[bins[t + 2]]++; acc[bins[t + 3]]++;
+                        }
+                        for (; t < nt; t++) acc[bins[t]]++;
+                    } else {
+                        int32_t *ar = acc;
+                        for (t = 0; t < nt; t++) bins[t] = (x * ct[t] + ys[t]) >> q;
+                        for (t = 0; t < nt; t++, ar += nrho) ar[bins[t]]++;
+                    }
+                }
             }
         }
     }
     for (t = 0; t < nt; t++) {
         const int32_t *row = acc + (size_t)t * (size_t)nrho;
         for (b = 0; b < nrho; b++) {
-            int32_t v = row[b];
+            int32_t v;
             int ok = 1, dt, db;
+            if ((b & 15) == 0 && b <= nrho - 16) {
+                /* most cells are below min_votes: skip 16 at a time */
+                int32_t mx = row[b];
+                int k;
+                for (k = 1; k < 16; k++) mx = row[b + k] > mx ? row[b + k] : mx;
+                if (mx < minv) { b += 15; continue; }
+            }
+            v = row[b];
             if (v < minv) continue;
-            for (dt = -nmt; dt <= nmt && ok; dt++) {
-                for (db = -nmr; db <= nmr; db++) {
-                    int32_t u;
-                    int tt = t + dt, bb = b + db;
-                    if (!dt && !db) continue;
-                    u = pc__hough_at(acc, nt, nrho, nb, tt, bb);
-                    if (u > v) { ok = 0; break; }
-                    if (u == v) {
-                        /* equal: the first in (theta, rho) order after wrapping wins */
-                        while (tt < 0) { tt += nt; bb = 2 * nb - bb; }
-                        while (tt >= nt) { tt -= nt; bb = 2 * nb - bb; }
-                        if (tt < t || (tt == t && bb < b)) { ok = 0; break; }
+            if (t >= nmt && t + nmt < nt && b >= nmr && b + nmr < nrho) {
+                /* the window inside the accumulator: no wrapping, and an
+                   equal neighbour wins when it comes first in (t, b) order */
+                const int32_t *cr = row - (size_t)nmt * (size_t)nrho;
+                for (dt = -nmt; dt <= nmt && ok; dt++, cr += nrho) {
+                    for (db = -nmr; db <= nmr; db++) {
+                        int32_t u = cr[b + db];
+                        if (u > v || (u == v && (dt < 0 || (dt == 0 && db < 0)))) { ok = 0; break; }
+                    }
+                }
+            } else {
+                for (dt = -nmt; dt <= nmt && ok; dt++) {
+                    for (db = -nmr; db <= nmr; db++) {
+                        int32_t u;
+                        int tt = t + dt, bb = b + db;
+                        if (!dt && !db) continue;
+                        u = pc__hough_at(acc, nt, nrho, nb, tt, bb);
+                        if (u > v) { ok = 0; break; }
+                        if (u == v) {
+                            /* equal: the first in (theta, rho) order after wrapping wins */
+                            while (tt < 0) { tt += nt; bb = 2 * nb - bb; }
+                            while (tt >= nt) { tt -= nt; bb = 2 * nb - bb; }
+                            if (tt < t || (tt == t && bb < b)) { ok = 0; break; }
+                        }
                     }
                 }
             }
@@ -1952,6 +2006,8 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     }
     *n_out = n;
 done:
+    pc__free(&m, tro);
+    pc__free(&m, ys);
     pc__free(&m, bins);
     pc__free(&m, stt);
     pc__free(&m, ct);
@@ -2267,6 +2323,38 @@ static int pc__otsu(const uint32_t *hist, uint32_t total)
     return best_t;
 }
 
+/* Largest e in [x, w) with r[x + 1..e] all v: the index stepping while
+   r[e + 1] == v stops at, 8 bytes a step where all are v. */
+static int pc__run_end(const unsigned char *r, int x, int w, unsigned char v)
+{
+    const uint64_t pat = (uint64_t)v * UINT64_C(0x0101010101010101);
+    int e = x;
+    while (e < w - 8) {
+        uint64_t wd;
+        memcpy(&wd, r + e + 1, 8);
+        if (wd != pat) break;
+        e += 8;
+    }
+    while (e < w - 1 && r[e + 1] == v) e++;
+    return e;
+}
+
+/* First index in [i, end) with r[i] == v, else end; skips 8 bytes a step
+   where none is v (the zero-byte test is exact for whether there is one). */
+static int pc__find_u8(const unsigned char *r, int i, int end, unsigned char v)
+{
+    const uint64_t ones = UINT64_C(0x0101010101010101), pat = (uint64_t)v * ones;
+    while (i <= end - 8) {
+        uint64_t wd;
+        memcpy(&wd, r + i, 8);
+        wd ^= pat;
+        if ((wd - ones) & ~wd & (ones << 7)) break;
+        i += 8;
+    }
+    while (i < end && r[i] != v) i++;
+    return i;
+}
+
 /* 8-connected flood of mask value `from` pixels from seed, writing `to`.
    Returns the count; *touch set when the region reaches the window edge.
    Scanline form: a run is filled when found and its start index pushed;
@@ -2284,7 +2372,7 @@ static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned ch
         int y = seed / w, x = seed - y * w;
         row = lab + (size_t)y * w;
         for (xl = x; xl > 0 && row[xl - 1] == from; xl--) {}
-        for (xr = x; xr < w - 1 && row[xr + 1] == from; xr++) {}
+        xr = pc__run_end(row, x, w, from);
         memset(row + xl, to, (size_t)(xr - xl + 1));
         cnt += (size_t)(xr - xl + 1);
         stack[sp++] = y * w + xl;
@@ -2293,7 +2381,7 @@ static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned ch
         int p = stack[--sp], y = p / w, x = p - y * w, dy;
         row = lab + (size_t)y * w;
         for (xl = x; xl > 0 && row[xl - 1] == to; xl--) {}
-        for (xr = x; xr < w - 1 && row[xr + 1] == to; xr++) {}
+        xr = pc__run_end(row, x, w, to);
         if (xl < 5 || y < 5 || xr >= w - 5 || y >= h - 5) *touch = 1; /* closing erodes the edge */
         for (dy = -1; dy <= 1; dy += 2) {
             int ny = y + dy, a, b, i;
@@ -2302,11 +2390,10 @@ static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned ch
             nr = lab + (size_t)ny * w;
             a = xl > 0 ? xl - 1 : 0;
             b = xr < w - 1 ? xr + 1 : w - 1;
-            for (i = a; i <= b; i++) {
+            for (i = pc__find_u8(nr, a, b + 1, from); i <= b; i = pc__find_u8(nr, i + 1, b + 1, from)) {
                 int l, e;
-                if (nr[i] != from) continue;
                 for (l = i; l > 0 && nr[l - 1] == from; l--) {}
-                for (e = i; e < w - 1 && nr[e + 1] == from; e++) {}
+                e = pc__run_end(nr, i, w, from);
                 memset(nr + l, to, (size_t)(e - l + 1));
                 cnt += (size_t)(e - l + 1);
                 stack[sp++] = ny * w + l;
