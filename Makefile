@@ -98,6 +98,9 @@ bench: check-stb
 # bench as C++; both sides run with glibc.malloc.hugetlb=1 (malloc on
 # transparent huge pages: first touch of fresh memory is cheap).
 # BENCH_OPENCV_ARGS = [largest size 0..2 (1000x1400, 3500x5000, 7000x10000)] [runs].
+# Then bench/bench_wholejob.cpp: the whole job on a 300-dpi and a 150-dpi
+# sheet (decode + every panel) against OpenCV's decode + gradient + sigma-8
+# Gaussian + Canny of the same sheet.
 BENCH_OPENCV_OPT  ?= -O3 -march=x86-64-v3
 BENCH_OPENCV_ARGS ?=
 BENCH_OPENCV_DIR   = build/bench-opencv
@@ -113,6 +116,10 @@ bench-opencv:
 	$(CXX) -std=c++17 $(BENCH_OPENCV_OPT) -I. $$(pkg-config --cflags opencv4) bench/bench_opencv.cpp \
 	  $(BENCH_OPENCV_DIR)/panelcut.o $$(pkg-config --libs opencv4) -lm -o $(BENCH_OPENCV_DIR)/bench_opencv
 	GLIBC_TUNABLES=glibc.malloc.hugetlb=1 $(BENCH_OPENCV_DIR)/bench_opencv $(BENCH_OPENCV_ARGS)
+	$(CXX) -std=c++17 $(BENCH_OPENCV_OPT) -I. -isystem /usr/include/stb $$(pkg-config --cflags opencv4) bench/bench_wholejob.cpp \
+	  $(BENCH_OPENCV_DIR)/panelcut.o $$(pkg-config --libs opencv4) -lm -o $(BENCH_OPENCV_DIR)/bench_wholejob
+	GLIBC_TUNABLES=glibc.malloc.hugetlb=1 $(BENCH_OPENCV_DIR)/bench_wholejob 5 \
+	  fixtures/patterns-dev/brian-m36-hires1.png fixtures/patterns-dev/charlie-m36-multi1.png
 
 clean:
 	rm -rf build
