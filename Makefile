@@ -134,6 +134,17 @@ fixtures: check-stb
 	$(CC) $(APPFLAGS) tests/gen_fixtures.c $(LDLIBS) -o $(B)/gen_fixtures
 	$(B)/gen_fixtures fixtures
 
+# `make stress-eval [STRESS_N=40]`: a robustness sweep, not a test: STRESS_N
+# generated sheets with every generator parameter drawn at random
+# (gen_fixtures --stress, into build/stress/), scored by eval.
+STRESS_N ?= 40
+.PHONY: stress-eval
+stress-eval: check-stb $(B)/eval
+	@mkdir -p $(B)/stress
+	$(CC) $(APPFLAGS) tests/gen_fixtures.c $(LDLIBS) -o $(B)/gen_fixtures
+	$(B)/gen_fixtures --stress $(STRESS_N) $(B)/stress
+	$(B)/eval $$(for f in $(B)/stress/stress-*.json; do printf -- '--sheet %s ' $$f; done)
+
 $(B)/eval: tests/eval.c tests/pct_eval.h tests/pct_json.h $(B)/libpanelcut.a
 	$(CC) $(APPFLAGS) tests/eval.c $(B)/libpanelcut.a $(LDLIBS) -o $@
 

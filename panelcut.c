@@ -4092,6 +4092,25 @@ typedef struct pc__cornerset {
 
 /* Finds corners, snaps each to its sides' intersection, splices them into
    the contour (the paper's b_i -> q_p -> b_j for darts) and marks darts. */
+/* A narrow dart's legs, fitted outside the zone where their strokes merge,
+   meet a little past the apex when a fit tilts (at 15 degrees a tilt of 0.1
+   degree moves the meeting point 1 px along the bisector) and the splice
+   then leaves the ink there. The apex is on the bisector: from *x back
+   towards the trace's turn c, the first point both legs reach on the ink. */
+static int pc__dart_apex_back(const pc__img *im, pc_point c, pc_point sa, pc_point sb, pc_point *x)
+{
+    pc_real len = pc__hypot(x->x - c.x, x->y - c.y), t;
+    pc_point y;
+    if (len <= PC_RQ(1, 2)) return 0;
+    for (t = len - PC_RQ(1, 2); t > 0; t -= PC_RQ(1, 2)) {
+        pc_real f = PC__DIV(t, len);
+        y.x = c.x + PC__MUL(f, x->x - c.x);
+        y.y = c.y + PC__MUL(f, x->y - c.y);
+        if (pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) { *x = y; return 1; }
+    }
+    return 0;
+}
+
 static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, const pc__img *im,
                                        pc_real line_w, pc_real round_r, const pc_extract_params *p,
                                        pc__cornerset *cs)
@@ -4219,8 +4238,8 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 pc_point sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
                 if (f.cang <= cside ? !pc__ink_gap(im, sa, sb, f.k1)
                                   : !pc__ink_along(im, sa, f.x) || !pc__ink_along(im, f.x, sb)) {
-                    if (!have_q || !pc__ink_along(im, sa, xq) || !pc__ink_along(im, xq, sb)) continue;
-                    f.x = xq;
+                    if (have_q && pc__ink_along(im, sa, xq) && pc__ink_along(im, xq, sb)) f.x = xq;
+                    else if (!dartlike || !pc__dart_apex_back(im, q[ci], sa, sb, &f.x)) continue;
                 }
             }
             for (t = 0; t < cs->n; t++) {

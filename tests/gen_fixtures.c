@@ -15,7 +15,8 @@
    panel a few mm away. Degradations: paper tint and texture, uneven light,
    blur, noise, small rotation, real JPEG artefacts (stb encode + decode).
 
-   Usage: gen_fixtures [OUTDIR]   (default fixtures) */
+   Usage: gen_fixtures [OUTDIR]   (default fixtures)
+          gen_fixtures --stress N OUTDIR   (N random sheets; make stress-eval) */
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image_write.h>
@@ -438,6 +439,8 @@ typedef struct SheetSpec {
 
 typedef struct Img { int w, h; float *v; } Img;
 
+static int stress_mode; /* gen_fixtures --stress */
+
 /* stamps a polyline (open or closed) into a max-darkness buffer */
 static void stamp(float *dark, int w, int h, const V *p, int n, int closed, double hw, double strength, const float *clip)
 {
@@ -685,6 +688,7 @@ static void write_sheet(const char *dir, const SheetSpec *S)
                 if (x < 0 || y < 0 || x >= w || y >= h || ddark[y * w + x] > 0.02) { bad = 1; break; }
             if (!bad) best = c;
         }
+        if (best < 0 && stress_mode) best = 0; /* a stress sheet: a click on the outline all the same */
         if (best < 0) die("no click position");
         {
             V t = vnorm(vsub(Q->out.p[(best + 3) % n], Q->out.p[(best - 3 + n) % n])), in = v2(-t.y, t.x);
@@ -747,16 +751,69 @@ static const SheetSpec sheets[] = {
     {"gen-multi", 111, 0, 0, 2.0, 0.6, 2.6, 233, 6, 0.05, 3.0, 0.15, 0.7, 60, 4,
      {PS("front", T_BODICE, 0.9, 0, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0), PS("sleeve", T_SLEEVE, 0.8, 0, 1, 1, 1, 1, 1, 0, 0, 0, 0, 12),
       PS("block", T_BLOCK, 0.8, 0, 1, 0, 1, 1, 1, 1, 1, 0, 1, 0), PS("pocket", T_POCKET, 0.8, 0, 0, 1, 0, 0, 1, 0, 1, 0, 1, 12)}},
+    /* found by make stress-eval (its sheet 34): a dart of 15 degrees whose
+       trace stops 23 px short of the apex, the legs' fits meeting 2 px past it */
+    {"gen-line-narrow-dart", 2034, 0, 0, 2.583, 0, 1.9932, 236.55, 7.538, 0.0807, 3.876, 0.2232, 0.9748, 0, 1,
+     {PS("block", T_BLOCK, 1.2716, 0, 2, 1, 1, 0, 0, 1, 1, 1, 0, 0)}},
     {"demo-sheet", 112, 0, 0, 2.0, 0, 2.8, 242, 3, 0.025, 1.8, 0.06, 0.6, 0, 3,
      {PS("front", T_BODICE, 0.95, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0), PS("sleeve", T_SLEEVE, 0.85, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 15),
       PS("pocket", T_POCKET, 0.9, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 15)}},
 };
 /* fields: name seed fill table ppm rot line_w paper tint_var texture noise illum blur jpeg_q n_panels */
 
+/* --stress N: N sheets of one or two panels with every parameter drawn at
+   random over the ranges the fixed sheets span (and a little past them), for
+   a robustness sweep (`make stress-eval`), not for the committed fixtures. */
+static uint64_t st_s;
+static double st_u(double a, double b)
+{
+    uint64_t z = (st_s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return a + (b - a) * (double)(z >> 11) / 9007199254740992.0;
+}
+static int st_i(int a, int b) { int v = a + (int)st_u(0, b - a + 1); return v > b ? b : v; }
+
+static void write_stress(const char *dir, int n)
+{
+    static char names[2][16] = {"a", "b"};
+    char sname[64];
+    int k;
+    for (k = 0; k < n; k++) {
+        SheetSpec S;
+        int j;
+        memset(&S, 0, sizeof S);
+        st_s = 0x5EED0000ull + (uint64_t)k;
+        snprintf(sname, sizeof sname, "stress-%03d", k);
+        S.name = sname; S.seed = 2000 + (uint64_t)k;
+        S.fill = st_u(0, 1) < 0.25; S.table = st_i(0, 1);
+        S.ppm = st_u(1.9, 2.7); S.rot_deg = st_u(0, 1) < 0.5 ? 0 : st_u(-3, 3);
+        S.line_w = S.fill ? 0 : st_u(1.8, 4.2);
+        S.paper = st_u(212, 244); S.tint_var = st_u(3, 10); S.texture = st_u(0.02, 0.09);
+        S.noise = st_u(1.5, 5); S.illum = st_u(0.05, 0.25); S.blur = st_u(0.5, 1.0);
+        S.jpeg_q = st_u(0, 1) < 0.3 ? st_i(45, 85) : 0;
+        S.n_panels = st_u(0, 1) < 0.3 ? 2 : 1;
+        for (j = 0; j < S.n_panels; j++) {
+            PanelSpec *P = &S.panels[j];
+            P->name = names[j]; P->tmpl = st_i(T_BLOCK, T_POCKET);
+            P->scale = P->tmpl == T_POCKET ? st_u(0.8, 1.3) : st_u(0.8, 1.5);
+            P->rot_deg = S.fill ? st_u(-6, 6) : 0;
+            P->n_darts = P->tmpl == T_POCKET ? 0 : st_i(0, 3);
+            P->ticks = st_i(0, 3); P->circles = S.fill ? 0 : st_i(0, 2);
+            P->grain = st_i(0, 1); P->text_in = st_i(0, 1); P->text_cross = S.fill ? 0 : st_i(0, 1);
+            P->seam = S.fill ? 0 : st_i(0, 1); P->fold = S.fill ? 0 : st_i(0, 1);
+            P->row = 0; P->gap_mm = j ? st_u(5, 25) : 0;
+        }
+        write_sheet(dir, &S);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "fixtures";
     size_t i;
+    if (argc > 3 && !strcmp(argv[1], "--stress")) { stress_mode = 1; write_stress(argv[3], atoi(argv[2])); return 0; }
     for (i = 0; i < sizeof sheets / sizeof sheets[0]; i++) write_sheet(dir, &sheets[i]);
     return 0;
 }

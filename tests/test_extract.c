@@ -101,8 +101,18 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
 {
     static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
                               "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
-                              "gen-line-thin.json"};
+                              "gen-line-thin.json", "gen-line-narrow-dart.json"};
     check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
+}
+
+/* A 15-degree dart whose trace stops 23 px short of the apex: the legs'
+   fits meet 2 px past it, off the ink, and the apex is taken back along
+   the bisector to where both legs reach it on the ink (before: the dart was
+   lost, Hausdorff 20.7 px). */
+TEST(a_narrow_dart_whose_trace_stops_short_keeps_its_apex)
+{
+    static const char *s[] = {"gen-line-narrow-dart.json"};
+    check_line_sheets(s, 1, 1);
 }
 
 /* FreeSewing sheets whose panels meet every target today (brian front and
