@@ -4086,6 +4086,20 @@ static pc__sidefit pc__side_fit(const pc_point *q, int n, int ci, int k1, int k2
     return f;
 }
 
+/* Both sides of a fit run straight: every fitted point within a px of its
+   side's line (a range reaching round the next corner does not). */
+static int pc__side_straight(const pc_point *q, int n, int ci, const pc__sidefit *f)
+{
+    int k;
+    for (k = f->k1; k <= f->k2; k++) {
+        pc_point a = q[((ci - k) % n + n) % n], b = q[(ci + k) % n];
+        pc_real ea = PC__MUL(a.x - f->ca.x, -f->da.y) + PC__MUL(a.y - f->ca.y, f->da.x);
+        pc_real eb = PC__MUL(b.x - f->cb.x, -f->db.y) + PC__MUL(b.y - f->cb.y, f->db.x);
+        if (pc_r_abs(ea) > PC_RI(1) || pc_r_abs(eb) > PC_RI(1)) return 0;
+    }
+    return 1;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
@@ -4209,8 +4223,16 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
                 lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
                 if (lm + 2 * w > f.k1) {
+                    int span;
                     if ((lm + 2 * w + 30) * 4 > n) continue;
-                    f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + 30);
+                    /* the sides beyond the merge zone, over 30 points or, where
+                       that runs round the next corner (a short dart's leg),
+                       fewer */
+                    for (span = 30; span >= 10; span -= 10) {
+                        f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + span);
+                        if (f.ok == 1 && pc__side_straight(q, n, ci, &f)) break;
+                    }
+                    if (span < 10) f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + 30);
                     ok = f.ok == 1;
                 }
                 if (ok) {   /* legs may curve (waistcoat darts): meet as quadratics */

@@ -755,6 +755,10 @@ static const SheetSpec sheets[] = {
        trace stops 23 px short of the apex, the legs' fits meeting 2 px past it */
     {"gen-line-narrow-dart", 2034, 0, 0, 2.583, 0, 1.9932, 236.55, 7.538, 0.0807, 3.876, 0.2232, 0.9748, 0, 1,
      {PS("block", T_BLOCK, 1.2716, 0, 2, 1, 1, 0, 0, 1, 1, 1, 0, 0)}},
+    /* make stress-eval's sheet 75: a short dart with a notch ring on a leg,
+       whose sides, fitted past the merge zone, ran round the mouth's corner */
+    {"gen-line-short-dart", 2075, 0, 0, 1.935, -0.1364, 2.1166, 243.11, 9.128, 0.0216, 3.796, 0.2273, 0.819, 0, 1,
+     {PS("bodice", T_BODICE, 0.8116, 0, 2, 3, 2, 1, 1, 1, 1, 0, 0, 0)}},
     {"demo-sheet", 112, 0, 0, 2.0, 0, 2.8, 242, 3, 0.025, 1.8, 0.06, 0.6, 0, 3,
      {PS("front", T_BODICE, 0.95, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0), PS("sleeve", T_SLEEVE, 0.85, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 15),
       PS("pocket", T_POCKET, 0.9, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 15)}},

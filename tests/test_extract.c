@@ -101,7 +101,7 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
 {
     static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
                               "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
-                              "gen-line-thin.json", "gen-line-narrow-dart.json"};
+                              "gen-line-thin.json", "gen-line-narrow-dart.json", "gen-line-short-dart.json"};
     check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
 }
 
@@ -112,6 +112,16 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
 TEST(a_narrow_dart_whose_trace_stops_short_keeps_its_apex)
 {
     static const char *s[] = {"gen-line-narrow-dart.json"};
+    check_line_sheets(s, 1, 1);
+}
+
+/* A short dart with a notch ring on a leg: its sides, fitted past the zone
+   where the legs' strokes merge over 30 points, ran round the corner at the
+   dart's mouth; they are fitted over fewer points where 30 do not run
+   straight (before: the apex 11 px short, a false dart, Hausdorff 7.8 px). */
+TEST(a_short_dart_is_fitted_on_its_legs_only)
+{
+    static const char *s[] = {"gen-line-short-dart.json"};
     check_line_sheets(s, 1, 1);
 }
 
@@ -434,6 +444,8 @@ int main(void)
     RUN(snake_in_a_radial_field_settles_on_the_target_circle);
     RUN(bad_input_gives_named_statuses);
     RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
+    RUN(a_narrow_dart_whose_trace_stops_short_keeps_its_apex);
+    RUN(a_short_dart_is_fitted_on_its_legs_only);
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
     RUN(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode);
