@@ -2442,9 +2442,13 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, i
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
     pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);
-    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : 1; /* 0 = eroded core */
+    /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
+    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : lab[i] ? 1 : 2;
     pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);        /* distance to the core */
-    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;
+    /* an opening lies inside the region: the chamfer counts the window's
+       border as a source, which would add a frame of r px along it (and
+       join a panel drawn near the border to it) */
+    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 && lab[i] != 2 ? 1 : 0;
 }
 
 /* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges

@@ -759,6 +759,10 @@ static const SheetSpec sheets[] = {
        whose sides, fitted past the merge zone, ran round the mouth's corner */
     {"gen-line-short-dart", 2075, 0, 0, 1.935, -0.1364, 2.1166, 243.11, 9.128, 0.0216, 3.796, 0.2273, 0.819, 0, 1,
      {PS("bodice", T_BODICE, 0.8116, 0, 2, 3, 2, 1, 1, 1, 1, 0, 0, 0)}},
+    /* make stress-eval's sheet 342: a panel drawn 5 px inside the rough
+       stage's window, where the opening's frame along the window joined it */
+    {"gen-line-near-border", 2342, 0, 1, 1.9831, 0.7602, 4.104, 214.59, 3.738, 0.0645, 2.304, 0.1986, 0.6533, 54, 1,
+     {PS("skirt", T_SKIRT, 1.2499, 0, 2, 1, 1, 0, 0, 1, 0, 0, 0, 0)}},
     {"demo-sheet", 112, 0, 0, 2.0, 0, 2.8, 242, 3, 0.025, 1.8, 0.06, 0.6, 0, 3,
      {PS("front", T_BODICE, 0.95, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0), PS("sleeve", T_SLEEVE, 0.85, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 15),
       PS("pocket", T_POCKET, 0.9, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 15)}},

@@ -298,6 +298,34 @@ TEST(clicks_within_10px_of_the_outline_give_the_same_outline)
     pct_sheet_free(&sh);
 }
 
+/* A skirt drawn 30-35 px from the sheet's edges: clicks near its lower
+   left corner put the top of the rough stage's window 5 px above its top
+   line. The opening there had added a frame along the window's border (its
+   distance transform counts the border as outside) that joined the line,
+   and the whole window came back as the panel (mean 63 px off before). */
+TEST(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window)
+{
+    pct_sheet sh; char err[256]; int w, h, k;
+    unsigned char *px;
+    double worst = 0;
+    const char *path = PCT_FIXTURES "gen-line-near-border.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    if (!px) { pct_sheet_free(&sh); return; }
+    for (k = 0; k <= 8; k++) {   /* the click and 2 px below it, by 0.25 px */
+        ex_result r = extract_at(&sh, 0, px, w, h, sh.panels[0].click.x, sh.panels[0].click.y + 0.25 * k);
+        CHECK(r.status == PC_OK, "click +%.2f: %s", 0.25 * k, pc_status_str((pc_status)r.status));
+        if (r.status != PC_OK) continue;
+        if (r.s.mean_sym > worst) worst = r.s.mean_sym;
+        CHECK(r.s.mean_sym <= 0.25 && r.s.hausdorff <= 3, "click +%.2f: mean %.3f hausdorff %.2f",
+              0.25 * k, r.s.mean_sym, r.s.hausdorff);
+    }
+    NOTE("9 clicks: worst mean %.3f", worst);
+    stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
 static unsigned char *blank(int w, int h, unsigned char v)
 {
     unsigned char *p = (unsigned char *)malloc((size_t)w * h);
@@ -452,5 +480,6 @@ int main(void)
     RUN(fitted_segments_never_loop);
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
+    RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     return TEST_SUMMARY();
 }

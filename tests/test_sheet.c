@@ -338,6 +338,44 @@ TEST(fill_sheets_every_piece_found_nothing_else)
     check_fill_sheet(&gmat, PCT_FIXTURES "gen-fill-mat.json", "gen-fill-mat");
 }
 
+/* Whole-sheet mode on every generated line sheet: each panel found, nothing
+   else, each within every target of the extraction issue (gen-line-rotated's
+   skirt came back as the rough window, 79 px off, before the opening's
+   window-border frame was removed; gen-line-near-border is that case). */
+TEST(generated_line_sheets_every_panel_found_within_the_targets)
+{
+    static const char *s[] = {"gen-line-block", "gen-line-bodice", "gen-line-jpeg", "gen-line-notches",
+                              "gen-line-rotated", "gen-line-seam-near", "gen-line-thick", "gen-line-thin",
+                              "gen-line-narrow-dart", "gen-line-short-dart", "gen-line-near-border"};
+    int k, i, scored = 0, within = 0, total = 0;
+    for (k = 0; k < (int)(sizeof s / sizeof *s); k++) {
+        Run R;
+        char path[256];
+        memset(&R, 0, sizeof R);
+        snprintf(path, sizeof path, PCT_FIXTURES "%s.json", s[k]);
+        run_sheet(&R, path);
+        check_found(&R, s[k]);
+        total += R.sh.n_panels;
+        for (i = 0; !SEEDS_ONLY && R.st == PC_OK && i < R.sh.n_panels; i++) {
+            pct_score sc;
+            int ok;
+            if (R.pair[i] < 0) continue;
+            if (pct_score_panel(&R.sh.panels[i], R.pp[R.pair[i]].outline, R.pp[R.pair[i]].n_outline, NULL, 0, &sc)) continue;
+            scored++;
+            ok = sc.mean_sym <= 0.25 && sc.p95_sym <= 0.75 && sc.hausdorff <= 3.0;
+            within += ok;
+            NOTE("%-22s %-8s mean %.3f px  p95 %.3f  hausdorff %.2f", s[k], R.sh.panels[i].name, sc.mean_sym,
+                 sc.p95_sym, sc.hausdorff);
+            CHECK(ok, "%s %s: mean %.3f p95 %.3f hausdorff %.2f", s[k], R.sh.panels[i].name, sc.mean_sym,
+                  sc.p95_sym, sc.hausdorff);
+        }
+        run_free(&R);
+    }
+    if (SEEDS_ONLY) { NOTE("fixed build: extraction accuracy is asserted in the float build"); return; }
+    NOTE("%d panels, %d scored, %d within every target", total, scored, within);
+    CHECK(scored == total, "%d of %d scored", scored, total);
+}
+
 /* Whole-sheet mode on the fill sheets: each piece scored against its truth
    (the same pipeline as a click, seeded by the sheet): pieces within every
    target of the extraction issue (mean <= 0.25, p95 <= 0.75, Hausdorff <= 3
@@ -383,6 +421,7 @@ int main(void)
     RUN(caps_and_bad_arguments);
     RUN(fill_sheets_every_piece_found_nothing_else);
     RUN(fill_sheets_pieces_within_the_targets_in_sheet_mode);
+    RUN(generated_line_sheets_every_panel_found_within_the_targets);
     run_free(&charlie);
     run_free(&gen);
     run_free(&bfill);
