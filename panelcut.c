@@ -2529,9 +2529,13 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, i
     size_t i, n = (size_t)w * h;
     int r3 = 3 * r;
     pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);
-    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : 1; /* 0 = eroded core */
+    /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
+    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : lab[i] ? 1 : 2;
     pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);        /* distance to the core */
-    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;
+    /* an opening lies inside the region: the chamfer counts the window's
+       border as a source, which would add a frame of r px along it (and
+       join a panel drawn near the border to it) */
+    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 && lab[i] != 2 ? 1 : 0;
 }
 
 /* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges
@@ -4173,12 +4177,45 @@ static pc__sidefit pc__side_fit(const pc_point *q, int n, int ci, int k1, int k2
     return f;
 }
 
+/* Both sides of a fit run straight: every fitted point within a px of its
+   side's line (a range reaching round the next corner does not). */
+static int pc__side_straight(const pc_point *q, int n, int ci, const pc__sidefit *f)
+{
+    int k;
+    for (k = f->k1; k <= f->k2; k++) {
+        pc_point a = q[((ci - k) % n + n) % n], b = q[(ci + k) % n];
+        pc_real ea = PC__MUL(a.x - f->ca.x, -f->da.y) + PC__MUL(a.y - f->ca.y, f->da.x);
+        pc_real eb = PC__MUL(b.x - f->cb.x, -f->db.y) + PC__MUL(b.y - f->cb.y, f->db.x);
+        if (pc_r_abs(ea) > PC_RI(1) || pc_r_abs(eb) > PC_RI(1)) return 0;
+    }
+    return 1;
+}
+
 typedef struct pc__cornerset {
     pc__corner *c; int n, cap;
 } pc__cornerset;
 
 /* Finds corners, snaps each to its sides' intersection, splices them into
    the contour (the paper's b_i -> q_p -> b_j for darts) and marks darts. */
+/* A narrow dart's legs, fitted outside the zone where their strokes merge,
+   meet a little past the apex when a fit tilts (at 15 degrees a tilt of 0.1
+   degree moves the meeting point 1 px along the bisector) and the splice
+   then leaves the ink there. The apex is on the bisector: from *x back
+   towards the trace's turn c, the first point both legs reach on the ink. */
+static int pc__dart_apex_back(const pc__img *im, pc_point c, pc_point sa, pc_point sb, pc_point *x)
+{
+    pc_real len = pc__hypot(x->x - c.x, x->y - c.y), t;
+    pc_point y;
+    if (len <= PC_RQ(1, 2)) return 0;
+    for (t = len - PC_RQ(1, 2); t > 0; t -= PC_RQ(1, 2)) {
+        pc_real f = PC__DIV(t, len);
+        y.x = c.x + PC__MUL(f, x->x - c.x);
+        y.y = c.y + PC__MUL(f, x->y - c.y);
+        if (pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) { *x = y; return 1; }
+    }
+    return 0;
+}
+
 static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, const pc__img *im,
                                        pc_real line_w, pc_real round_r, const pc_extract_params *p,
                                        pc__cornerset *cs)
@@ -4277,8 +4314,16 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 c2 = PC_RI(1) - s2; tanh2 = s2 > 0 ? pc_r_sqrt(PC__DIV(s2, c2)) : 0;
                 lm = tanh2 > PC_RQ(1, 100) ? pc_r_round(PC__DIV(PC_RI(w), 2 * tanh2)) : 200;
                 if (lm + 2 * w > f.k1) {
+                    int span;
                     if ((lm + 2 * w + 30) * 4 > n) continue;
-                    f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + 30);
+                    /* the sides beyond the merge zone, over 30 points or, where
+                       that runs round the next corner (a short dart's leg),
+                       fewer */
+                    for (span = 30; span >= 10; span -= 10) {
+                        f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + span);
+                        if (f.ok == 1 && pc__side_straight(q, n, ci, &f)) break;
+                    }
+                    if (span < 10) f = pc__side_fit(q, n, ci, lm + 2 * w, lm + 2 * w + 30);
                     ok = f.ok == 1;
                 }
                 if (ok) {   /* legs may curve (waistcoat darts): meet as quadratics */
@@ -4306,8 +4351,8 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 pc_point sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
                 if (f.cang <= cside ? !pc__ink_gap(im, sa, sb, f.k1)
                                   : !pc__ink_along(im, sa, f.x) || !pc__ink_along(im, f.x, sb)) {
-                    if (!have_q || !pc__ink_along(im, sa, xq) || !pc__ink_along(im, xq, sb)) continue;
-                    f.x = xq;
+                    if (have_q && pc__ink_along(im, sa, xq) && pc__ink_along(im, xq, sb)) f.x = xq;
+                    else if (!dartlike || !pc__dart_apex_back(im, q[ci], sa, sb, &f.x)) continue;
                 }
             }
             for (t = 0; t < cs->n; t++) {

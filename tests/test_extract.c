@@ -101,8 +101,28 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
 {
     static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
                               "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
-                              "gen-line-thin.json"};
+                              "gen-line-thin.json", "gen-line-narrow-dart.json", "gen-line-short-dart.json"};
     check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
+}
+
+/* A 15-degree dart whose trace stops 23 px short of the apex: the legs'
+   fits meet 2 px past it, off the ink, and the apex is taken back along
+   the bisector to where both legs reach it on the ink (before: the dart was
+   lost, Hausdorff 20.7 px). */
+TEST(a_narrow_dart_whose_trace_stops_short_keeps_its_apex)
+{
+    static const char *s[] = {"gen-line-narrow-dart.json"};
+    check_line_sheets(s, 1, 1);
+}
+
+/* A short dart with a notch ring on a leg: its sides, fitted past the zone
+   where the legs' strokes merge over 30 points, ran round the corner at the
+   dart's mouth; they are fitted over fewer points where 30 do not run
+   straight (before: the apex 11 px short, a false dart, Hausdorff 7.8 px). */
+TEST(a_short_dart_is_fitted_on_its_legs_only)
+{
+    static const char *s[] = {"gen-line-short-dart.json"};
+    check_line_sheets(s, 1, 1);
 }
 
 /* FreeSewing sheets whose panels meet every target today (brian front and
@@ -278,6 +298,34 @@ TEST(clicks_within_10px_of_the_outline_give_the_same_outline)
     pct_sheet_free(&sh);
 }
 
+/* A skirt drawn 30-35 px from the sheet's edges: clicks near its lower
+   left corner put the top of the rough stage's window 5 px above its top
+   line. The opening there had added a frame along the window's border (its
+   distance transform counts the border as outside) that joined the line,
+   and the whole window came back as the panel (mean 63 px off before). */
+TEST(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window)
+{
+    pct_sheet sh; char err[256]; int w, h, k;
+    unsigned char *px;
+    double worst = 0;
+    const char *path = PCT_FIXTURES "gen-line-near-border.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    if (!px) { pct_sheet_free(&sh); return; }
+    for (k = 0; k <= 8; k++) {   /* the click and 2 px below it, by 0.25 px */
+        ex_result r = extract_at(&sh, 0, px, w, h, sh.panels[0].click.x, sh.panels[0].click.y + 0.25 * k);
+        CHECK(r.status == PC_OK, "click +%.2f: %s", 0.25 * k, pc_status_str((pc_status)r.status));
+        if (r.status != PC_OK) continue;
+        if (r.s.mean_sym > worst) worst = r.s.mean_sym;
+        CHECK(r.s.mean_sym <= 0.25 && r.s.hausdorff <= 3, "click +%.2f: mean %.3f hausdorff %.2f",
+              0.25 * k, r.s.mean_sym, r.s.hausdorff);
+    }
+    NOTE("9 clicks: worst mean %.3f", worst);
+    stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
 static unsigned char *blank(int w, int h, unsigned char v)
 {
     unsigned char *p = (unsigned char *)malloc((size_t)w * h);
@@ -424,11 +472,14 @@ int main(void)
     RUN(snake_in_a_radial_field_settles_on_the_target_circle);
     RUN(bad_input_gives_named_statuses);
     RUN(generated_line_panels_meet_the_accuracy_targets_with_their_darts);
+    RUN(a_narrow_dart_whose_trace_stops_short_keeps_its_apex);
+    RUN(a_short_dart_is_fitted_on_its_legs_only);
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
     RUN(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode);
     RUN(fitted_segments_never_loop);
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
+    RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     return TEST_SUMMARY();
 }
