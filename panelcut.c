@@ -8112,7 +8112,7 @@ typedef struct pc__sheet_job {
     const pc_image *img;
     const pc__sheet *s;
     const pc__seed *sd;
-    int fill, max_run, seeds_only, n, stop;
+    int fill, max_run, seeds_only, n;
     pc_extract_params ep;
     const pc_allocator *al;
     pc_allocator out_alloc;
@@ -8134,7 +8134,7 @@ static void pc__sheet_job_run(void *ctx, int i)
     memset(bx, 0, sizeof *bx);
     memset(&J->pans[i], 0, sizeof J->pans[i]);
     if (J->ep.progress && J->ep.progress(J->ep.progress_user, PC_STAGE_SHEET, i, J->n)) {
-        J->st[i] = PC_ERR_CANCELLED; J->stop = 1; return;
+        J->st[i] = PC_ERR_CANCELLED; return;
     }
     for (tries = 0; tries < 10; tries++) {
         pc_point ck;
@@ -8154,7 +8154,7 @@ static void pc__sheet_job_run(void *ctx, int i)
             return;
         }
         last = pc_extract_panel(J->img, ck, &J->ep, J->al, &pn);
-        if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { J->st[i] = last; J->stop = 1; return; }
+        if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { J->st[i] = last; return; }
         if (last != PC_OK) continue;
         bx0 = bx1 = pn.boundary[0].x; by0 = by1 = pn.boundary[0].y;
         for (j = 1; j < pn.n_boundary; j++) {
@@ -8410,12 +8410,16 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
         job.ep.px_per_mm = scale;
         job.ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
         job.al = al; job.out_alloc = m.a; job.seeds_only = p.seeds_only; job.n = nseed;
-        job.pans = pans; job.boxes = boxes; job.stop = 0;
+        job.pans = pans; job.boxes = boxes;
         job.st = (pc_status *)pc__alloc_n(&m, (size_t)nseed, sizeof *job.st);
         if (!job.st) { st = PC_ERR_NOMEM; goto fail; }
         for (i = 0; i < nseed; i++) job.st[i] = PC_ERR_CANCELLED;   /* not run */
         if (p.parallel.run) p.parallel.run(p.parallel.user, nseed, pc__sheet_job_run, &job);
-        else for (i = 0; i < nseed && !job.stop; i++) pc__sheet_job_run(&job, i);
+        else   /* in turn: the first cancel or lack of memory ends the run */
+            for (i = 0; i < nseed; i++) {
+                pc__sheet_job_run(&job, i);
+                if (job.st[i] == PC_ERR_CANCELLED || job.st[i] == PC_ERR_NOMEM) break;
+            }
         for (i = 0; i < nseed; i++)   /* a cancel or no memory in any job fails the call */
             if (job.st[i] == PC_ERR_CANCELLED || job.st[i] == PC_ERR_NOMEM) { st = job.st[i]; break; }
         if (i < nseed) {
