@@ -31,6 +31,7 @@
 #include <functional>
 #include <string>
 #include <vector>
+#include "bench_timing.hpp"
 
 /* ---- the sheet: bench_sheet_gen.h (bench_kernels.c's generator) --------- */
 #include "bench_sheet_gen.h"
@@ -52,20 +53,7 @@ static void make_blob(cv::Mat &mask)
     cv::fillPoly(mask, polys, cv::Scalar(255), cv::LINE_8);
 }
 
-/* ---- timing ------------------------------------------------------------- */
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-static double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
+/* ---- results (timing: bench_timing.hpp) -------------------------------- */
 struct Result {
     std::string kernel, target_key;
     int size;

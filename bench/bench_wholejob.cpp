@@ -29,19 +29,8 @@
 #include <cstring>
 #include <ctime>
 #include <vector>
+#include "bench_timing.hpp"
 
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-static double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 struct pc_times { double decode, sheet, total; int panels; };
 struct cv_times { double decode, gradient, gauss8, canny, total; };
