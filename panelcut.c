@@ -3786,6 +3786,143 @@ static void pc__refine_despike(pc_point *p, int n)
     }
 }
 
+/* Unit direction from a to b, 0 when they coincide; *len gets |b - a|. */
+static pc_point pc__unit(pc_point a, pc_point b, pc_real *len)
+{
+    pc_point u; pc_real l = pc__hypot(b.x - a.x, b.y - a.y);
+    u.x = 0; u.y = 0;
+    if (len) *len = l;
+    if (l > 0) { u.x = PC__DIV(b.x - a.x, l); u.y = PC__DIV(b.y - a.y, l); }
+    return u;
+}
+
+/* Cubic Hermite from a (tangent ta) to b (tangent tb), both scaled by len;
+   taken from a, whose step to b is short (saturating in the fixed build:
+   a curve bulging past 32767 px at the image's edge). */
+static pc_point pc__hermite(pc_point a, pc_point ta, pc_point b, pc_point tb, pc_real len, pc_real t)
+{
+    pc_real t2 = PC__MUL(t, t), t3 = PC__MUL(t2, t);
+    pc_real h01 = 3 * t2 - 2 * t3;
+    pc_real h10 = PC__MUL(t3 - 2 * t2 + t, len), h11 = PC__MUL(t3 - t2, len);
+    pc_point r;
+    r.x = pc_r_add(a.x, PC__MUL(h01, b.x - a.x) + PC__MUL(h10, ta.x) + PC__MUL(h11, tb.x));
+    r.y = pc_r_add(a.y, PC__MUL(h01, b.y - a.y) + PC__MUL(h10, ta.y) + PC__MUL(h11, tb.y));
+    return r;
+}
+
+/* Whether p[k-f..k] lie within 0.3 px of their chord (indices mod n). */
+static int pc__run_straight(const pc_point *p, int n, int k, int f)
+{
+    pc_point a = p[((k - f) % n + n) % n], b = p[((k % n) + n) % n];
+    pc_real l = pc__hypot(b.x - a.x, b.y - a.y);
+    int q;
+    if (l < PC_RI(f) / 2) return 0;
+    for (q = k - f + 1; q < k; q++)
+        if (pc__chord_dist(a, b, l, p[((q % n) + n) % n]) > PC_RQ(3, 10)) return 0;
+    return 1;
+}
+
+/* A short bump out of a smooth run (a letter, an arrow head or a notch
+   touching the line pulls the stroke's centroid towards its own ink for a
+   few px): where the runs either side are straight, agree in direction
+   (within 20 degrees) and the points between them leave the smooth curve
+   joining them (a cubic Hermite on the runs' tangents) and both runs'
+   lines by 0.8 px (fully; from 0.4 px in part) up to a line width + 2.5 px,
+   those points go back on that curve. A drawn cutting line has no such
+   feature: its corners turn the runs, and a dart or notch cut goes deeper.
+   Spans up to 12 line widths (24 px at least). */
+
+/* How far (0..1) the points between p[i] and p[i + s] are to move onto the
+   Hermite from p[i] to p[i + s]; -1 where the far run is not straight or
+   does not carry on the near one. */
+static pc_real pc__bump_weight(const pc_point *p, int n, int i, int s, int f, int smax, pc_real dmax,
+                               pc_point d1, pc_point *d2o, pc_real *lco)
+{
+    pc_point a = p[i], b = p[(i + s) % n], d2, c;
+    pc_real lc, l2, worst = 0, off = 0, agree = PC_RQ(94, 100), al, bl;
+    int q;
+    if (!pc__run_straight(p, n, i + s + f, f)) return -PC_RI(1);
+    d2 = pc__unit(b, p[(i + s + f) % n], &l2);
+    c = pc__unit(a, b, &lc);
+    if (lc <= 0 || lc > PC_RI(smax)) return -PC_RI(1);
+    if (PC__MUL(d1.x, d2.x) + PC__MUL(d1.y, d2.y) < agree ||
+        PC__MUL(d1.x, c.x) + PC__MUL(d1.y, c.y) < agree ||
+        PC__MUL(d2.x, c.x) + PC__MUL(d2.y, c.y) < agree) return -PC_RI(1);
+    {   /* and the far run goes on where the near one would (as far as their
+           turn takes it): a run stepped sideways onto a parallel stroke (a
+           letter's stem) is no return */
+        pc_real turn = pc_r_abs(PC__MUL(d1.x, d2.y) - PC__MUL(d1.y, d2.x));
+        pc_real slack = PC_RQ(1, 2) + PC__MUL(lc, turn);
+        if (pc_r_abs(PC__MUL(d1.x, b.y - a.y) - PC__MUL(d1.y, b.x - a.x)) > slack ||
+            pc_r_abs(PC__MUL(d2.x, b.y - a.y) - PC__MUL(d2.y, b.x - a.x)) > slack) return -PC_RI(1);
+    }
+    /* off both runs' lines (a corner turning less than 20 degrees keeps its
+       points on them); where no point is 0.4 px off, nothing moves */
+    for (q = 1; q < s; q++) {
+        pc_point z = p[(i + q) % n];
+        pc_real e1 = pc_r_abs(PC__MUL(d1.x, z.y - a.y) - PC__MUL(d1.y, z.x - a.x));
+        pc_real e2 = pc_r_abs(PC__MUL(d2.x, z.y - b.y) - PC__MUL(d2.y, z.x - b.x));
+        if (e2 < e1) e1 = e2;
+        if (e1 > off) off = e1;
+    }
+    *d2o = d2; *lco = lc;
+    if (off <= PC_RQ(4, 10)) return 0;
+    /* and off the curve joining the runs */
+    for (q = 1; q < s && worst <= dmax; q++) {
+        pc_point z = p[(i + q) % n];
+        pc_real best = PC_REAL_MAX;
+        int k, ns = 2 * s;
+        for (k = 0; k <= ns; k++) {
+            pc_point h = pc__hermite(a, d1, b, d2, lc, PC_RQ(k, ns));
+            pc_real dd = pc__hypot(z.x - h.x, z.y - h.y);
+            if (dd < best) best = dd;
+        }
+        if (best > worst) worst = best;
+    }
+    /* the move ramps in from 0.4 to 0.8 px off (and out over the last
+       0.5 px below dmax), so no threshold decides a point's place (the two
+       builds differ in the last bits) */
+    al = PC__DIV((worst < off ? worst : off) - PC_RQ(4, 10), PC_RQ(4, 10));
+    bl = PC__DIV(dmax - worst, PC_RQ(1, 2));
+    if (al > PC_RI(1)) al = PC_RI(1);
+    if (bl < al) al = bl;
+    if (al < 0) al = 0;
+    return al;
+}
+
+static void pc__refine_debump(pc_point *p, int n, pc_real line_w)
+{
+    int f = pc_r_round(line_w) + 2, smax = pc_r_round(PC__MUL(line_w, PC_RI(12))), i, s, q;
+    pc_real dmax = line_w + PC_RQ(5, 2);
+    if (f < 4) f = 4;
+    if (smax < 24) smax = 24;
+    if (n < 4 * (smax + 2 * f)) return;
+    for (i = 0; i < n; i++) {
+        pc_point d1, d2, bd2, a = p[i];
+        pc_real l1, lc, blc = 0, al, best = -PC_RI(1);
+        int s0 = 0, bs = 0;
+        if (!pc__run_straight(p, n, i, f)) continue;
+        d1 = pc__unit(p[(i - f + n) % n], a, &l1);
+        bd2 = d1;
+        /* the first span whose far run is straight and carries on, and the
+           next f spans (where the far run's test flips from one build to
+           the other at the bump's end, both builds see the same best) */
+        for (s = 2; s <= smax && (!s0 || s <= s0 + f); s++) {
+            al = pc__bump_weight(p, n, i, s, f, smax, dmax, d1, &d2, &lc);
+            if (al < 0) continue;
+            if (!s0) s0 = s;
+            if (al > best) { best = al; bs = s; bd2 = d2; blc = lc; }
+        }
+        if (!s0) continue;
+        for (q = 1; q < bs && best > 0; q++) {
+            pc_point h = pc__hermite(a, d1, p[(i + bs) % n], bd2, blc, PC_RQ(q, bs)), *z = &p[(i + q) % n];
+            z->x += PC__MUL(best, h.x - z->x);
+            z->y += PC__MUL(best, h.y - z->y);
+        }
+        i += (best > 0 ? bs : s0) - 1;   /* the next span starts at this one's end */
+    }
+}
+
 /* ==== corners and darts (Sec. 2, dart steps 1-7, and beyond) ============
    The paper finds dart legs as Hough lines inside z that meet at a small
    angle near a Harris corner, and splices b_i -> q_p -> b_j into z. Here a
@@ -4293,6 +4430,18 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
             /* the true corner lies inside the traced polygon exactly when the
                panel's corner is concave (the trace rounds it outwards) */
             concave = pc__inside(q, n, f.x);
+            if (pc__hypot(f.x.x - q[ci].x, f.x.y - q[ci].y) < PC_RQ(1, 2)) {
+                /* on the trace itself (a spliced dart's apex): the even-odd
+                   test is a coin toss there. Test 1 px on, past the turn
+                   (away from the middle of its sides): inside the polygon
+                   beyond a concave turn, outside beyond a convex one */
+                pc_point sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n], mid, u, pt;
+                pc_real lu;
+                mid.x = (sa.x + sb.x) / 2; mid.y = (sa.y + sb.y) / 2;
+                u = pc__unit(mid, f.x, &lu);
+                pt.x = f.x.x + u.x; pt.y = f.x.y + u.y;
+                if (lu > 0) concave = pc__inside(q, n, pt);
+            }
             if (f.cang <= PC_RQ(1, 2)) {
                 /* ... and so on the side the trace's own turn says: where
                    not, a side's fit reached into the rounding (a shadow or
@@ -5321,7 +5470,7 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     c[3] = z[m - 1];
     for (i = 0; i < 4; i++) best[i] = pc__wp_make(0, 0);
     for (r = 0, stall = 0; r < PC__BZ_ROUNDS && stall < 3; r++) {
-        pc__w e = 0;
+        pc__w e = 0, sum = 0;
         int wi = -1, it;
         pc__bz_solve(z, t, m, tan0, tan3, ext, r > 0, c);
         for (i = 1; i < m - 1; i++) {
@@ -5339,8 +5488,13 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
             }
             pc__bz_eval(c, t[i], &p, NULL, NULL);
             d = pc__wp_len(pc__wp_sub(p, z[i]));
+            sum += d;
             if (d > e) { e = d; wi = i; }
         }
+        /* a segment's error is also 4 times its mean distance: a long one
+           within err_max of z everywhere can still lie err_max off it
+           all along (a cubic across a straight run and a bend) */
+        if (m > 2 && 4 * (sum / (m - 2)) > e) e = 4 * (sum / (m - 2));
         if (best_err < 0 || e < best_err) {
             stall = best_err >= 0 && e > best_err - best_err / 64 ? stall + 1 : 0;
             best_err = e;
@@ -6013,7 +6167,7 @@ static pc_status pc__refine_stage(pc__mem *m, const pc__img *im, pc_real line_w,
     pc_point *tmp = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *tmp);
     if (!tmp) return PC_ERR_NOMEM;
     *refined = pc__refine_points(im, pts, n, line_w, PC_RI(pc_r_round(line_w) + 2), tmp);
-    if (im->kind == PC_EDGE_LINE) pc__refine_despike(pts, n);
+    if (im->kind == PC_EDGE_LINE) { pc__refine_despike(pts, n); pc__refine_debump(pts, n, line_w); }
     pc__free(m, tmp);
     return PC_OK;
 }

@@ -78,7 +78,15 @@
        its first (last) points or its chord makes a hook behind its end
        (both invisible to the pointwise error): such a fit counts as failed
        (the hook only when the handle is longer than err_max) and the
-       segment is split.
+       segment is split. A segment's error is the larger of its largest
+       distance and 4 times its mean distance, so a fit is within err_max
+       everywhere and within err_max / 4 on average (a cubic across a long
+       straight run and into a bend can otherwise lie err_max off the whole
+       run).
+     - Bumps. Where a label's letter, an arrow head or a notch tick touches
+       a drawn line, the stroke's centroid follows its ink for a few px;
+       such a short bump out of a run that carries on straight goes back on
+       the curve joining the runs either side (line mode).
      - Threads. The library makes none; pc_find_panels hands its panels'
        extractions to a caller's "parallel for" (pc_parallel) when given one.
      - Line or fill is decided in a 41 px box at the click: a stroke fills
@@ -165,7 +173,9 @@
             cut straight across (the same in the fixed build), deep snips
             too, AUTO trying the other edge kind when a trace cannot close,
             graded arcs
-            that keep their end directions (pc_panel_warp).
+            that keep their end directions (pc_panel_warp), bumps where
+            text or an arrow head touches a line taken out, Bezier
+            segments within err_max / 4 on average.
 
    License: MIT (see the end of this file).
 */
@@ -613,8 +623,9 @@ PCDEF void pc_dart_set_free(pc_dart_set *s);
 /* Cubic Bezier fit of a closed polyline (eqs. 10-15, steps a-h) with
    chord-length parameters and Newton re-parameterisation: breakpoints at the
    given indices (corners, dart points) stay; more are inserted at the worst
-   point until every point is within err_max (px, 0 = 0.5), then inserted
-   ones that are not needed are dropped again. Joins at inserted breakpoints
+   point until every point is within err_max (px, 0 = 0.5) and each
+   segment's mean distance within err_max / 4, then inserted ones that are
+   not needed are dropped again. Joins at inserted breakpoints
    are tangent-continuous (unless the data turns by more than ~45 degrees
    there); given breakpoints are sharp corners with free tangents.
    pts[0..n-1] is closed (first point not repeated); duplicate points are

@@ -763,6 +763,13 @@ static const SheetSpec sheets[] = {
        stage's window, where the opening's frame along the window joined it */
     {"gen-line-near-border", 2342, 0, 1, 1.9831, 0.7602, 4.104, 214.59, 3.738, 0.0645, 2.304, 0.1986, 0.6533, 54, 1,
      {PS("skirt", T_SKIRT, 1.2499, 0, 2, 1, 1, 0, 0, 1, 0, 0, 0, 0)}},
+    /* make stress-eval's sheet 200 (its parameters in full: rounded, the
+       sheet no longer shows it): a notch tick across a slanted line, the
+       refined outline running 3 px out along the tick over a few points */
+    {"gen-line-tick-spike", 2200, 0, 0, 2.618348861822688, -2.3508337240594179, 4.1173822008125889, 233.27773820247464,
+     7.180829495980154, 0.082283848644998658, 3.7619172274920838, 0.064280352678336899, 0.78564301898661748, 70, 2,
+     {PS("a", T_BLOCK, 1.3400302769351642, 0, 1, 1, 2, 0, 1, 0, 1, 1, 0, 0),
+      PS("b", T_BODICE, 1.300713034704023, 0, 0, 3, 0, 1, 1, 0, 0, 0, 0, 17.311134318342205)}},
     {"demo-sheet", 112, 0, 0, 2.0, 0, 2.8, 242, 3, 0.025, 1.8, 0.06, 0.6, 0, 3,
      {PS("front", T_BODICE, 0.95, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0), PS("sleeve", T_SLEEVE, 0.85, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 15),
       PS("pocket", T_POCKET, 0.9, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 15)}},

@@ -79,12 +79,13 @@ static void bez_d(const pc_bezier *b, double t, double *x, double *y)
 }
 
 #define STEPS 400
-/* largest distance from pts to the chain (dense polyline of it) */
-static double chain_max_dist(const pc_point *pts, int n, const pc_bezier *s, int ns)
+/* largest distance from pts to the chain (dense polyline of it); *mean, when
+   given, the mean distance */
+static double chain_dist(const pc_point *pts, int n, const pc_bezier *s, int ns, double *mean)
 {
     int m = ns * STEPS, i, j, j0 = 0;
     double *xs = (double *)malloc(sizeof(double) * (size_t)m), *ys = (double *)malloc(sizeof(double) * (size_t)m);
-    double worst = 0;
+    double worst = 0, sum = 0;
     for (i = 0; i < ns; i++)
         for (j = 0; j < STEPS; j++) bez_d(&s[i], (double)j / STEPS, &xs[i * STEPS + j], &ys[i * STEPS + j]);
     for (i = 0; i < n; i++) {
@@ -111,10 +112,13 @@ static double chain_max_dist(const pc_point *pts, int n, const pc_bezier *s, int
         }
         j0 = jb;
         if (best > worst) worst = best;
+        sum += best;
     }
     free(xs); free(ys);
+    if (mean) *mean = n > 0 ? sum / n : 0;
     return worst;
 }
+static double chain_max_dist(const pc_point *pts, int n, const pc_bezier *s, int ns) { return chain_dist(pts, n, s, ns, NULL); }
 
 static int chain_closed_exactly(const pc_bezier *s, int ns)
 {
@@ -251,6 +255,33 @@ TEST(exact_cubic_shape_is_recovered)
     CHECK(me < 0.05, "max_error %.5f", me);
     CHECK(dense < 0.05, "dense %.5f", dense);
     CHECK(cd < 0.5, "control point distance %.4f", cd);
+    free(s);
+}
+
+/* A stadium (straight sides 800 px, ends of radius 150) with no breaks
+   given: one cubic across a straight run and into a bend can keep within
+   err_max of every point and still lie err_max off the whole run. A
+   segment's error counts 4 times its mean distance too, so the fit stays
+   within err_max / 4 on average (before: a mean of 0.137 px at 0.5). */
+TEST(a_long_run_into_a_bend_fits_within_a_quarter_of_err_max_on_average)
+{
+    int n = 0, i, ns, side;
+    double me, dense, mean = 0;
+    pc_bezier *s;
+    for (side = 0; side < 2; side++) {
+        double sg = side ? -1 : 1;
+        for (i = 0; i < 1600; i++) g_pts[n++] = P(500 - sg * (400 - i * 0.5), 300 - sg * 150);
+        for (i = 0; i < 942; i++) {
+            double a = -PI / 2 + i * (PI / 942.0);
+            g_pts[n++] = P(500 + sg * (400 + 150 * cos(a)), 300 + sg * 150 * sin(a));
+        }
+    }
+    s = fit(g_pts, n, NULL, 0, 0.5, &ns, &me, &dense);
+    if (!s) return;
+    chain_dist(g_pts, n, s, ns, &mean);
+    NOTE("stadium, %d points: %d segments, max %.3f px, mean %.4f px", n, ns, dense, mean);
+    CHECK(mean <= 0.5 / 4, "mean distance %.4f px", mean);
+    CHECK(ns <= 16, "segments %d", ns);
     free(s);
 }
 
@@ -429,6 +460,7 @@ int main(void)
     RUN(circle_r100_fits_within_half_px_with_few_smooth_segments);
     RUN(square_with_corner_breaks_keeps_exact_corners_and_straight_sides);
     RUN(exact_cubic_shape_is_recovered);
+    RUN(a_long_run_into_a_bend_fits_within_a_quarter_of_err_max_on_average);
     RUN(rounded_rectangle_fits_within_half_px);
     RUN(wavy_curve_fits_within_half_px);
     RUN(tighter_err_max_needs_more_segments);

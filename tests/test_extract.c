@@ -101,7 +101,8 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
 {
     static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
                               "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
-                              "gen-line-thin.json", "gen-line-narrow-dart.json", "gen-line-short-dart.json"};
+                              "gen-line-thin.json", "gen-line-narrow-dart.json", "gen-line-short-dart.json",
+                              "gen-line-tick-spike.json"};
     check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
 }
 
@@ -123,6 +124,65 @@ TEST(a_short_dart_is_fitted_on_its_legs_only)
 {
     static const char *s[] = {"gen-line-short-dart.json"};
     check_line_sheets(s, 1, 1);
+}
+
+/* A notch tick across a slanted line pulled the refined outline 3 px out
+   along the tick over a few points, too wide for the one-point despike; a
+   short bump out of a straight run whose far side carries straight on goes
+   back on the run (before: Hausdorff 3.42 px). */
+TEST(a_notch_tick_across_the_line_leaves_no_spike)
+{
+    pct_sheet sh; char err[256]; int w, h;
+    unsigned char *px;
+    ex_result r;
+    const char *path = PCT_FIXTURES "gen-line-tick-spike.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    if (!px) { pct_sheet_free(&sh); return; }
+    r = extract_at(&sh, 0, px, w, h, sh.panels[0].click.x, sh.panels[0].click.y);
+    CHECK(r.status == PC_OK, "%s", pc_status_str((pc_status)r.status));
+    if (r.status == PC_OK) {
+        NOTE("mean %.3f p95 %.3f hausdorff %.2f", r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+        CHECK(r.s.hausdorff <= 1.5, "hausdorff %.2f", r.s.hausdorff);
+        CHECK(r.s.mean_sym <= 0.1, "mean %.3f", r.s.mean_sym);
+    }
+    stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
+/* Seeds where whole-sheet mode clicks: a label's letter stem running 2 px
+   beside the line (charlie-m36-multi1 backPocketFacing) and a grainline's
+   arrow head touching it (wahid-m36-2 pocketInterfacing). From there the
+   refined outline stepped onto the letter and into the arrow head
+   (before: Hausdorff 3.03 and 3.01 px; from the sheets' own clicks 2.80
+   and 1.15). */
+TEST(a_letter_or_an_arrow_head_touching_the_line_does_not_pull_the_outline)
+{
+    static const struct { const char *sheet, *panel; double x, y; } c[] = {
+        {"patterns-dev/charlie-m36-multi1.json", "backPocketFacing", 117.5, 3546.0},
+        {"patterns-dev/wahid-m36-2.json", "pocketInterfacing", 1653.5, 85.0}};
+    int k;
+    for (k = 0; k < 2; k++) {
+        pct_sheet sh; char err[256], path[512]; int w, h, i;
+        unsigned char *px;
+        snprintf(path, sizeof path, "%s%s", PCT_FIXTURES, c[k].sheet);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "image %s", c[k].sheet);
+        for (i = 0; px && i < sh.n_panels; i++) {
+            ex_result r;
+            if (strcmp(sh.panels[i].name, c[k].panel)) continue;
+            r = extract_at(&sh, i, px, w, h, c[k].x, c[k].y);
+            CHECK(r.status == PC_OK, "%s: %s", c[k].panel, pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK) break;
+            NOTE("%-18s mean %.3f p95 %.3f hausdorff %.2f", c[k].panel, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+            CHECK(r.s.hausdorff <= 2.5, "%s hausdorff %.2f", c[k].panel, r.s.hausdorff);
+            CHECK(r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75, "%s mean %.3f p95 %.3f", c[k].panel, r.s.mean_sym, r.s.p95_sym);
+        }
+        if (px) stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
 }
 
 /* FreeSewing sheets whose panels meet every target today (brian front and
@@ -468,6 +528,8 @@ TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
 
 int main(void)
 {
+    RUN(a_notch_tick_across_the_line_leaves_no_spike);
+    RUN(a_letter_or_an_arrow_head_touching_the_line_does_not_pull_the_outline);
     RUN(moore_trace_of_a_square_is_its_clockwise_boundary);
     RUN(snake_in_a_radial_field_settles_on_the_target_circle);
     RUN(bad_input_gives_named_statuses);

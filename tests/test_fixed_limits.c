@@ -197,15 +197,15 @@ TEST(outline_past_2_pow_20_fine_samples_is_a_limit_error)
     pct_buf_free(&b);
 }
 
-/* pc_bezier_fit on a 16000 x 15000 px ellipse centred at (16383, 16383)
-   (x 383..32383; 97 415 px round): the float fit's control points reach
-   x = 33000, which Q16.16 cannot hold, so the fixed fit splits those
+/* pc_bezier_fit on a 16300 x 15000 px ellipse centred at (16383, 16383)
+   (x 83..32683; 98 374 px round): the float fit's control points reach
+   x = 33480, which Q16.16 cannot hold, so the fixed fit splits those
    segments. Every control point stays in range, every sample within 0.5 px
    (err_max) of the ellipse, and the area / length within 1e-4 of the
    analytic ones. */
-TEST(ellipse_97000_px_round_fits_within_err_max_near_the_range)
+TEST(ellipse_98000_px_round_fits_within_err_max_near_the_range)
 {
-    const double a = 16000, b = 15000, cx = 16383, cy = 16383;
+    const double a = 16300, b = 15000, cx = 16383, cy = 16383;
     double h = (a - b) * (a - b) / ((a + b) * (a + b));
     double t_perim = M_PI * (a + b) * (1 + 3 * h / (10 + sqrt(4 - 3 * h))), t_area = M_PI * a * b;
     int n = 12000, i, k, nq = 0, ns = 0, inrange = 1; /* 8 px apart */
@@ -322,7 +322,7 @@ int main(void)
     RUN(panel_32727_px_long_on_a_32767_px_image_extracts_right);
     RUN(panel_filling_a_32767_px_image_writes_exact_area_and_perimeter);
     RUN(outline_past_2_pow_20_fine_samples_is_a_limit_error);
-    RUN(ellipse_97000_px_round_fits_within_err_max_near_the_range);
+    RUN(ellipse_98000_px_round_fits_within_err_max_near_the_range);
     RUN(panel_mapped_past_32767_is_a_range_error_in_fixed);
     return TEST_SUMMARY();
 }
