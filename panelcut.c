@@ -3760,6 +3760,12 @@ static pc_real pc__chord_dist(pc_point a, pc_point b, pc_real len, pc_point p)
     return PC__DIV(pc_r_abs(PC__MUL(b.x - a.x, p.y - a.y) - PC__MUL(b.y - a.y, p.x - a.x)), len);
 }
 
+/* Distance of p from the line through a along the unit direction d. */
+static pc_real pc__line_dist(pc_point a, pc_point d, pc_point p)
+{
+    return pc_r_abs(PC__MUL(d.x, p.y - a.y) - PC__MUL(d.y, p.x - a.x));
+}
+
 /* One point standing out of a straight run of the boundary (a T-junction
    where an inner line meets the outline pulls the stroke's centroid along
    that line): narrower than any drawn feature, it goes back on the chord of
@@ -3822,16 +3828,6 @@ static int pc__run_straight(const pc_point *p, int n, int k, int f)
     return 1;
 }
 
-/* A short bump out of a smooth run (a letter, an arrow head or a notch
-   touching the line pulls the stroke's centroid towards its own ink for a
-   few px): where the runs either side are straight, agree in direction
-   (within 20 degrees) and the points between them leave the smooth curve
-   joining them (a cubic Hermite on the runs' tangents) and both runs'
-   lines by 0.8 px (fully; from 0.4 px in part) up to a line width + 2.5 px,
-   those points go back on that curve. A drawn cutting line has no such
-   feature: its corners turn the runs, and a dart or notch cut goes deeper.
-   Spans up to 12 line widths (24 px at least). */
-
 /* How far (0..1) the points between p[i] and p[i + s] are to move onto the
    Hermite from p[i] to p[i + s]; -1 where the far run is not straight or
    does not carry on the near one. */
@@ -3839,10 +3835,10 @@ static pc_real pc__bump_weight(const pc_point *p, int n, int i, int s, int f, in
                                pc_point d1, pc_point *d2o, pc_real *lco)
 {
     pc_point a = p[i], b = p[(i + s) % n], d2, c;
-    pc_real lc, l2, worst = 0, off = 0, agree = PC_RQ(94, 100), al, bl;
+    pc_real lc, worst = 0, off = 0, agree = PC_RQ(94, 100), al, bl;
     int q;
     if (!pc__run_straight(p, n, i + s + f, f)) return -PC_RI(1);
-    d2 = pc__unit(b, p[(i + s + f) % n], &l2);
+    d2 = pc__unit(b, p[(i + s + f) % n], NULL);
     c = pc__unit(a, b, &lc);
     if (lc <= 0 || lc > PC_RI(smax)) return -PC_RI(1);
     if (PC__MUL(d1.x, d2.x) + PC__MUL(d1.y, d2.y) < agree ||
@@ -3853,15 +3849,13 @@ static pc_real pc__bump_weight(const pc_point *p, int n, int i, int s, int f, in
            letter's stem) is no return */
         pc_real turn = pc_r_abs(PC__MUL(d1.x, d2.y) - PC__MUL(d1.y, d2.x));
         pc_real slack = PC_RQ(1, 2) + PC__MUL(lc, turn);
-        if (pc_r_abs(PC__MUL(d1.x, b.y - a.y) - PC__MUL(d1.y, b.x - a.x)) > slack ||
-            pc_r_abs(PC__MUL(d2.x, b.y - a.y) - PC__MUL(d2.y, b.x - a.x)) > slack) return -PC_RI(1);
+        if (pc__line_dist(a, d1, b) > slack || pc__line_dist(a, d2, b) > slack) return -PC_RI(1);
     }
     /* off both runs' lines (a corner turning less than 20 degrees keeps its
        points on them); where no point is 0.4 px off, nothing moves */
     for (q = 1; q < s; q++) {
         pc_point z = p[(i + q) % n];
-        pc_real e1 = pc_r_abs(PC__MUL(d1.x, z.y - a.y) - PC__MUL(d1.y, z.x - a.x));
-        pc_real e2 = pc_r_abs(PC__MUL(d2.x, z.y - b.y) - PC__MUL(d2.y, z.x - b.x));
+        pc_real e1 = pc__line_dist(a, d1, z), e2 = pc__line_dist(b, d2, z);
         if (e2 < e1) e1 = e2;
         if (e1 > off) off = e1;
     }
@@ -3890,6 +3884,15 @@ static pc_real pc__bump_weight(const pc_point *p, int n, int i, int s, int f, in
     return al;
 }
 
+/* A short bump out of a smooth run (a letter, an arrow head or a notch
+   touching the line pulls the stroke's centroid towards its own ink for a
+   few px): where the runs either side are straight, agree in direction
+   (within 20 degrees) and the points between them leave the smooth curve
+   joining them (a cubic Hermite on the runs' tangents) and both runs'
+   lines by 0.8 px (fully; from 0.4 px in part) up to a line width + 2.5 px,
+   those points go back on that curve. A drawn cutting line has no such
+   feature: its corners turn the runs, and a dart or notch cut goes deeper.
+   Spans up to 12 line widths (24 px at least). */
 static void pc__refine_debump(pc_point *p, int n, pc_real line_w)
 {
     int f = pc_r_round(line_w) + 2, smax = pc_r_round(PC__MUL(line_w, PC_RI(12))), i, s, q;
@@ -3899,10 +3902,10 @@ static void pc__refine_debump(pc_point *p, int n, pc_real line_w)
     if (n < 4 * (smax + 2 * f)) return;
     for (i = 0; i < n; i++) {
         pc_point d1, d2, bd2, a = p[i];
-        pc_real l1, lc, blc = 0, al, best = -PC_RI(1);
+        pc_real lc, blc = 0, al, best = -PC_RI(1);
         int s0 = 0, bs = 0;
         if (!pc__run_straight(p, n, i, f)) continue;
-        d1 = pc__unit(p[(i - f + n) % n], a, &l1);
+        d1 = pc__unit(p[(i - f + n) % n], a, NULL);
         bd2 = d1;
         /* the first span whose far run is straight and carries on, and the
            next f spans (where the far run's test flips from one build to
