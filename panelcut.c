@@ -2263,6 +2263,7 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
 #define PC__L_COMP 2
 #define PC__L_DONE 3
 #define PC__L_BG 4
+#define PC__L_BG_DONE 6 /* outside, and retired (5 marks a dilation step) */
 
 typedef struct pc__rough {
     int x0, y0, w, h;          /* window in the image */
@@ -2404,25 +2405,30 @@ static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned ch
     return cnt;
 }
 
-/* 4-connected flood over pixels != stop, writing `to`, from every window edge
-   pixel: marks the outside of a region. */
-static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop,
-                              unsigned char to, int32_t *stack)
+/* 4-connected flood over pixels != stop from every window edge pixel:
+   marks the outside of a region, PC__L_BG, or PC__L_BG_DONE where the pixel
+   was PC__L_DONE (a retired component stays retired). */
+static unsigned char pc__outside_label(unsigned char v) { return v == PC__L_DONE ? PC__L_BG_DONE : PC__L_BG; }
+static int pc__outside_open(unsigned char v, unsigned char stop)
+{
+    return v != stop && v != PC__L_BG && v != PC__L_BG_DONE;
+}
+static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop, int32_t *stack)
 {
     int sp = 0, x, y;
     static const int dx4[4] = {1, 0, -1, 0}, dy4[4] = {0, 1, 0, -1};
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x += (y == 0 || y == h - 1 || x == w - 1) ? 1 : w - 1) { /* the border */
             int p = y * w + x, d;
-            if (lab[p] == stop || lab[p] == to) continue;
-            lab[p] = to; stack[sp++] = p;
+            if (!pc__outside_open(lab[p], stop)) continue;
+            lab[p] = pc__outside_label(lab[p]); stack[sp++] = p;
             while (sp > 0) {
                 int q = stack[--sp], qx = q % w, qy = q / w;
                 for (d = 0; d < 4; d++) {
                     int nx = qx + dx4[d], ny = qy + dy4[d], r;
                     if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
                     r = ny * w + nx;
-                    if (lab[r] != stop && lab[r] != to) { lab[r] = to; stack[sp++] = r; }
+                    if (pc__outside_open(lab[r], stop)) { lab[r] = pc__outside_label(lab[r]); stack[sp++] = r; }
                 }
             }
         }
@@ -2796,18 +2802,20 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
             }
         }
         /* fill holes: everything not reachable from the window edge */
-        pc__flood_outside(lab, w, h, PC__L_COMP, PC__L_BG, stack);
-        for (k = 0; k < n; k++) area_f += lab[k] != PC__L_BG;
+        pc__flood_outside(lab, w, h, PC__L_COMP, stack);
+        for (k = 0; k < n; k++) area_f += lab[k] != PC__L_BG && lab[k] != PC__L_BG_DONE;
         if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
             /* line mode: the stroke's width; fill mode: the edge's blur scale */
             lw = r->kind == PC_EDGE_LINE ? pc__stroke_width_robust(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
-            for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG ? 0 : 1;
+            for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG || lab[k] == PC__L_BG_DONE ? 0 : 1;
             break;
         }
         if (touch_img) { st = PC_ERR_BORDER; goto done; }
-        /* not closed: retire this component and try the next nearest */
+        /* not closed: retire this component and try the next nearest (the
+           ones retired before stay so: trying them again made the search
+           swing between two dashes of a seam line beside the outline) */
         for (k = 0; k < n; k++) {
-            if (lab[k] == PC__L_COMP) lab[k] = PC__L_DONE;
+            if (lab[k] == PC__L_COMP || lab[k] == PC__L_BG_DONE) lab[k] = PC__L_DONE;
             else if (lab[k] == PC__L_BG) lab[k] = PC__L_OUT;
         }
         /* PC__L_BG pixels that were PC__L_MASK are lost: restore from gs */

@@ -175,7 +175,8 @@
             graded arcs
             that keep their end directions (pc_panel_warp), bumps where
             text or an arrow head touches a line taken out, Bezier
-            segments within err_max / 4 on average.
+            segments within err_max / 4 on average, a click beside a
+            dashed seam line finding the outline.
 
    License: MIT (see the end of this file).
 */

@@ -358,6 +358,37 @@ TEST(clicks_within_10px_of_the_outline_give_the_same_outline)
     pct_sheet_free(&sh);
 }
 
+/* charlie-m36-3's belt loop, clicked 7 px inside its left line and 7 px
+   below the truth click: a dash-dot seam line runs 5-6 px from the click,
+   nearer than the outline (8 px). Each dash is an open component; the seed
+   search retired one, and the next attempt's outside flood put it back, so
+   it swung between two dashes until its 12 attempts ran out and the panel
+   came back as a cut edge, on the line's inner flank (before: mean 1.82 px,
+   Hausdorff 12.8, through a size label). */
+TEST(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline)
+{
+    pct_sheet sh; char err[256]; int w, h, i;
+    unsigned char *px;
+    const char *path = PCT_FIXTURES "patterns-dev/charlie-m36-3.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    for (i = 0; px && i < sh.n_panels; i++) {
+        ex_result r;
+        if (strcmp(sh.panels[i].name, "beltLoops")) continue;
+        r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x + 7, sh.panels[i].click.y + 7);
+        CHECK(r.status == PC_OK, "%s", pc_status_str((pc_status)r.status));
+        if (r.status != PC_OK) break;
+        NOTE("edge %s mean %.3f p95 %.3f hausdorff %.2f", r.edge == PC_EDGE_LINE ? "line" : "fill",
+             r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+        CHECK(r.edge == PC_EDGE_LINE, "edge kind %d", r.edge);
+        CHECK(r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3,
+              "mean %.3f p95 %.3f hausdorff %.2f", r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+    }
+    if (px) stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
 /* A skirt drawn 30-35 px from the sheet's edges: clicks near its lower
    left corner put the top of the rough stage's window 5 px above its top
    line. The opening there had added a frame along the window's border (its
@@ -542,6 +573,7 @@ int main(void)
     RUN(fitted_segments_never_loop);
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
+    RUN(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     return TEST_SUMMARY();
 }
