@@ -4364,6 +4364,63 @@ static int pc__dart_apex_back(const pc__img *im, pc_point c, pc_point sa, pc_poi
     return 0;
 }
 
+/* A convex corner sharper than 60 degrees whose sides curve towards the
+   tip (a bodice's side point): straight fits of the sides meet short of
+   the apex, inside the merged strokes, and their bisector u can be 45
+   degrees off the tip's. A drawn line's round join ends the ink in a half
+   disc of half a stroke round the apex, so the ink's extreme point along
+   any u within that disc's arc lies half a stroke beyond the apex along u.
+   Rays along u from *x and from points beside it (up to 2 widths + 4 px
+   either way) give where the stroke's darkness falls below half; the
+   farthest end (parabolic between the rays) less a third of the measured
+   width (a run of pixels counted at the half level of the blurred stroke,
+   about 1.5 times its true width: on the seven convex tips under 60
+   degrees in patterns-dev the ink ends 0.96-1.59 px past the truth's apex,
+   0.58-0.80 of half the measured width) is the apex. The point moves
+   there in full when it lies 2 px or more ahead of *x along u, not at all
+   under 1 px (a ramp between, so that no threshold decides the place). No
+   move when a ray ends on ink (another mark beyond the tip). */
+#define PC__TIP_RAYS 129
+static int pc__tip_forward(const pc__img *im, pc_point u, pc_real line_w, pc_point *x)
+{
+    pc_real step = PC_RQ(1, 4), lim = PC__MUL(line_w, PC_RI(3)) + PC_RI(4), half = PC_RQ(1, 2);
+    pc_real reach = PC__MUL(line_w, PC_RI(2)) + PC_RI(4), ends[PC__TIP_RAYS], lat, tip, wgt, best = -PC_RI(1);
+    pc_point v, o;
+    int nr = 0, kb = -1;
+    v.x = -u.y; v.y = u.x;
+    for (lat = -reach; lat <= reach && nr < PC__TIP_RAYS; lat += step, nr++) {
+        pc_real prev, t, end = -PC_RI(1);
+        o.x = x->x + PC__MUL(lat, v.x); o.y = x->y + PC__MUL(lat, v.y);
+        prev = pc__profile(im, o, u, 0);
+        for (t = step; t <= lim; t += step) {
+            pc_real d = pc__profile(im, o, u, t);
+            if (prev >= half && d < half)   /* a crossing, linear between the samples */
+                end = t - step + PC__DIV(PC__MUL(prev - half, step), prev - d);
+            prev = d;
+        }
+        if (prev >= half) return 0;
+        ends[nr] = end;
+        if (end > best) { best = end; kb = nr; }
+    }
+    if (kb < 0 || best < 0) return 0;
+    lat = -reach + PC__MUL(PC_RI(kb), step);
+    if (kb > 0 && kb < nr - 1 && ends[kb - 1] >= 0 && ends[kb + 1] >= 0) {
+        pc_real a = ends[kb - 1], c = ends[kb + 1], den = a - 2 * best + c;
+        if (den < 0) {
+            pc_real off = PC__DIV(a - c, 2 * den);   /* in steps, within +-1/2 */
+            if (off > half) off = half;
+            if (off < -half) off = -half;
+            lat -= PC__MUL(off, step);
+        }
+    }
+    tip = best - PC__DIV(line_w, PC_RI(3));
+    if (tip <= PC_RI(1)) return 0;
+    wgt = tip >= PC_RI(2) ? PC_RI(1) : tip - PC_RI(1);
+    x->x += PC__MUL(PC__MUL(tip, u.x) + PC__MUL(lat, v.x), wgt);
+    x->y += PC__MUL(PC__MUL(tip, u.y) + PC__MUL(lat, v.y), wgt);
+    return 1;
+}
+
 static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, const pc__img *im,
                                        pc_real line_w, pc_real round_r, const pc_extract_params *p,
                                        pc__cornerset *cs)
@@ -4514,6 +4571,14 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                     if (have_q && pc__ink_along(im, sa, xq) && pc__ink_along(im, xq, sb)) f.x = xq;
                     else if (!dartlike || !pc__dart_apex_back(im, q[ci], sa, sb, &f.x)) continue;
                 }
+            }
+            if (im->kind == PC_EDGE_LINE && !concave && f.cang > PC_RQ(1, 2)) {
+                pc_point u, y = f.x, sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
+                pc_real lu;
+                u.x = f.da.x - f.db.x; u.y = f.da.y - f.db.y;   /* the outward bisector */
+                u = pc__unit(pc_point_make(0, 0), u, &lu);
+                if (lu > 0 && pc__tip_forward(im, u, line_w, &y) &&
+                    pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) f.x = y;
             }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;

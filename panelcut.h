@@ -49,7 +49,13 @@
        the strong peak nearest it: sub-pixel and unbiased by blur.
      - Corners. A sharp turn is snapped to the meeting point of lines fitted
        to its two sides beyond the zone the stroke rounds, kept only when
-       ink (or the edge step) runs along both spliced sides.
+       ink (or the edge step) runs along both spliced sides. A drawn convex
+       tip sharper than 60 deg whose sides bend in towards it (fits of the
+       sides meet short of it) takes its apex from the ink's end: a round
+       join ends half a stroke past the apex along any direction, and the
+       measured width (a pixel count at the half level of the blurred
+       stroke) is about 1.5 times the stroke's on 50-150 dpi scans, so the apex is the farthest half-darkness point of rays
+       along the sides' bisector, less a third of the measured width.
      - Darts. An open dart (a V the outline runs into) is a concave corner
        whose sides meet at less than T1 (default 40 deg); its apex is where
        the legs meet (straight, or as quadratics when the legs curve), its
@@ -176,7 +182,8 @@
             that keep their end directions (pc_panel_warp), bumps where
             text or an arrow head touches a line taken out, Bezier
             segments within err_max / 4 on average, a click beside a
-            dashed seam line finding the outline.
+            dashed seam line finding the outline, sharp convex tips whose
+            sides curve in keeping their apex.
 
    License: MIT (see the end of this file).
 */

@@ -154,7 +154,7 @@ static int point_in_poly(V q, const V *p, int n)
 }
 
 /* ---- panel templates (mm, clockwise on screen) ---------------------------- */
-enum { T_BLOCK, T_BODICE, T_SKIRT, T_SLEEVE, T_POCKET };
+enum { T_BLOCK, T_BODICE, T_SKIRT, T_SLEEVE, T_POCKET, T_POINT }; /* T_POINT: not in --stress */
 typedef struct TVert { double x, y, r, bulge; } TVert; /* bulge: edge to next, outward mm */
 typedef struct DartSlot { int edge; double t, w, d; } DartSlot;
 
@@ -183,6 +183,11 @@ static int template_verts(int tmpl, TVert *v, DartSlot *ds, int *nds, int *fold_
     case T_SLEEVE:
         TV(0, 70, 0, 20); TV(95, 0, 0, 20); TV(190, 70, 0, 0); TV(160, 300, 0, -5); TV(30, 300, 0, 0);
         DS(2, 0.55, 12, 40);
+        break;
+    case T_POINT: /* a side point: the sides bend in over their last 45 mm,
+                     25 degrees apart at the tip, 33 at 4-12 mm, 47 at 12-25 */
+        TV(0, 10, 0, 0); TV(80, 0, 0, 0); TV(175, 35, 0, -3); TV(215, 58, 0, -3); TV(175, 75, 0, 0);
+        TV(80, 95, 0, 0); TV(0, 100, 0, 0);
         break;
     default: /* pocket */
         W = rrange(100, 140); H = rrange(110, 150);
@@ -770,6 +775,10 @@ static const SheetSpec sheets[] = {
      7.180829495980154, 0.082283848644998658, 3.7619172274920838, 0.064280352678336899, 0.78564301898661748, 70, 2,
      {PS("a", T_BLOCK, 1.3400302769351642, 0, 1, 1, 2, 0, 1, 0, 1, 1, 0, 0),
       PS("b", T_BODICE, 1.300713034704023, 0, 0, 3, 0, 1, 1, 0, 0, 0, 0, 17.311134318342205)}},
+    /* a side point whose sides curve into it (as breanna's front at its
+       side seam): straight fits of the sides meet short of the apex */
+    {"gen-line-sharp-tip", 113, 0, 0, 2.4, 0, 3.6, 234, 6, 0.05, 3.0, 0.15, 0.7, 0, 2,
+     {PS("point", T_POINT, 1.5, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0), PS("thin", T_POINT, 1.1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 12)}},
     {"demo-sheet", 112, 0, 0, 2.0, 0, 2.8, 242, 3, 0.025, 1.8, 0.06, 0.6, 0, 3,
      {PS("front", T_BODICE, 0.95, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0), PS("sleeve", T_SLEEVE, 0.85, 0, 0, 1, 0, 1, 1, 0, 0, 0, 0, 15),
       PS("pocket", T_POCKET, 0.9, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 15)}},

@@ -12,11 +12,12 @@
 #include "pct_eval.h"
 #include "pct_sheets.h"
 
-typedef struct ex_result { pct_score s; int status; int n_darts; int edge; } ex_result;
+typedef struct ex_result { pct_score s; int status; int n_darts; int edge; double tip; } ex_result;
 
-/* Extracts panel i of sheet at click (cx, cy) and scores it. */
-static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px, int w, int h,
-                            double cx, double cy)
+/* Extracts panel i of sheet at click (cx, cy) and scores it; with probe,
+   r.tip is the distance from *probe to the extracted outline. */
+static ex_result extract_probe(const pct_sheet *sh, int i, const unsigned char *px, int w, int h,
+                               double cx, double cy, const pct_pt *probe)
 {
     ex_result r;
     pc_image img;
@@ -48,12 +49,19 @@ static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px,
             }
             r.n_darts = pn.n_darts;
             pct_score_panel(&sh->panels[i], pp, ns, ap, pn.n_darts < 32 ? pn.n_darts : 32, &r.s);
+            if (probe) r.tip = pct_dist_brute(*probe, pp, ns);
             free(pp);
             pc_free(NULL, sp);
         } else r.status = -1;
         pc_panel_free(&pn);
     }
     return r;
+}
+
+static ex_result extract_at(const pct_sheet *sh, int i, const unsigned char *px, int w, int h,
+                            double cx, double cy)
+{
+    return extract_probe(sh, i, px, w, h, cx, cy, NULL);
 }
 
 /* The cut-piece photos (fill mode): generated and FreeSewing. */
@@ -102,7 +110,7 @@ TEST(generated_line_panels_meet_the_accuracy_targets_with_their_darts)
     static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
                               "gen-line-notches.json", "gen-line-seam-near.json", "gen-line-thick.json",
                               "gen-line-thin.json", "gen-line-narrow-dart.json", "gen-line-short-dart.json",
-                              "gen-line-tick-spike.json"};
+                              "gen-line-tick-spike.json", "gen-line-sharp-tip.json"};
     check_line_sheets(s, (int)(sizeof s / sizeof *s), 1);
 }
 
@@ -179,6 +187,47 @@ TEST(a_letter_or_an_arrow_head_touching_the_line_does_not_pull_the_outline)
             NOTE("%-18s mean %.3f p95 %.3f hausdorff %.2f", c[k].panel, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
             CHECK(r.s.hausdorff <= 2.5, "%s hausdorff %.2f", c[k].panel, r.s.hausdorff);
             CHECK(r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75, "%s mean %.3f p95 %.3f", c[k].panel, r.s.mean_sym, r.s.p95_sym);
+        }
+        if (px) stbi_image_free(px);
+        pct_sheet_free(&sh);
+    }
+}
+
+/* breanna's front side point (a 25-degree tip whose sides turn by 13
+   degrees over its last 30 px, and a 35-degree one at size 40), and
+   gen-line-sharp-tip's two (exact truth: 25 degrees at the tip, 47 at
+   12-25 mm): straight fits of the sides met 2-7 px short of the apex, a
+   quadratic's 3.6 px beyond it on breanna; the round join's ink end gives
+   it (before: 7.17 and 2.05 px from breanna's tips, Hausdorff 4.59 and
+   5.48 on the generated panels). */
+TEST(a_sharp_tip_whose_sides_curve_keeps_its_apex)
+{
+    static const struct { const char *sheet, *panel; double tx, ty; } c[] = {
+        {"patterns-dev/breanna-f32-1.json", "front", 1404.7, 540.3},
+        {"patterns-dev/breanna-f40-1.json", "front", 1721.6, 694.4},
+        {"gen-line-sharp-tip.json", "point", 819.36, 251.91}, /* its corner3 landmark */
+        {"gen-line-sharp-tip.json", "thin", 608.53, 613.25}};
+    int k;
+    for (k = 0; k < 4; k++) {
+        pct_sheet sh; char err[256], path[512]; int w, h, i;
+        unsigned char *px;
+        snprintf(path, sizeof path, "%s%s", PCT_FIXTURES, c[k].sheet);
+        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); continue; }
+        px = load_grey(path, &w, &h);
+        CHECK(px != NULL, "image %s", c[k].sheet);
+        for (i = 0; px && i < sh.n_panels; i++) {
+            ex_result r;
+            if (strcmp(sh.panels[i].name, c[k].panel)) continue;
+            pct_pt tip;
+            tip.x = c[k].tx; tip.y = c[k].ty;
+            r = extract_probe(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y, &tip);
+            CHECK(r.status == PC_OK, "%s: %s", c[k].sheet, pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK) break;
+            NOTE("%-32s %-5s tip %.2f px from the outline, mean %.3f p95 %.3f hausdorff %.2f", c[k].sheet,
+                 c[k].panel, r.tip, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+            CHECK(r.tip <= 1.0, "tip %.2f px off", r.tip);
+            CHECK(r.s.hausdorff <= 3 && r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75,
+                  "mean %.3f p95 %.3f hausdorff %.2f", r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
         }
         if (px) stbi_image_free(px);
         pct_sheet_free(&sh);
@@ -574,6 +623,7 @@ int main(void)
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     RUN(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline);
+    RUN(a_sharp_tip_whose_sides_curve_keeps_its_apex);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     return TEST_SUMMARY();
 }

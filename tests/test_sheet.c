@@ -347,7 +347,7 @@ TEST(generated_line_sheets_every_panel_found_within_the_targets)
     static const char *s[] = {"gen-line-block", "gen-line-bodice", "gen-line-jpeg", "gen-line-notches",
                               "gen-line-rotated", "gen-line-seam-near", "gen-line-thick", "gen-line-thin",
                               "gen-line-narrow-dart", "gen-line-short-dart", "gen-line-near-border",
-                              "gen-line-tick-spike"};
+                              "gen-line-tick-spike", "gen-line-sharp-tip"};
     int k, i, scored = 0, within = 0, total = 0;
     for (k = 0; k < (int)(sizeof s / sizeof *s); k++) {
         Run R;
