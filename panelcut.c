@@ -4381,16 +4381,21 @@ static int pc__dart_apex_back(const pc__img *im, pc_point c, pc_point sa, pc_poi
    under 1 px (a ramp between, so that no threshold decides the place). No
    move when a ray ends on ink (another mark beyond the tip). */
 #define PC__TIP_RAYS 129
-static int pc__tip_forward(const pc__img *im, pc_point u, pc_real line_w, pc_point *x)
+/* The ink's farthest end along u from rays starting back px behind x and
+   up to reach px beside it: *tip, along u from x, less a third of the
+   measured width; *lat, across (v = u turned +90). 0 when no ray leaves the
+   ink or one ends on it. */
+static int pc__ink_tip(const pc__img *im, pc_point x, pc_point u, pc_real line_w, pc_real back, pc_real reach,
+                       pc_real *tip, pc_real *lat)
 {
-    pc_real step = PC_RQ(1, 4), lim = PC__MUL(line_w, PC_RI(3)) + PC_RI(4), half = PC_RQ(1, 2);
-    pc_real reach = PC__MUL(line_w, PC_RI(2)) + PC_RI(4), ends[PC__TIP_RAYS], lat, tip, wgt, best = -PC_RI(1);
+    pc_real step = PC_RQ(1, 4), lim = PC__MUL(line_w, PC_RI(3)) + PC_RI(4) + back, half = PC_RQ(1, 2);
+    pc_real ends[PC__TIP_RAYS], l, best = -PC_RI(1);
     pc_point v, o;
     int nr = 0, kb = -1;
     v.x = -u.y; v.y = u.x;
-    for (lat = -reach; lat <= reach && nr < PC__TIP_RAYS; lat += step, nr++) {
+    for (l = -reach; l <= reach && nr < PC__TIP_RAYS; l += step, nr++) {
         pc_real prev, t, end = -PC_RI(1);
-        o.x = x->x + PC__MUL(lat, v.x); o.y = x->y + PC__MUL(lat, v.y);
+        o.x = x.x + PC__MUL(l, v.x) - PC__MUL(back, u.x); o.y = x.y + PC__MUL(l, v.y) - PC__MUL(back, u.y);
         prev = pc__profile(im, o, u, 0);
         for (t = step; t <= lim; t += step) {
             pc_real d = pc__profile(im, o, u, t);
@@ -4403,18 +4408,28 @@ static int pc__tip_forward(const pc__img *im, pc_point u, pc_real line_w, pc_poi
         if (end > best) { best = end; kb = nr; }
     }
     if (kb < 0 || best < 0) return 0;
-    lat = -reach + PC__MUL(PC_RI(kb), step);
+    l = -reach + PC__MUL(PC_RI(kb), step);
     if (kb > 0 && kb < nr - 1 && ends[kb - 1] >= 0 && ends[kb + 1] >= 0) {
         pc_real a = ends[kb - 1], c = ends[kb + 1], den = a - 2 * best + c;
         if (den < 0) {
             pc_real off = PC__DIV(a - c, 2 * den);   /* in steps, within +-1/2 */
             if (off > half) off = half;
             if (off < -half) off = -half;
-            lat -= PC__MUL(off, step);
+            l -= PC__MUL(off, step);
         }
     }
-    tip = best - PC__DIV(line_w, PC_RI(3));
+    *tip = best - back - PC__DIV(line_w, PC_RI(3));
+    *lat = l;
+    return 1;
+}
+
+static int pc__tip_forward(const pc__img *im, pc_point u, pc_real line_w, pc_point *x)
+{
+    pc_real tip, lat, wgt;
+    pc_point v;
+    if (!pc__ink_tip(im, *x, u, line_w, 0, PC__MUL(line_w, PC_RI(2)) + PC_RI(4), &tip, &lat)) return 0;
     if (tip <= PC_RI(1)) return 0;
+    v.x = -u.y; v.y = u.x;
     wgt = tip >= PC_RI(2) ? PC_RI(1) : tip - PC_RI(1);
     x->x += PC__MUL(PC__MUL(tip, u.x) + PC__MUL(lat, v.x), wgt);
     x->y += PC__MUL(PC__MUL(tip, u.y) + PC__MUL(lat, v.y), wgt);
@@ -4579,6 +4594,21 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                 u = pc__unit(pc_point_make(0, 0), u, &lu);
                 if (lu > 0 && pc__tip_forward(im, u, line_w, &y) &&
                     pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) f.x = y;
+            } else if (im->kind == PC_EDGE_LINE && dartlike) {
+                /* a drawn dart's apex is the tip of its legs' ink too (a
+                   round join): the ink's end places it along the bisector,
+                   where the legs' meeting point slides with their fits'
+                   last bits (across it, the legs place it better) */
+                pc_point u, y, sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
+                pc_real lu, tip, lat, lim = PC_RI(w + 3);
+                u.x = f.da.x - f.db.x; u.y = f.da.y - f.db.y;   /* from the mouth to the apex */
+                u = pc__unit(pc_point_make(0, 0), u, &lu);
+                if (lu > 0 && pc__ink_tip(im, f.x, u, line_w, PC_RI(w + 4), PC_RI(1), &tip, &lat) &&
+                    pc_r_abs(tip) <= lim) {
+                    y.x = f.x.x + PC__MUL(tip, u.x);
+                    y.y = f.x.y + PC__MUL(tip, u.y);
+                    if (pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) f.x = y;
+                }
             }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;
@@ -5181,6 +5211,21 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
                     pc__inside_cb(z, n, cb, x2)) {
                     apex = x2; di = d1; dj = d2;
                     if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
+                }
+            }
+            {   /* along the bisector the legs' ink ends past the apex: its
+                   end places it there (see pc__corners_and_darts) */
+                pc_point u, x3;
+                pc_real lu, tip, lat;
+                u.x = -(di.x + dj.x); u.y = -(di.y + dj.y);
+                u = pc__unit(pc_point_make(0, 0), u, &lu);
+                if (lu > 0 && pc__ink_tip(im, apex, u, line_w, PC_RI(w + 4), PC_RI(1), &tip, &lat) &&
+                    pc_r_abs(tip) <= PC_RI(w + 3)) {
+                    x3.x = apex.x + PC__MUL(tip, u.x); x3.y = apex.y + PC__MUL(tip, u.y);
+                    if (pc__inside_cb(z, n, cb, x3)) {
+                        apex = x3;
+                        if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
+                    }
                 }
             }
             si = segi; sj2 = segj;

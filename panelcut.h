@@ -54,12 +54,16 @@
        sides meet short of it) takes its apex from the ink's end: a round
        join ends half a stroke past the apex along any direction, and the
        measured width (a pixel count at the half level of the blurred
-       stroke) is about 1.5 times the stroke's on 50-150 dpi scans, so the apex is the farthest half-darkness point of rays
-       along the sides' bisector, less a third of the measured width.
+       stroke) is about 1.5 times the stroke's on 50-150 dpi scans, so the
+       apex is the farthest half-darkness point of rays along the sides'
+       bisector, less a third of the measured width.
      - Darts. An open dart (a V the outline runs into) is a concave corner
        whose sides meet at less than T1 (default 40 deg); its apex is where
-       the legs meet (straight, or as quadratics when the legs curve), its
-       leg ends the neighbouring corners. A closed dart (its mouth drawn
+       the legs meet (straight, or as quadratics when the legs curve) across
+       their bisector and, for a drawn dart, where their ink ends (less a
+       third of the measured width, as for a tip) along it, where the
+       legs' meeting point is ill-conditioned; its leg ends the
+       neighbouring corners. A closed dart (its mouth drawn
        over by the outline) is found as the paper does: Hough lines of the
        ink inside z, pairs below T1 meeting inside z with ink along both
        legs to z; the legs are re-fitted on the ink and spliced in. The
@@ -183,7 +187,8 @@
             text or an arrow head touches a line taken out, Bezier
             segments within err_max / 4 on average, a click beside a
             dashed seam line finding the outline, sharp convex tips whose
-            sides curve in keeping their apex.
+            sides curve in keeping their apex, drawn dart apexes placed
+            along their bisector by the ink's end.
 
    License: MIT (see the end of this file).
 */

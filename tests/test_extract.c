@@ -12,7 +12,10 @@
 #include "pct_eval.h"
 #include "pct_sheets.h"
 
-typedef struct ex_result { pct_score s; int status; int n_darts; int edge; double tip; } ex_result;
+typedef struct ex_result {
+    pct_score s; int status; int n_darts; int edge; double tip;
+    double apex_err[16]; int n_apex_err; /* per true dart: its nearest extracted apex, px */
+} ex_result;
 
 /* Extracts panel i of sheet at click (cx, cy) and scores it; with probe,
    r.tip is the distance from *probe to the extracted outline. */
@@ -50,6 +53,14 @@ static ex_result extract_probe(const pct_sheet *sh, int i, const unsigned char *
             r.n_darts = pn.n_darts;
             pct_score_panel(&sh->panels[i], pp, ns, ap, pn.n_darts < 32 ? pn.n_darts : 32, &r.s);
             if (probe) r.tip = pct_dist_brute(*probe, pp, ns);
+            for (k = 0; k < sh->panels[i].n_darts && k < 16; k++) {
+                int j; double best = 1e30;
+                for (j = 0; j < pn.n_darts && j < 32; j++) {
+                    double dx = ap[j].x - sh->panels[i].darts[k].apex.x, dy = ap[j].y - sh->panels[i].darts[k].apex.y;
+                    if (sqrt(dx * dx + dy * dy) < best) best = sqrt(dx * dx + dy * dy);
+                }
+                r.apex_err[r.n_apex_err++] = best;
+            }
             free(pp);
             pc_free(NULL, sp);
         } else r.status = -1;
@@ -232,6 +243,50 @@ TEST(a_sharp_tip_whose_sides_curve_keeps_its_apex)
         if (px) stbi_image_free(px);
         pct_sheet_free(&sh);
     }
+}
+
+/* Every drawn dart of the generated line sheets and of patterns-dev (38):
+   the apex within a px of the truth, 0.25 px on average. The legs' fits
+   place it well across the bisector but slide along it with their last
+   bits (a 15-degree dart: 0.1 degree of tilt, 1 px); the ink's end places
+   it along (before: mean 0.41 px, worst 1.76 on wahid-m36-1 front, mean
+   signed error along the bisector +0.21). */
+typedef struct apex_acc { int n; double sum, worst; const char *worst_sheet; } apex_acc;
+static void apex_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh, int i,
+                       const unsigned char *px, int w, int h)
+{
+    apex_acc *c = (apex_acc *)ctx;
+    ex_result r;
+    int k;
+    (void)a;
+    if (sh->panels[i].n_darts == 0) return;
+    r = extract_at(sh, i, px, w, h, sh->panels[i].click.x, sh->panels[i].click.y);
+    CHECK(r.status == PC_OK, "%s %s: %s", sheet, sh->panels[i].name, pc_status_str((pc_status)r.status));
+    if (r.status != PC_OK) return;
+    for (k = 0; k < r.n_apex_err; k++) {
+        c->n++; c->sum += r.apex_err[k];
+        if (r.apex_err[k] > c->worst) { c->worst = r.apex_err[k]; c->worst_sheet = sheet; }
+        CHECK(r.apex_err[k] <= 1.0, "%s %s dart %d: apex %.2f px off", sheet, sh->panels[i].name, k, r.apex_err[k]);
+    }
+}
+
+TEST(drawn_dart_apexes_lie_within_a_px_of_the_truth)
+{
+    static const char *s[] = {"gen-line-block.json", "gen-line-bodice.json", "gen-line-jpeg.json",
+                              "gen-line-narrow-dart.json", "gen-line-near-border.json", "gen-line-rotated.json",
+                              "gen-line-seam-near.json", "gen-line-short-dart.json", "gen-line-thick.json",
+                              "gen-line-thin.json", "gen-line-tick-spike.json", "gen-multi.json",
+                              "patterns-dev/breanna-f32-1.json", "patterns-dev/breanna-f40-1.json",
+                              "patterns-dev/breanna-f40-2.json", "patterns-dev/charlie-m36-1.json",
+                              "patterns-dev/charlie-m44-1.json", "patterns-dev/wahid-m36-1.json",
+                              "patterns-dev/wahid-m44-1.json", "patterns-dev/wahid-m44-2.json"};
+    apex_acc c;
+    memset(&c, 0, sizeof c);
+    for_each_panel(s, (int)(sizeof s / sizeof *s), apex_panel, &c);
+    NOTE("%d darts: mean apex error %.3f px, worst %.2f (%s)", c.n, c.n ? c.sum / c.n : 0, c.worst,
+         c.worst_sheet ? c.worst_sheet : "-");
+    CHECK(c.n >= 38, "darts %d", c.n);
+    CHECK(c.n > 0 && c.sum / c.n <= 0.25, "mean apex error %.3f", c.n ? c.sum / c.n : 0);
 }
 
 /* FreeSewing sheets whose panels meet every target today (brian front and
@@ -624,6 +679,7 @@ int main(void)
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     RUN(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline);
     RUN(a_sharp_tip_whose_sides_curve_keeps_its_apex);
+    RUN(drawn_dart_apexes_lie_within_a_px_of_the_truth);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     return TEST_SUMMARY();
 }
