@@ -3064,14 +3064,38 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
     return st;
 }
 
+/* Does the rough contour pass within radius px of the click, and keep
+   PC__FILL_CLOSE + 2 px from the image border (a fill-mode region cut off
+   by the border comes back closed along it, that far in: a drawn panel
+   running off the image is no cut piece)? */
+static int pc__rough_near(const pc__rough *r, pc_point click, int radius, int W, int H)
+{
+    pc_real r2 = PC_RI(radius), lim = PC__MUL(r2, r2), e = PC_RI(PC__FILL_CLOSE + 2);
+    int i, near = 0;
+    for (i = 0; i < r->n; i++) {
+        pc_real dx = r->pts[i].x - click.x, dy = r->pts[i].y - click.y;
+        if (r->pts[i].x < e || r->pts[i].y < e ||
+            r->pts[i].x > PC_RI(W - 1) - e || r->pts[i].y > PC_RI(H - 1) - e) return 0;
+        if (pc_r_abs(dx) <= r2 && pc_r_abs(dy) <= r2 && PC__MUL(dx, dx) + PC__MUL(dy, dy) <= lim) near = 1;
+    }
+    return near;
+}
+
 /* pc__rough_find, and in AUTO mode the other edge kind when the one guessed
-   from the click's box cannot close a trace (print on a cut piece can look
-   like a drawn line in a small box, dense print on paper like a cut edge). */
+   from the click's box fails: when it cannot close a trace (print on a cut
+   piece can look like a drawn line in a small box, dense print on paper
+   like a cut edge), and when it finds no edge or runs along the border (a
+   click 10 px inside a cut piece sees mostly the piece: taken for paper,
+   the piece has no line; 10 px out on the table, the table is taken for
+   ink) as long as the other kind's contour passes within the search
+   radius of the click and keeps off the image border (else a click far
+   inside a drawn panel, or in one running off the image, would come back
+   as its inner flank). */
 static pc_status pc__rough_find_any(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
                                     pc_point click, const pc_extract_params *p, pc__rough *r)
 {
     pc_status st = pc__rough_find(m, grey, gstride, W, H, click, p, r);
-    if (st == PC_ERR_OPEN_TRACE && p->edge == PC_EDGE_AUTO &&
+    if ((st == PC_ERR_OPEN_TRACE || st == PC_ERR_NO_EDGE || st == PC_ERR_BORDER) && p->edge == PC_EDGE_AUTO &&
         (r->kind == PC_EDGE_LINE || r->kind == PC_EDGE_FILL)) {
         pc_extract_params q = *p;
         pc_status st2;
@@ -3079,6 +3103,10 @@ static pc_status pc__rough_find_any(pc__mem *m, const unsigned char *grey, int g
         pc__rough_free(m, r);
         memset(r, 0, sizeof *r);
         st2 = pc__rough_find(m, grey, gstride, W, H, click, &q, r);
+        if (st2 == PC_OK && st != PC_ERR_OPEN_TRACE && !pc__rough_near(r, click, p->search_radius, W, H)) {
+            pc__rough_free(m, r);   /* the first kind's error stands */
+            st2 = st;
+        }
         if (st2 == PC_OK || st2 == PC_ERR_NOMEM || st2 == PC_ERR_CANCELLED) st = st2;
     }
     return st;

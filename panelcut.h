@@ -188,7 +188,9 @@
             segments within err_max / 4 on average, a click beside a
             dashed seam line finding the outline, sharp convex tips whose
             sides curve in keeping their apex, drawn dart apexes placed
-            along their bisector by the ink's end.
+            along their bisector by the ink's end, AUTO trying the other
+            edge kind on "no edge" and "border" too (clicks 10 px off a
+            cut piece).
 
    License: MIT (see the end of this file).
 */
@@ -477,7 +479,10 @@ typedef struct pc_notch { pc_point at; pc_point dir; } pc_notch;
 typedef struct pc_extract_params {
     pc_edge_kind edge;        /* 0 = decide from the image around the click
                                  (and the other kind when the first one's
-                                 boundary trace cannot close) */
+                                 boundary trace cannot close, or it finds
+                                 no edge or runs along the image border
+                                 while the other's contour passes within
+                                 search_radius of the click) */
     pc_real px_per_mm;        /* 0 = unknown; scales the defaults when known */
     pc_real rough_sigma;      /* sigma of I_gg; 0 = measured default */
     int search_radius;        /* px around the click for P_e; 0 = 25 */

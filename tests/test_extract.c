@@ -493,6 +493,40 @@ TEST(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline)
     pct_sheet_free(&sh);
 }
 
+/* Clicks 10 px off a cut piece's edge (breanna-f40-fill1): the click's
+   box then holds mostly the piece, or mostly the table, and was taken for
+   a drawn line's paper: "no edge near the click" (front at (+10, 0) and
+   (+7, -7)) or "runs along the image border" (back at (+10, 0), the table
+   taken for ink). The other edge kind is now tried when its contour passes
+   within the search radius. Each gives the truth click's outline. */
+TEST(a_click_10px_off_a_cut_piece_finds_the_piece)
+{
+    static const struct { const char *panel; double dx, dy; } c[] = {
+        {"front", 10, 0}, {"front", 7, -7}, {"back", 10, 0}};
+    pct_sheet sh; char err[256]; int w, h, k, i;
+    unsigned char *px;
+    const char *path = PCT_FIXTURES "patterns-dev/breanna-f40-fill1.json";
+    if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); return; }
+    px = load_grey(path, &w, &h);
+    CHECK(px != NULL, "image");
+    for (k = 0; px && k < 3; k++)
+        for (i = 0; i < sh.n_panels; i++) {
+            ex_result r, r0;
+            if (strcmp(sh.panels[i].name, c[k].panel)) continue;
+            r0 = extract_at(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y);
+            r = extract_at(&sh, i, px, w, h, sh.panels[i].click.x + c[k].dx, sh.panels[i].click.y + c[k].dy);
+            CHECK(r0.status == PC_OK && r.status == PC_OK, "%s (%+g,%+g): %s", c[k].panel, c[k].dx, c[k].dy,
+                  pc_status_str((pc_status)r.status));
+            if (r.status != PC_OK || r0.status != PC_OK) continue;
+            NOTE("%-5s (%+3g,%+3g): edge %s, mean %.3f px (truth click %.3f)", c[k].panel, c[k].dx, c[k].dy,
+                 r.edge == PC_EDGE_FILL ? "fill" : "line", r.s.mean_sym, r0.s.mean_sym);
+            CHECK(r.edge == PC_EDGE_FILL, "edge kind %d", r.edge);
+            CHECK(fabs(r.s.mean_sym - r0.s.mean_sym) <= 0.05, "mean %.3f against %.3f", r.s.mean_sym, r0.s.mean_sym);
+        }
+    if (px) stbi_image_free(px);
+    pct_sheet_free(&sh);
+}
+
 /* A skirt drawn 30-35 px from the sheet's edges: clicks near its lower
    left corner put the top of the rough stage's window 5 px above its top
    line. The opening there had added a frame along the window's border (its
@@ -678,6 +712,7 @@ int main(void)
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);
     RUN(a_click_beside_the_dashes_of_a_seam_line_finds_the_outline);
+    RUN(a_click_10px_off_a_cut_piece_finds_the_piece);
     RUN(a_sharp_tip_whose_sides_curve_keeps_its_apex);
     RUN(drawn_dart_apexes_lie_within_a_px_of_the_truth);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
