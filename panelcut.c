@@ -6206,15 +6206,79 @@ PCDEF void pc_panel_free(pc_panel *panel)
    the band bd (its layout). Line mode: the stroke's darkness, whose ridge is
    the line's centre (the paper's |grad I|^2 would put the snake on a flank).
    Fill mode: |grad I|, normalised over the whole region. */
+/* Line mode's edge map on the band only: a 300-dpi panel's region is 20
+   Mpx and more, its band about a tenth of it. Strips of PC__EM_STRIP rows;
+   in each, the runs of columns within the kernel's radius of a span are
+   smoothed as one box with that radius of rows and columns around it: each
+   output pixel sees the same inputs, clamped at the same region edges, so
+   the values are the whole region's to the bit. */
+#define PC__EM_STRIP 64
+static pc_status pc__edge_map_line_band(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
+                                        const pc__band *bd, int32_t s8, pc_real *f)
+{
+    int R = pc__gauss_radius(s8), ys, y, s, x;
+    int hmax = rh < PC__EM_STRIP + 2 * R ? rh : PC__EM_STRIP + 2 * R;
+    const unsigned char *src = r->gs + (size_t)(ry - r->y0) * r->w + (rx - r->x0);
+    pc_real span = PC_RI(r->paper - r->ink);
+    unsigned char *need = (unsigned char *)pc__alloc(m, (size_t)rw);
+    unsigned char *tmp = (unsigned char *)pc__alloc_n(m, (size_t)rw, (size_t)hmax);
+    pc_status st = PC_OK;
+    if (!need || !tmp) { st = PC_ERR_NOMEM; goto done; }
+    for (ys = 0; ys < rh && st == PC_OK; ys += PC__EM_STRIP) {
+        int ye = ys + PC__EM_STRIP < rh ? ys + PC__EM_STRIP : rh, xa = 0;
+        int ya = ys - R > 0 ? ys - R : 0, yb = ye + R < rh ? ye + R : rh;
+        memset(need, 0, (size_t)rw);
+        for (y = ys; y < ye; y++)
+            for (s = bd->row0[y]; s < bd->row0[y + 1]; s++) {
+                int a = bd->sx[2 * s] - R, b = bd->sx[2 * s + 1] + R;
+                if (a < 0) a = 0;
+                if (b > rw) b = rw;
+                if (a < b) memset(need + a, 1, (size_t)(b - a));
+            }
+        while (xa < rw && st == PC_OK) {   /* each run [xa, xb) of needed columns */
+            int xb, sw;
+            while (xa < rw && !need[xa]) xa++;
+            if (xa >= rw) break;
+            for (xb = xa; xb < rw && need[xb]; xb++) {}
+            sw = xb - xa;
+            st = pc__gauss(m, src + (size_t)ya * r->w + xa, (size_t)r->w, tmp, (size_t)sw, 0, sw, yb - ya, s8);
+            for (y = ys; y < ye && st == PC_OK; y++)
+                for (s = bd->row0[y]; s < bd->row0[y + 1]; s++) {
+                    pc_real *fo = f + bd->soff[s] - bd->sx[2 * s];
+                    const unsigned char *g = tmp + (size_t)(y - ya) * sw - xa;
+                    if (bd->sx[2 * s] < xa || bd->sx[2 * s + 1] > xb) continue;   /* another run's */
+                    for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) {
+                        pc_real d = PC__DIV(PC_RI(r->paper - g[x]), span);
+                        fo[x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
+                    }
+                }
+            xa = xb;
+        }
+    }
+done:
+    pc__free(m, tmp);
+    pc__free(m, need);
+    return st;
+}
+
 static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
                               const pc__band *bd, pc_real *f)
 {
-    size_t n = (size_t)rw * rh, k;
-    unsigned char *b = (unsigned char *)pc__alloc(m, n);
+    size_t n = (size_t)rw * rh, k, nb = 0;
+    unsigned char *b;
     uint16_t *mag = NULL;
     const unsigned char *src = r->gs + (size_t)(ry - r->y0) * r->w + (rx - r->x0);
     pc_status st;
     int x, y, s;
+    if (r->kind == PC_EDGE_LINE) {   /* the band alone when it is under half the region */
+        pc_real sig = PC__DIV(r->line_w, PC_RI(2));
+        int32_t s8;
+        if (sig < PC_RI(1)) sig = PC_RI(1);
+        for (s = 0; s < bd->nspan; s++) nb += (size_t)(bd->sx[2 * s + 1] - bd->sx[2 * s]);
+        if (nb < n / 2 && pc__sigma_q8(sig, &s8) == PC_OK && s8 <= PC_GAUSS_EXACT_MAX * 256)
+            return pc__edge_map_line_band(m, r, rx, ry, rw, rh, bd, s8, f);
+    }
+    b = (unsigned char *)pc__alloc(m, n);
     if (!b) return PC_ERR_NOMEM;
     {
         pc_real sig = PC__DIV(r->line_w, PC_RI(2));
