@@ -170,6 +170,25 @@ TEST(a_notch_tick_across_the_line_leaves_no_spike)
     pct_sheet_free(&sh);
 }
 
+/* Loads sheet (relative to PCT_FIXTURES) and its grey image; the index of
+   its panel named panel, or -1 (then nothing is left to free). */
+static int load_named_panel(const char *sheet, const char *panel, pct_sheet *sh, unsigned char **px,
+                            int *w, int *h)
+{
+    char err[256], path[512];
+    int i;
+    snprintf(path, sizeof path, "%s%s", PCT_FIXTURES, sheet);
+    if (pct_sheet_load(path, sh, err, sizeof err)) { CHECK(0, "%s", err); return -1; }
+    *px = load_grey(path, w, h);
+    CHECK(*px != NULL, "image %s", sheet);
+    for (i = 0; *px && i < sh->n_panels; i++)
+        if (!strcmp(sh->panels[i].name, panel)) return i;
+    CHECK(*px == NULL, "%s: no panel %s", sheet, panel);
+    if (*px) stbi_image_free(*px);
+    pct_sheet_free(sh);
+    return -1;
+}
+
 /* Seeds where whole-sheet mode clicks: a label's letter stem running 2 px
    beside the line (charlie-m36-multi1 backPocketFacing) and a grainline's
    arrow head touching it (wahid-m36-2 pocketInterfacing). From there the
@@ -183,24 +202,20 @@ TEST(a_letter_or_an_arrow_head_touching_the_line_does_not_pull_the_outline)
         {"patterns-dev/wahid-m36-2.json", "pocketInterfacing", 1653.5, 85.0}};
     int k;
     for (k = 0; k < 2; k++) {
-        pct_sheet sh; char err[256], path[512]; int w, h, i;
-        unsigned char *px;
-        snprintf(path, sizeof path, "%s%s", PCT_FIXTURES, c[k].sheet);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "image %s", c[k].sheet);
-        for (i = 0; px && i < sh.n_panels; i++) {
-            ex_result r;
-            if (strcmp(sh.panels[i].name, c[k].panel)) continue;
-            r = extract_at(&sh, i, px, w, h, c[k].x, c[k].y);
+        pct_sheet sh; int w, h;
+        unsigned char *px = NULL;
+        int i = load_named_panel(c[k].sheet, c[k].panel, &sh, &px, &w, &h);
+        if (i >= 0) {
+            ex_result r = extract_at(&sh, i, px, w, h, c[k].x, c[k].y);
             CHECK(r.status == PC_OK, "%s: %s", c[k].panel, pc_status_str((pc_status)r.status));
-            if (r.status != PC_OK) break;
-            NOTE("%-18s mean %.3f p95 %.3f hausdorff %.2f", c[k].panel, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
-            CHECK(r.s.hausdorff <= 2.5, "%s hausdorff %.2f", c[k].panel, r.s.hausdorff);
-            CHECK(r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75, "%s mean %.3f p95 %.3f", c[k].panel, r.s.mean_sym, r.s.p95_sym);
+            if (r.status == PC_OK) {
+                NOTE("%-18s mean %.3f p95 %.3f hausdorff %.2f", c[k].panel, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+                CHECK(r.s.hausdorff <= 2.5, "%s hausdorff %.2f", c[k].panel, r.s.hausdorff);
+                CHECK(r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75, "%s mean %.3f p95 %.3f", c[k].panel, r.s.mean_sym, r.s.p95_sym);
+            }
+            stbi_image_free(px);
+            pct_sheet_free(&sh);
         }
-        if (px) stbi_image_free(px);
-        pct_sheet_free(&sh);
     }
 }
 
@@ -220,28 +235,25 @@ TEST(a_sharp_tip_whose_sides_curve_keeps_its_apex)
         {"gen-line-sharp-tip.json", "thin", 608.53, 613.25}};
     int k;
     for (k = 0; k < 4; k++) {
-        pct_sheet sh; char err[256], path[512]; int w, h, i;
-        unsigned char *px;
-        snprintf(path, sizeof path, "%s%s", PCT_FIXTURES, c[k].sheet);
-        if (pct_sheet_load(path, &sh, err, sizeof err)) { CHECK(0, "%s", err); continue; }
-        px = load_grey(path, &w, &h);
-        CHECK(px != NULL, "image %s", c[k].sheet);
-        for (i = 0; px && i < sh.n_panels; i++) {
+        pct_sheet sh; int w, h;
+        unsigned char *px = NULL;
+        int i = load_named_panel(c[k].sheet, c[k].panel, &sh, &px, &w, &h);
+        if (i >= 0) {
             ex_result r;
-            if (strcmp(sh.panels[i].name, c[k].panel)) continue;
             pct_pt tip;
             tip.x = c[k].tx; tip.y = c[k].ty;
             r = extract_probe(&sh, i, px, w, h, sh.panels[i].click.x, sh.panels[i].click.y, &tip);
             CHECK(r.status == PC_OK, "%s: %s", c[k].sheet, pc_status_str((pc_status)r.status));
-            if (r.status != PC_OK) break;
-            NOTE("%-32s %-5s tip %.2f px from the outline, mean %.3f p95 %.3f hausdorff %.2f", c[k].sheet,
-                 c[k].panel, r.tip, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
-            CHECK(r.tip <= 1.0, "tip %.2f px off", r.tip);
-            CHECK(r.s.hausdorff <= 3 && r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75,
-                  "mean %.3f p95 %.3f hausdorff %.2f", r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+            if (r.status == PC_OK) {
+                NOTE("%-32s %-5s tip %.2f px from the outline, mean %.3f p95 %.3f hausdorff %.2f", c[k].sheet,
+                     c[k].panel, r.tip, r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+                CHECK(r.tip <= 1.0, "tip %.2f px off", r.tip);
+                CHECK(r.s.hausdorff <= 3 && r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75,
+                      "mean %.3f p95 %.3f hausdorff %.2f", r.s.mean_sym, r.s.p95_sym, r.s.hausdorff);
+            }
+            stbi_image_free(px);
+            pct_sheet_free(&sh);
         }
-        if (px) stbi_image_free(px);
-        pct_sheet_free(&sh);
     }
 }
 
