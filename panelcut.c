@@ -5301,6 +5301,184 @@ done:
     return st;
 }
 
+/* ---- fill mode: print at a cut edge (beyond the paper) ----
+   Print reaching a cut piece's edge from inside (a title the piece's
+   outline clips) darkens the piece's last pixels between the letters, so
+   the step's centroid lies up to 1.5 px inside along the print, never
+   outside: print only darkens a bright piece. Points with print just
+   inside them are moved out onto the line (or quadratic) fitted to the
+   clean points either side of their run, when that fit holds the clean
+   points within PC__UNPRINT_RMS px; corners, darts and notches bound the
+   runs and are never moved. */
+#define PC__UNPRINT_DEPTH 8      /* px inside the edge searched for print */
+#define PC__UNPRINT_GROW 8       /* px of arc a run is widened by, each end */
+#define PC__UNPRINT_CONTEXT 40   /* px of arc of clean points taken each side */
+#define PC__UNPRINT_KEEP 8       /* px from a corner or notch: not moved */
+#define PC__UNPRINT_RMS PC_RQ(15, 100)
+
+/* Arc length at index j of a closed polyline, j taken round the loop
+   (s: n + 1 prefix sums, s[n] the perimeter). */
+static pc__len pc__arc_at(const pc__len *s, int n, int j)
+{
+    int q = j >= 0 ? j / n : -((n - 1 - j) / n);
+    return s[j - q * n] + (pc__len)q * s[n];
+}
+
+/* The clean points either side of run [a, b] (indices round the loop, at
+   most PC__UNPRINT_CONTEXT px of arc each side, stopping at a flagged
+   point, a notch's or a corner; a corner's neighbours count) into ctx; 0
+   when a side has fewer than 5 points or under 6 px. */
+static int pc__unprint_context(const pc_point *p, int n, const pc__len *s, const unsigned char *fl,
+                               int a, int b, pc_point *ctx, int cap, int *cnt, pc__len *side)
+{
+    int j, k = 0, e;
+    pc__len lim = (pc__len)PC_RI(PC__UNPRINT_CONTEXT);
+    for (e = 0; e < 2; e++) {
+        int c0 = k, step = e ? 1 : -1, from = e ? b : a;
+        for (j = from + step; k < cap && (e ? j - b : a - j) < n / 4; j += step) {
+            int q = ((j % n) + n) % n;
+            pc__len d = e ? pc__arc_at(s, n, j) - pc__arc_at(s, n, b) : pc__arc_at(s, n, a) - pc__arc_at(s, n, j);
+            if ((fl[q] && fl[q] != 5) || d > lim) break;
+            ctx[k++] = p[q];
+            side[e] = d;
+        }
+        if (k - c0 < 5 || side[e] < (pc__len)PC_RI(6)) return 0;
+    }
+    *cnt = k;
+    return 1;
+}
+
+static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, int n,
+                                  const pc__cornerset *cs, const pc_notch *notch, int n_notch)
+{
+    pc_point ctx[4 * PC__UNPRINT_CONTEXT * 4];
+    pc__len area2 = 0, *s;
+    pc_real flip, ink_lim = PC_RI(im->paper) - PC__MUL(PC_RI(im->paper - im->ink), PC_RQ(35, 100));
+    unsigned char *fl;
+    int i, k, bright = 0, probes = 0, start;
+    if (n < 32) return PC_OK;
+    s = (pc__len *)pc__alloc_n(m, (size_t)n + 1, sizeof *s);
+    fl = (unsigned char *)pc__alloc(m, (size_t)n);
+    if (!s || !fl) { pc__free(m, fl); pc__free(m, s); return PC_ERR_NOMEM; }
+    s[0] = 0;
+    for (i = 0; i < n; i++) {
+        pc_point a = p[i], b = p[(i + 1) % n];
+        s[i + 1] = s[i] + pc__hypot(b.x - a.x, b.y - a.y);
+        area2 += (pc__len)PC__MUL(a.x - p[0].x, b.y - p[0].y) - (pc__len)PC__MUL(b.x - p[0].x, a.y - p[0].y);
+    }
+    flip = area2 > 0 ? PC_RI(1) : -PC_RI(1);   /* the inside: flip times pc__normal_at */
+    /* flags: 1 = print inside the point, 2 = near one, 3 = by a notch,
+       4 = a corner, 5 = by a corner (3-5 are never moved) */
+    memset(fl, 0, (size_t)n);
+    for (i = 0; i < n; i++) {
+        pc_point nr = pc__normal_at(p, n, i, 4);
+        pc_real x = p[i].x - PC_RI(im->x0), y = p[i].y - PC_RI(im->y0), d;
+        nr.x = PC__MUL(flip, nr.x); nr.y = PC__MUL(flip, nr.y);
+        if ((i & 7) == 0) {   /* print darkens only a bright piece: is the inside the bright side? */
+            pc_real gin = pc__sample_u8(im->g, im->w, im->h, im->stride, x + 4 * nr.x, y + 4 * nr.y);
+            pc_real gout = pc__sample_u8(im->g, im->w, im->h, im->stride, x - 4 * nr.x, y - 4 * nr.y);
+            probes++;
+            bright += gin > gout;
+        }
+        for (d = PC_RI(3); d <= PC_RI(PC__UNPRINT_DEPTH) && !fl[i]; d += PC_RI(1))
+            if (pc__sample_u8(im->g, im->w, im->h, im->stride, x + PC__MUL(d, nr.x), y + PC__MUL(d, nr.y)) < ink_lim)
+                fl[i] = 1;
+    }
+    if (2 * bright <= probes || s[n] < (pc__len)PC_RI(4 * PC__UNPRINT_CONTEXT)) goto done;
+    for (i = 0; i < n; i++) {   /* widen the runs */
+        pc__len s0 = s[i];
+        if (fl[i] != 1) continue;
+        for (k = 1; k < n / 4 && s0 - pc__arc_at(s, n, i - k) <= (pc__len)PC_RI(PC__UNPRINT_GROW); k++)
+            if (!fl[(i - k + n) % n]) fl[(i - k + n) % n] = 2;
+        for (k = 1; k < n / 4 && pc__arc_at(s, n, i + k) - s0 <= (pc__len)PC_RI(PC__UNPRINT_GROW); k++)
+            if (!fl[(i + k) % n]) fl[(i + k) % n] = 2;
+    }
+    for (start = 0; start < n && fl[start]; start++) {}
+    for (k = 0; k < n && start < n;) {   /* and join runs a few px apart */
+        int a = start + k, b;
+        if (fl[a % n]) { k++; continue; }
+        for (b = a; b + 1 < start + n && !fl[(b + 1) % n]; b++) {}
+        k = b - start + 1;
+        if (fl[(a - 1 + n) % n] && fl[(b + 1) % n] &&
+            pc__arc_at(s, n, b + 1) - pc__arc_at(s, n, a - 1) <= (pc__len)PC_RI(2 * PC__UNPRINT_GROW))
+            for (; a <= b; a++) fl[a % n] = 2;
+    }
+    for (i = 0; i < n; i++) {
+        pc_real keep = PC_RI(PC__UNPRINT_KEEP);
+        for (k = 0; k < cs->n; k++)
+            if (pc__hypot(cs->c[k].at.x - p[i].x, cs->c[k].at.y - p[i].y) < keep) fl[i] = 5;
+        for (k = 0; k < n_notch; k++)
+            if (pc__hypot(notch[k].at.x - p[i].x, notch[k].at.y - p[i].y) < keep) fl[i] = 3;
+    }
+    for (k = 0; k < cs->n; k++) if (cs->c[k].i >= 0 && cs->c[k].i < n) fl[cs->c[k].i] = 4;
+    /* runs of flagged points (1 or 2), from a clean point so none wraps */
+    for (start = 0; start < n && fl[start]; start++) {}
+    if (start == n) goto done;
+    for (k = 0; k < n;) {
+        int a = start + k, b, cnt = 0, j, ok = 1;
+        pc__len side[2] = {0, 0}, run;
+        pc_point o, dir;
+        pc__quad q;
+        if (fl[a % n] != 1 && fl[a % n] != 2) { k++; continue; }
+        for (b = a; b + 1 < start + n && (fl[(b + 1) % n] == 1 || fl[(b + 1) % n] == 2); b++) {}
+        k = b - start + 1;
+        run = pc__arc_at(s, n, b) - pc__arc_at(s, n, a);
+        if (!pc__unprint_context(p, n, s, fl, a, b, ctx, (int)(sizeof ctx / sizeof *ctx), &cnt, side)) continue;
+        if (!pc__fit_line(ctx, cnt, 0, cnt - 1, &o, &dir)) continue;
+        {   /* once more without the clean points well inside the line (print
+               the flags missed) */
+            int kept = 0, mid = ((a + b) / 2) % n;
+            pc_point nr = pc__normal_at(p, n, mid, 4);
+            pc_real in = PC__MUL(flip, PC__MUL(nr.x, -dir.y) + PC__MUL(nr.y, dir.x)) > 0 ? PC_RI(1) : -PC_RI(1);
+            for (j = 0; j < cnt; j++) {
+                pc_real e = PC__MUL(in, PC__MUL(ctx[j].x - o.x, -dir.y) + PC__MUL(ctx[j].y - o.y, dir.x));
+                if (e < PC_RQ(3, 10)) ctx[kept++] = ctx[j];
+            }
+            if (kept >= 10 && kept < cnt) { cnt = kept; if (!pc__fit_line(ctx, cnt, 0, cnt - 1, &o, &dir)) continue; }
+        }
+        q.o = o; q.d = dir; q.a = q.b = q.c = 0;
+        {   /* a quadratic when both sides are long enough to bend it (a
+               line's sagitta on a gentle curve is as large as the print's
+               pull), else the line; either must hold the clean points */
+            pc__len e2 = 0;
+            if (4 * side[0] >= run && 4 * side[1] >= run && !pc__fit_quad(ctx, cnt, 0, cnt - 1, o, dir, &q))
+                continue;
+            for (j = 0; j < cnt; j++) {
+                pc_real t = PC__MUL(ctx[j].x - o.x, dir.x) + PC__MUL(ctx[j].y - o.y, dir.y);
+                pc_point f = pc__quad_at(&q, t);
+                pc_real e = pc__hypot(ctx[j].x - f.x, ctx[j].y - f.y);
+                e2 += (pc__len)PC__MUL(e, e);
+            }
+            if ((pc_real)(e2 / cnt) > PC__MUL(PC__UNPRINT_RMS, PC__UNPRINT_RMS)) continue;
+        }
+        /* each run point out onto the fit along the fit's normal (which way
+           is out: the inside normal's side); a fit 3+ px out of any point
+           does not describe the run */
+        for (j = a; j <= b && ok; j++) {
+            pc_point pt = p[j % n], nr = pc__normal_at(p, n, j % n, 4);
+            pc_real t = PC__MUL(pt.x - o.x, dir.x) + PC__MUL(pt.y - o.y, dir.y);
+            pc_point f = pc__quad_at(&q, t);
+            pc_real out = -PC__MUL(flip, PC__MUL(f.x - pt.x, nr.x) + PC__MUL(f.y - pt.y, nr.y));
+            if (out > PC_RI(3)) ok = 0;
+        }
+        if (!ok) continue;
+        for (j = a; j <= b; j++) {
+            pc_point *pt = &p[j % n], nr = pc__normal_at(p, n, j % n, 4);
+            pc_real t = PC__MUL(pt->x - o.x, dir.x) + PC__MUL(pt->y - o.y, dir.y), out, w;
+            pc_point f = pc__quad_at(&q, t);
+            out = -PC__MUL(flip, PC__MUL(f.x - pt->x, nr.x) + PC__MUL(f.y - pt->y, nr.y));
+            if (out <= 0) continue;                       /* outward points stay */
+            w = out <= PC_RQ(3, 2) ? PC_RI(1) : out >= PC_RQ(5, 2) ? 0 : PC_RQ(5, 2) - out;
+            pt->x += PC__MUL(w, f.x - pt->x);
+            pt->y += PC__MUL(w, f.y - pt->y);
+        }
+    }
+done:
+    pc__free(m, fl);
+    pc__free(m, s);
+    return PC_OK;
+}
+
 /* ==== EXTRACTION-END */
 
 /* ==== BEZIER-BEGIN */
@@ -6416,7 +6594,9 @@ static pc_status pc__dart_stage(pc__mem *m, const pc__img *im, pc_real line_w, c
         st = pc__corners_and_darts(m, pts, n, im, line_w, round_r, p, cs);
         if (st != PC_OK) return st;
     }
-    return pc__find_notches(m, im, *pts, *n, line_w, notch, PC__MAX_NOTCHES, n_notch);
+    st = pc__find_notches(m, im, *pts, *n, line_w, notch, PC__MAX_NOTCHES, n_notch);
+    if (st != PC_OK || im->kind != PC_EDGE_FILL) return st;
+    return pc__fill_unprint(m, im, *pts, *n, cs, notch, *n_notch);
 }
 
 /* The darts of a corner set: each dart's apex, and the nearest corners

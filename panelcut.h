@@ -83,6 +83,13 @@
        from the traced tip the wedge's width (its darkness integrated across
        it) is followed along the legs' bisector and its linear taper
        extrapolated to zero width: that is the apex.
+     - Print at a cut edge (fill mode, beyond the paper). A title that runs
+       past a piece's outline leaves its letters' tops in the piece's last
+       pixels; they pull the step's centroid up to 1.5 px in, never out
+       (print only darkens a bright piece). Points with print 3-8 px inside
+       them are moved out onto a line or quadratic fitted to the clean
+       points either side of their run, when it holds those within 0.15 px;
+       corners, darts and notches stay where they are.
      - Bezier fit. A fit whose handle is longer than its chord can loop
        between the points it fits, and one whose handle points back against
        its first (last) points or its chord makes a hook behind its end
@@ -190,7 +197,8 @@
             sides curve in keeping their apex, drawn dart apexes placed
             along their bisector by the ink's end, AUTO trying the other
             edge kind on "no edge" and "border" too (clicks 10 px off a
-            cut piece).
+            cut piece), print clipped by a cut edge no longer pulling the
+            outline in.
 
    License: MIT (see the end of this file).
 */

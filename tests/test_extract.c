@@ -3,7 +3,7 @@
    (FreeSewing patterns rendered as scans). Each TEST is one behaviour; the
    measured values are printed. Fill-mode photos (cut pieces on a table):
    their darts (wedges cut into the piece) and that every piece is found are
-   asserted; 11 of their 14 outlines are within the line targets (see the
+   asserted; 13 of their 14 outlines are within the line targets (see the
    README's accuracy section). */
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
@@ -11,6 +11,7 @@
 #include "pc_test.h"
 #include "pct_eval.h"
 #include "pct_sheets.h"
+#include "pct_synth.h"
 
 typedef struct ex_result {
     pct_score s; int status; int n_darts; int edge; double tip;
@@ -690,12 +691,75 @@ static void found_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh
     c->within += r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3.0;
 }
 
+/* A cut piece whose title line the outline clips (the print's top inside
+   the piece, along its bottom edge): the letters darken the piece's last
+   pixels, and the step's centroid lay up to 1.5 px inside along them. The
+   piece: a bright rectangle on a dark table, its edges at pixel borders
+   (exact truth), a line of print 6-9 px inside and the next one's tops (2 px) in the last
+   rows, blurred. The outline along the print stays within 0.25 px of the
+   edge on average and 0.6 px everywhere (before: mean -0.77, worst -1.07). */
+TEST(print_clipped_by_a_cut_edge_does_not_pull_the_outline_in)
+{
+    enum { W = 300, H = 180, X0 = 40, Y0 = 40, X1 = 260, Y1 = 140 };
+    unsigned char *im = pct_canvas(W, H, 110), *tmp = pct_canvas(W, H, 0);
+    pc_image img;
+    pc_extract_params p;
+    pc_panel pn;
+    pc_status st;
+    int x, y, k, pass, n = 0;
+    double sum = 0, worst = 0;
+    for (y = Y0; y <= Y1; y++) for (x = X0; x <= X1; x++) im[y * W + x] = 205;
+    for (x = 80; x <= 220; x++) {
+        if (x % 4 < 2) for (y = Y1 - 9; y <= Y1 - 6; y++) im[y * W + x] = 70;  /* a line of print */
+        if (x % 5 == 0) { im[(Y1 - 1) * W + x] = 70; im[Y1 * W + x] = 70; }    /* the next, cut by the edge */
+        if (x % 10 < 3) im[Y1 * W + x] = 70;
+    }
+    for (pass = 0; pass < 2; pass++) { /* [1 4 6 4 1] / 16 both ways */
+        static const int t[5] = {1, 4, 6, 4, 1};
+        for (y = 0; y < H; y++) for (x = 0; x < W; x++) {
+            int a = 0;
+            for (k = -2; k <= 2; k++) a += t[k + 2] * im[y * W + (x + k < 0 ? 0 : x + k >= W ? W - 1 : x + k)];
+            tmp[y * W + x] = (unsigned char)((a + 8) / 16);
+        }
+        for (y = 0; y < H; y++) for (x = 0; x < W; x++) {
+            int a = 0;
+            for (k = -2; k <= 2; k++) a += t[k + 2] * tmp[(y + k < 0 ? 0 : y + k >= H ? H - 1 : y + k) * W + x];
+            im[y * W + x] = (unsigned char)((a + 8) / 16);
+        }
+    }
+    img.width = W; img.height = H; img.stride = W; img.channels = 1; img.data = im;
+    memset(&p, 0, sizeof p);
+    p.edge = PC_EDGE_FILL;
+    st = pc_extract_panel(&img, pc_point_make(PC_RI(150), PC_RI(Y0)), &p, NULL, &pn);
+    CHECK(st == PC_OK, "%s", pc_status_str(st));
+    if (st == PC_OK) {
+        pc_point *sp;
+        int ns, i;
+        if (pc_panel_sample(&pn, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
+            for (i = 0; i < ns; i++) {
+                double px = R2D(sp[i].x), py = R2D(sp[i].y), e = py - (Y1 + 0.5);
+                if (px < 84 || px > 220 || py < Y1 - 10) continue;
+                n++; sum += e;
+                if (fabs(e) > fabs(worst)) worst = e;
+            }
+            pc_free(NULL, sp);
+        }
+        pc_panel_free(&pn);
+    }
+    NOTE("%d outline samples along the print: mean offset %+.3f px, worst %+.3f", n, n ? sum / n : 0, worst);
+    CHECK(n > 200, "%d samples", n);
+    CHECK(n > 0 && fabs(sum / n) <= 0.25 && fabs(worst) <= 0.6, "mean %+.3f worst %+.3f", n ? sum / n : 0, worst);
+    free(tmp);
+    free(im);
+}
+
 /* Cut pieces (fill mode) at the truth's clicks, edge kind left to the
    library: every piece is found as a cut edge, none missed. A piece with
    print near the click (wahid pocketFacing: its text is the darkest grey
    of the click's box and covers little of it) looks like a drawn line to
    the box test; its trace cannot close, and the other kind is tried. The
-   pieces within every line target are counted (11 of 14 measured). */
+   pieces within every line target are counted (13 of 14 measured; 11
+   before print clipped by a piece's edge was handled). */
 TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
 {
     found_acc c;
@@ -704,7 +768,7 @@ TEST(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode)
     NOTE("%d cut pieces: %d found, %d as cut edges, %d within every target", c.total, c.found, c.as_fill, c.within);
     CHECK(c.total == 14 && c.found == c.total && c.as_fill == c.total, "found %d, as fill %d of %d", c.found,
           c.as_fill, c.total);
-    CHECK(c.within >= 11, "%d within every target", c.within);
+    CHECK(c.within >= 13, "%d within every target", c.within);
 }
 
 int main(void)
@@ -720,6 +784,7 @@ int main(void)
     RUN(patterns_dev_panels_meet_the_accuracy_targets);
     RUN(cut_piece_darts_are_found_at_their_apex);
     RUN(every_cut_piece_is_found_as_a_cut_edge_in_auto_mode);
+    RUN(print_clipped_by_a_cut_edge_does_not_pull_the_outline_in);
     RUN(fitted_segments_never_loop);
     RUN(fitted_segments_never_hook_back_at_their_ends);
     RUN(clicks_within_10px_of_the_outline_give_the_same_outline);

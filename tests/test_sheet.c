@@ -380,7 +380,7 @@ TEST(generated_line_sheets_every_panel_found_within_the_targets)
 /* Whole-sheet mode on the fill sheets: each piece scored against its truth
    (the same pipeline as a click, seeded by the sheet): pieces within every
    target of the extraction issue (mean <= 0.25, p95 <= 0.75, Hausdorff <= 3
-   px) counted, as many as with clicks (11 of the 14 measured). */
+   px) counted, as many as with clicks (13 of the 14 measured). */
 TEST(fill_sheets_pieces_within_the_targets_in_sheet_mode)
 {
     Run *runs[4];
@@ -404,7 +404,7 @@ TEST(fill_sheets_pieces_within_the_targets_in_sheet_mode)
     }
     NOTE("%d pieces scored, %d within every target", scored, within);
     CHECK(scored == 14, "%d scored", scored);
-    CHECK(within >= 11, "%d within every target", within);
+    CHECK(within >= 13, "%d within every target", within);
 }
 
 int main(void)
