@@ -5309,12 +5309,14 @@ done:
    inside them are moved out onto the line (or quadratic) fitted to the
    clean points either side of their run, when that fit holds the clean
    points within PC__UNPRINT_RMS px; corners, darts and notches bound the
-   runs and are never moved. */
+   runs and are never moved. The px figures are for 50 dpi (where they
+   were measured) and scale with a finer scan's px/mm when it is known. */
 #define PC__UNPRINT_DEPTH 8      /* px inside the edge searched for print */
 #define PC__UNPRINT_GROW 8       /* px of arc a run is widened by, each end */
 #define PC__UNPRINT_CONTEXT 40   /* px of arc of clean points taken each side */
 #define PC__UNPRINT_KEEP 8       /* px from a corner or notch: not moved */
 #define PC__UNPRINT_RMS PC_RQ(15, 100)
+#define PC__UNPRINT_CTX 640      /* context points kept (every sc-th point) */
 
 /* Arc length at index j of a closed polyline, j taken round the loop
    (s: n + 1 prefix sums, s[n] the perimeter). */
@@ -5325,37 +5327,46 @@ static pc__len pc__arc_at(const pc__len *s, int n, int j)
 }
 
 /* The clean points either side of run [a, b] (indices round the loop, at
-   most PC__UNPRINT_CONTEXT px of arc each side, stopping at a flagged
-   point, a notch's or a corner; a corner's neighbours count) into ctx; 0
-   when a side has fewer than 5 points or under 6 px. */
+   most sc PC__UNPRINT_CONTEXT px of arc each side, stopping at a flagged
+   point, a notch's or a corner; a corner's neighbours count; every
+   stride-th point) into ctx; 0 when a side has fewer than 5 points or
+   under 6 sc px. */
 static int pc__unprint_context(const pc_point *p, int n, const pc__len *s, const unsigned char *fl,
-                               int a, int b, pc_point *ctx, int cap, int *cnt, pc__len *side)
+                               int a, int b, pc_real sc, int stride, pc_point *ctx, int cap, int *cnt,
+                               pc__len *side)
 {
     int j, k = 0, e;
-    pc__len lim = (pc__len)PC_RI(PC__UNPRINT_CONTEXT);
+    pc__len lim = (pc__len)PC__MUL(sc, PC_RI(PC__UNPRINT_CONTEXT));
     for (e = 0; e < 2; e++) {
         int c0 = k, step = e ? 1 : -1, from = e ? b : a;
         for (j = from + step; k < cap && (e ? j - b : a - j) < n / 4; j += step) {
             int q = ((j % n) + n) % n;
             pc__len d = e ? pc__arc_at(s, n, j) - pc__arc_at(s, n, b) : pc__arc_at(s, n, a) - pc__arc_at(s, n, j);
             if ((fl[q] && fl[q] != 5) || d > lim) break;
-            ctx[k++] = p[q];
+            if ((e ? j - b : a - j) % stride == 0) ctx[k++] = p[q];
             side[e] = d;
         }
-        if (k - c0 < 5 || side[e] < (pc__len)PC_RI(6)) return 0;
+        if (k - c0 < 5 || side[e] < (pc__len)PC__MUL(sc, PC_RI(6))) return 0;
     }
     *cnt = k;
     return 1;
 }
 
 static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, int n,
-                                  const pc__cornerset *cs, const pc_notch *notch, int n_notch)
+                                  const pc__cornerset *cs, const pc_notch *notch, int n_notch, pc_real px_per_mm)
 {
-    pc_point ctx[4 * PC__UNPRINT_CONTEXT * 4];
+    pc_point ctx[PC__UNPRINT_CTX];
     pc__len area2 = 0, *s;
     pc_real flip, ink_lim = PC_RI(im->paper) - PC__MUL(PC_RI(im->paper - im->ink), PC_RQ(35, 100));
+    /* the scan's scale against 50 dpi (1.97 px/mm), when known and finer */
+    pc_real sc = px_per_mm > PC_RQ(197, 100) ? PC__DIV(px_per_mm, PC_RQ(197, 100)) : PC_RI(1);
+    pc_real grow, rms;
     unsigned char *fl;
-    int i, k, bright = 0, probes = 0, start;
+    int i, k, bright = 0, probes = 0, start, stride;
+    if (sc > PC_RI(16)) sc = PC_RI(16);
+    stride = pc_r_round(sc);
+    grow = PC__MUL(sc, PC_RI(PC__UNPRINT_GROW));
+    rms = PC__MUL(sc, PC__UNPRINT_RMS);
     if (n < 32) return PC_OK;
     s = (pc__len *)pc__alloc_n(m, (size_t)n + 1, sizeof *s);
     fl = (unsigned char *)pc__alloc(m, (size_t)n);
@@ -5380,17 +5391,17 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
             probes++;
             bright += gin > gout;
         }
-        for (d = PC_RI(3); d <= PC_RI(PC__UNPRINT_DEPTH) && !fl[i]; d += PC_RI(1))
+        for (d = PC__MUL(sc, PC_RI(3)); d <= PC__MUL(sc, PC_RI(PC__UNPRINT_DEPTH)) && !fl[i]; d += sc)
             if (pc__sample_u8(im->g, im->w, im->h, im->stride, x + PC__MUL(d, nr.x), y + PC__MUL(d, nr.y)) < ink_lim)
                 fl[i] = 1;
     }
-    if (2 * bright <= probes || s[n] < (pc__len)PC_RI(4 * PC__UNPRINT_CONTEXT)) goto done;
+    if (2 * bright <= probes || s[n] < (pc__len)PC__MUL(sc, PC_RI(4 * PC__UNPRINT_CONTEXT))) goto done;
     for (i = 0; i < n; i++) {   /* widen the runs */
         pc__len s0 = s[i];
         if (fl[i] != 1) continue;
-        for (k = 1; k < n / 4 && s0 - pc__arc_at(s, n, i - k) <= (pc__len)PC_RI(PC__UNPRINT_GROW); k++)
+        for (k = 1; k < n / 4 && s0 - pc__arc_at(s, n, i - k) <= (pc__len)grow; k++)
             if (!fl[(i - k + n) % n]) fl[(i - k + n) % n] = 2;
-        for (k = 1; k < n / 4 && pc__arc_at(s, n, i + k) - s0 <= (pc__len)PC_RI(PC__UNPRINT_GROW); k++)
+        for (k = 1; k < n / 4 && pc__arc_at(s, n, i + k) - s0 <= (pc__len)grow; k++)
             if (!fl[(i + k) % n]) fl[(i + k) % n] = 2;
     }
     for (start = 0; start < n && fl[start]; start++) {}
@@ -5400,11 +5411,11 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
         for (b = a; b + 1 < start + n && !fl[(b + 1) % n]; b++) {}
         k = b - start + 1;
         if (fl[(a - 1 + n) % n] && fl[(b + 1) % n] &&
-            pc__arc_at(s, n, b + 1) - pc__arc_at(s, n, a - 1) <= (pc__len)PC_RI(2 * PC__UNPRINT_GROW))
+            pc__arc_at(s, n, b + 1) - pc__arc_at(s, n, a - 1) <= 2 * (pc__len)grow)
             for (; a <= b; a++) fl[a % n] = 2;
     }
     for (i = 0; i < n; i++) {
-        pc_real keep = PC_RI(PC__UNPRINT_KEEP);
+        pc_real keep = PC__MUL(sc, PC_RI(PC__UNPRINT_KEEP));
         for (k = 0; k < cs->n; k++)
             if (pc__hypot(cs->c[k].at.x - p[i].x, cs->c[k].at.y - p[i].y) < keep) fl[i] = 5;
         for (k = 0; k < n_notch; k++)
@@ -5423,7 +5434,7 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
         for (b = a; b + 1 < start + n && (fl[(b + 1) % n] == 1 || fl[(b + 1) % n] == 2); b++) {}
         k = b - start + 1;
         run = pc__arc_at(s, n, b) - pc__arc_at(s, n, a);
-        if (!pc__unprint_context(p, n, s, fl, a, b, ctx, (int)(sizeof ctx / sizeof *ctx), &cnt, side)) continue;
+        if (!pc__unprint_context(p, n, s, fl, a, b, sc, stride, ctx, PC__UNPRINT_CTX, &cnt, side)) continue;
         if (!pc__fit_line(ctx, cnt, 0, cnt - 1, &o, &dir)) continue;
         {   /* once more without the clean points well inside the line (print
                the flags missed) */
@@ -5432,7 +5443,7 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
             pc_real in = PC__MUL(flip, PC__MUL(nr.x, -dir.y) + PC__MUL(nr.y, dir.x)) > 0 ? PC_RI(1) : -PC_RI(1);
             for (j = 0; j < cnt; j++) {
                 pc_real e = PC__MUL(in, PC__MUL(ctx[j].x - o.x, -dir.y) + PC__MUL(ctx[j].y - o.y, dir.x));
-                if (e < PC_RQ(3, 10)) ctx[kept++] = ctx[j];
+                if (e < PC__MUL(sc, PC_RQ(3, 10))) ctx[kept++] = ctx[j];
             }
             if (kept >= 10 && kept < cnt) { cnt = kept; if (!pc__fit_line(ctx, cnt, 0, cnt - 1, &o, &dir)) continue; }
         }
@@ -5449,7 +5460,7 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
                 pc_real e = pc__hypot(ctx[j].x - f.x, ctx[j].y - f.y);
                 e2 += (pc__len)PC__MUL(e, e);
             }
-            if ((pc_real)(e2 / cnt) > PC__MUL(PC__UNPRINT_RMS, PC__UNPRINT_RMS)) continue;
+            if ((pc_real)(e2 / cnt) > PC__MUL(rms, rms)) continue;
         }
         /* each run point out onto the fit along the fit's normal (which way
            is out: the inside normal's side); a fit 3+ px out of any point
@@ -5459,7 +5470,7 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
             pc_real t = PC__MUL(pt.x - o.x, dir.x) + PC__MUL(pt.y - o.y, dir.y);
             pc_point f = pc__quad_at(&q, t);
             pc_real out = -PC__MUL(flip, PC__MUL(f.x - pt.x, nr.x) + PC__MUL(f.y - pt.y, nr.y));
-            if (out > PC_RI(3)) ok = 0;
+            if (out > PC__MUL(sc, PC_RI(3))) ok = 0;
         }
         if (!ok) continue;
         for (j = a; j <= b; j++) {
@@ -5468,7 +5479,8 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
             pc_point f = pc__quad_at(&q, t);
             out = -PC__MUL(flip, PC__MUL(f.x - pt->x, nr.x) + PC__MUL(f.y - pt->y, nr.y));
             if (out <= 0) continue;                       /* outward points stay */
-            w = out <= PC_RQ(3, 2) ? PC_RI(1) : out >= PC_RQ(5, 2) ? 0 : PC_RQ(5, 2) - out;
+            w = out <= PC__MUL(sc, PC_RQ(3, 2)) ? PC_RI(1) : out >= PC__MUL(sc, PC_RQ(5, 2)) ? 0
+              : PC__DIV(PC__MUL(sc, PC_RQ(5, 2)) - out, sc);
             pt->x += PC__MUL(w, f.x - pt->x);
             pt->y += PC__MUL(w, f.y - pt->y);
         }
@@ -6596,7 +6608,7 @@ static pc_status pc__dart_stage(pc__mem *m, const pc__img *im, pc_real line_w, c
     }
     st = pc__find_notches(m, im, *pts, *n, line_w, notch, PC__MAX_NOTCHES, n_notch);
     if (st != PC_OK || im->kind != PC_EDGE_FILL) return st;
-    return pc__fill_unprint(m, im, *pts, *n, cs, notch, *n_notch);
+    return pc__fill_unprint(m, im, *pts, *n, cs, notch, *n_notch, p->px_per_mm);
 }
 
 /* The darts of a corner set: each dart's apex, and the nearest corners

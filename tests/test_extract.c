@@ -691,30 +691,31 @@ static void found_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh
     c->within += r.s.mean_sym <= 0.25 && r.s.p95_sym <= 0.75 && r.s.hausdorff <= 3.0;
 }
 
-/* A cut piece whose title line the outline clips (the print's top inside
-   the piece, along its bottom edge): the letters darken the piece's last
-   pixels, and the step's centroid lay up to 1.5 px inside along them. The
-   piece: a bright rectangle on a dark table, its edges at pixel borders
-   (exact truth), a line of print 6-9 px inside and the next one's tops (2 px) in the last
-   rows, blurred. The outline along the print stays within 0.25 px of the
-   edge on average and 0.6 px everywhere (before: mean -0.77, worst -1.07). */
-TEST(print_clipped_by_a_cut_edge_does_not_pull_the_outline_in)
+/* A cut piece whose title line the outline clips, at S times 50 dpi: a
+   bright rectangle on a dark table, its edges at pixel borders, a line of
+   print 6-10 px inside its bottom edge and the next line's tops (2 px) in
+   its last rows, all in 50-dpi px times S, blurred. Returns the outline's
+   mean offset (px, + outward) along the print and its worst, and the mean
+   offset of the clean top edge. */
+static int clipped_print_offsets(int S, double px_per_mm, double *bottom, double *worst, double *top)
 {
-    enum { W = 300, H = 180, X0 = 40, Y0 = 40, X1 = 260, Y1 = 140 };
+    int W = 300 * S, H = 180 * S, X0 = 40 * S, Y0 = 40 * S, X1 = 260 * S - 1, Y1 = 140 * S - 1;
     unsigned char *im = pct_canvas(W, H, 110), *tmp = pct_canvas(W, H, 0);
     pc_image img;
     pc_extract_params p;
     pc_panel pn;
     pc_status st;
-    int x, y, k, pass, n = 0;
-    double sum = 0, worst = 0;
+    int x, y, k, pass, nb = 0, nt = 0;
+    double sb = 0, stp = 0;
+    *bottom = *worst = *top = 0;
     for (y = Y0; y <= Y1; y++) for (x = X0; x <= X1; x++) im[y * W + x] = 205;
-    for (x = 80; x <= 220; x++) {
-        if (x % 4 < 2) for (y = Y1 - 9; y <= Y1 - 6; y++) im[y * W + x] = 70;  /* a line of print */
-        if (x % 5 == 0) { im[(Y1 - 1) * W + x] = 70; im[Y1 * W + x] = 70; }    /* the next, cut by the edge */
-        if (x % 10 < 3) im[Y1 * W + x] = 70;
+    for (x = 80 * S; x <= 220 * S; x++) {
+        int xs = x / S;
+        if (xs % 4 < 2) for (y = Y1 - 10 * S + 1; y <= Y1 - 6 * S; y++) im[y * W + x] = 70; /* a line of print */
+        if (xs % 5 == 0) for (y = Y1 - 2 * S + 1; y <= Y1; y++) im[y * W + x] = 70;       /* the next, cut */
+        if (xs % 10 < 3) for (y = Y1 - S + 1; y <= Y1; y++) im[y * W + x] = 70;
     }
-    for (pass = 0; pass < 2; pass++) { /* [1 4 6 4 1] / 16 both ways */
+    for (pass = 0; pass < 2 * S; pass++) { /* [1 4 6 4 1] / 16 both ways */
         static const int t[5] = {1, 4, 6, 4, 1};
         for (y = 0; y < H; y++) for (x = 0; x < W; x++) {
             int a = 0;
@@ -730,27 +731,49 @@ TEST(print_clipped_by_a_cut_edge_does_not_pull_the_outline_in)
     img.width = W; img.height = H; img.stride = W; img.channels = 1; img.data = im;
     memset(&p, 0, sizeof p);
     p.edge = PC_EDGE_FILL;
-    st = pc_extract_panel(&img, pc_point_make(PC_RI(150), PC_RI(Y0)), &p, NULL, &pn);
-    CHECK(st == PC_OK, "%s", pc_status_str(st));
+    p.px_per_mm = PC_R(px_per_mm);
+    st = pc_extract_panel(&img, pc_point_make(PC_RI(150 * S), PC_RI(Y0)), &p, NULL, &pn);
+    CHECK(st == PC_OK, "S %d: %s", S, pc_status_str(st));
     if (st == PC_OK) {
         pc_point *sp;
         int ns, i;
         if (pc_panel_sample(&pn, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
             for (i = 0; i < ns; i++) {
-                double px = R2D(sp[i].x), py = R2D(sp[i].y), e = py - (Y1 + 0.5);
-                if (px < 84 || px > 220 || py < Y1 - 10) continue;
-                n++; sum += e;
-                if (fabs(e) > fabs(worst)) worst = e;
+                double px = R2D(sp[i].x), py = R2D(sp[i].y);
+                if (px < 84 * S || px > 220 * S) continue;
+                if (py > Y1 - 10 * S) {
+                    double e = py - (Y1 + 0.5);
+                    nb++; sb += e;
+                    if (fabs(e) > fabs(*worst)) *worst = e;
+                } else if (py < Y0 + 10 * S) { nt++; stp += (Y0 - 0.5) - py; }
             }
             pc_free(NULL, sp);
         }
         pc_panel_free(&pn);
     }
-    NOTE("%d outline samples along the print: mean offset %+.3f px, worst %+.3f", n, n ? sum / n : 0, worst);
-    CHECK(n > 200, "%d samples", n);
-    CHECK(n > 0 && fabs(sum / n) <= 0.25 && fabs(worst) <= 0.6, "mean %+.3f worst %+.3f", n ? sum / n : 0, worst);
     free(tmp);
     free(im);
+    if (nb) *bottom = sb / nb;
+    if (nt) *top = stp / nt;
+    NOTE("S %d (%.2f px/mm): %d samples along the print, mean offset %+.3f px, worst %+.3f; clean top edge %+.3f",
+         S, px_per_mm, nb, *bottom, *worst, *top);
+    return nb > 200 * S && nt > 200 * S;
+}
+
+/* Print clipped by a cut edge darkens the piece's last pixels between the
+   letters, and the step's centroid lay up to 1.5 px (at 50 dpi) inside
+   along them. At 50 dpi (no scale given) the outline along the print stays
+   within 0.25 px of the edge on average and 0.6 px everywhere (before: mean
+   -0.77, worst -1.07); at 250 dpi, with the scale given, within 0.25 px of
+   where the locator puts the clean top edge (-0.47: the blur of 10 passes)
+   on average and 0.6 px everywhere (before: -3.90, worst -8.19). */
+TEST(print_clipped_by_a_cut_edge_does_not_pull_the_outline_in)
+{
+    double b, w, t;
+    CHECK(clipped_print_offsets(1, 0, &b, &w, &t), "samples");
+    CHECK(fabs(b) <= 0.25 && fabs(w) <= 0.6, "50 dpi: mean %+.3f worst %+.3f", b, w);
+    CHECK(clipped_print_offsets(5, 5 * 1.968504, &b, &w, &t), "samples");
+    CHECK(fabs(b - t) <= 0.25 && fabs(w - t) <= 0.6, "250 dpi: mean %+.3f worst %+.3f against %+.3f", b, w, t);
 }
 
 /* Cut pieces (fill mode) at the truth's clicks, edge kind left to the
