@@ -4464,6 +4464,19 @@ static int pc__tip_forward(const pc__img *im, pc_point u, pc_real line_w, pc_poi
     return 1;
 }
 
+/* A drawn dart's apex x moved along u (unit, towards the apex) to where
+   its legs' ink ends (rays within 1 px of u, less a third of the width),
+   when that lies within a line width + 3 px of x. w: the rounded width. */
+static int pc__dart_apex_along(const pc__img *im, pc_point x, pc_point u, pc_real line_w, int w, pc_point *y)
+{
+    pc_real tip, lat;
+    if (!pc__ink_tip(im, x, u, line_w, PC_RI(w + 4), PC_RI(1), &tip, &lat) || pc_r_abs(tip) > PC_RI(w + 3))
+        return 0;
+    y->x = x.x + PC__MUL(tip, u.x);
+    y->y = x.y + PC__MUL(tip, u.y);
+    return 1;
+}
+
 static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, const pc__img *im,
                                        pc_real line_w, pc_real round_r, const pc_extract_params *p,
                                        pc__cornerset *cs)
@@ -4628,15 +4641,11 @@ static pc_status pc__corners_and_darts(pc__mem *m, pc_point **pts, int *np, cons
                    where the legs' meeting point slides with their fits'
                    last bits (across it, the legs place it better) */
                 pc_point u, y, sa = q[((ci - f.k1) % n + n) % n], sb = q[(ci + f.k1) % n];
-                pc_real lu, tip, lat, lim = PC_RI(w + 3);
+                pc_real lu;
                 u.x = f.da.x - f.db.x; u.y = f.da.y - f.db.y;   /* from the mouth to the apex */
                 u = pc__unit(pc_point_make(0, 0), u, &lu);
-                if (lu > 0 && pc__ink_tip(im, f.x, u, line_w, PC_RI(w + 4), PC_RI(1), &tip, &lat) &&
-                    pc_r_abs(tip) <= lim) {
-                    y.x = f.x.x + PC__MUL(tip, u.x);
-                    y.y = f.x.y + PC__MUL(tip, u.y);
-                    if (pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) f.x = y;
-                }
+                if (lu > 0 && pc__dart_apex_along(im, f.x, u, line_w, w, &y) &&
+                    pc__ink_along(im, sa, y) && pc__ink_along(im, y, sb)) f.x = y;
             }
             for (t = 0; t < cs->n; t++) {
                 int d = cs->c[t].i - ci;
@@ -5244,16 +5253,12 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             {   /* along the bisector the legs' ink ends past the apex: its
                    end places it there (see pc__corners_and_darts) */
                 pc_point u, x3;
-                pc_real lu, tip, lat;
+                pc_real lu;
                 u.x = -(di.x + dj.x); u.y = -(di.y + dj.y);
                 u = pc__unit(pc_point_make(0, 0), u, &lu);
-                if (lu > 0 && pc__ink_tip(im, apex, u, line_w, PC_RI(w + 4), PC_RI(1), &tip, &lat) &&
-                    pc_r_abs(tip) <= PC_RI(w + 3)) {
-                    x3.x = apex.x + PC__MUL(tip, u.x); x3.y = apex.y + PC__MUL(tip, u.y);
-                    if (pc__inside_cb(z, n, cb, x3)) {
-                        apex = x3;
-                        if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
-                    }
+                if (lu > 0 && pc__dart_apex_along(im, apex, u, line_w, w, &x3) && pc__inside_cb(z, n, cb, x3)) {
+                    apex = x3;
+                    if (!pc__ray_hit(z, n, cb, apex, di, &bi, &segi, &ti) || !pc__ray_hit(z, n, cb, apex, dj, &bj, &segj, &tj)) continue;
                 }
             }
             si = segi; sj2 = segj;
