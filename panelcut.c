@@ -5357,17 +5357,26 @@ static int pc__unprint_context(const pc_point *p, int n, const pc__len *s, const
     return 1;
 }
 
+/* How far the fit q lies outside point j (along the point's normal; flip:
+   the inside's side of pc__normal_at), and in *f the fit's point there. */
+static pc_real pc__unprint_gap(const pc_point *p, int n, int j, const pc__quad *q, pc_real flip, pc_point *f)
+{
+    pc_point pt = p[j], nr = pc__normal_at(p, n, j, 4);
+    *f = pc__quad_at(q, PC__MUL(pt.x - q->o.x, q->d.x) + PC__MUL(pt.y - q->o.y, q->d.y));
+    return -PC__MUL(flip, PC__MUL(f->x - pt.x, nr.x) + PC__MUL(f->y - pt.y, nr.y));
+}
+
 static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, int n,
                                   const pc__cornerset *cs, const pc_notch *notch, int n_notch, pc_real px_per_mm)
 {
     pc_point ctx[PC__UNPRINT_CTX];
-    pc__len area2 = 0, *s;
+    pc__len *s;
     pc_real flip, ink_lim = PC_RI(im->paper) - PC__MUL(PC_RI(im->paper - im->ink), PC_RQ(35, 100));
     /* the scan's scale against 50 dpi (1.97 px/mm), when known and finer */
     pc_real sc = px_per_mm > PC_RQ(197, 100) ? PC__DIV(px_per_mm, PC_RQ(197, 100)) : PC_RI(1);
     pc_real grow, rms;
     unsigned char *fl;
-    int i, k, bright = 0, probes = 0, start, stride;
+    int i, k, bright = 0, probes = 0, start, stride, inner = 0;
     if (sc > PC_RI(16)) sc = PC_RI(16);
     stride = pc_r_round(sc);
     grow = PC__MUL(sc, PC_RI(PC__UNPRINT_GROW));
@@ -5380,9 +5389,12 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
     for (i = 0; i < n; i++) {
         pc_point a = p[i], b = p[(i + 1) % n];
         s[i + 1] = s[i] + pc__hypot(b.x - a.x, b.y - a.y);
-        area2 += (pc__len)PC__MUL(a.x - p[0].x, b.y - p[0].y) - (pc__len)PC__MUL(b.x - p[0].x, a.y - p[0].y);
     }
-    flip = area2 > 0 ? PC_RI(1) : -PC_RI(1);   /* the inside: flip times pc__normal_at */
+    for (k = 0; k < 8; k++) {   /* the inside: flip times pc__normal_at (2 px off z, as for notches) */
+        pc_point nr = pc__normal_at(p, n, k * (n / 8), 4);
+        inner += pc__inside(p, n, pc_point_make(p[k * (n / 8)].x + 2 * nr.x, p[k * (n / 8)].y + 2 * nr.y));
+    }
+    flip = inner >= 4 ? PC_RI(1) : -PC_RI(1);
     /* flags: 1 = print inside the point, 2 = near one, 3 = by a notch,
        4 = a corner, 5 = by a corner (3-5 are never moved) */
     memset(fl, 0, (size_t)n);
@@ -5471,18 +5483,13 @@ static pc_status pc__fill_unprint(pc__mem *m, const pc__img *im, pc_point *p, in
            is out: the inside normal's side); a fit 3+ px out of any point
            does not describe the run */
         for (j = a; j <= b && ok; j++) {
-            pc_point pt = p[j % n], nr = pc__normal_at(p, n, j % n, 4);
-            pc_real t = PC__MUL(pt.x - o.x, dir.x) + PC__MUL(pt.y - o.y, dir.y);
-            pc_point f = pc__quad_at(&q, t);
-            pc_real out = -PC__MUL(flip, PC__MUL(f.x - pt.x, nr.x) + PC__MUL(f.y - pt.y, nr.y));
-            if (out > PC__MUL(sc, PC_RI(3))) ok = 0;
+            pc_point f;
+            if (pc__unprint_gap(p, n, j % n, &q, flip, &f) > PC__MUL(sc, PC_RI(3))) ok = 0;
         }
         if (!ok) continue;
         for (j = a; j <= b; j++) {
-            pc_point *pt = &p[j % n], nr = pc__normal_at(p, n, j % n, 4);
-            pc_real t = PC__MUL(pt->x - o.x, dir.x) + PC__MUL(pt->y - o.y, dir.y), out, w;
-            pc_point f = pc__quad_at(&q, t);
-            out = -PC__MUL(flip, PC__MUL(f.x - pt->x, nr.x) + PC__MUL(f.y - pt->y, nr.y));
+            pc_point *pt = &p[j % n], f;
+            pc_real out = pc__unprint_gap(p, n, j % n, &q, flip, &f), w;
             if (out <= 0) continue;                       /* outward points stay */
             w = out <= PC__MUL(sc, PC_RQ(3, 2)) ? PC_RI(1) : out >= PC__MUL(sc, PC_RQ(5, 2)) ? 0
               : PC__DIV(PC__MUL(sc, PC_RQ(5, 2)) - out, sc);
@@ -6408,6 +6415,14 @@ PCDEF void pc_panel_free(pc_panel *panel)
    output pixel sees the same inputs, clamped at the same region edges, so
    the values are the whole region's to the bit. */
 #define PC__EM_STRIP 64
+/* Line mode's edge map at one pixel: the smoothed grey's darkness between
+   the paper's and the ink's levels, in [0, 1]. */
+static pc_real pc__line_darkness(int paper, pc_real span, unsigned char g)
+{
+    pc_real d = PC__DIV(PC_RI(paper - g), span);
+    return d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
+}
+
 static pc_status pc__edge_map_line_band(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
                                         const pc__band *bd, int32_t s8, pc_real *f)
 {
@@ -6442,10 +6457,7 @@ static pc_status pc__edge_map_line_band(pc__mem *m, const pc__rough *r, int rx, 
                     pc_real *fo = f + bd->soff[s] - bd->sx[2 * s];
                     const unsigned char *g = tmp + (size_t)(y - ya) * sw - xa;
                     if (bd->sx[2 * s] < xa || bd->sx[2 * s + 1] > xb) continue;   /* another run's */
-                    for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) {
-                        pc_real d = PC__DIV(PC_RI(r->paper - g[x]), span);
-                        fo[x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
-                    }
+                    for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) fo[x] = pc__line_darkness(r->paper, span, g[x]);
                 }
             xa = xb;
         }
@@ -6465,32 +6477,26 @@ static pc_status pc__edge_map(pc__mem *m, const pc__rough *r, int rx, int ry, in
     const unsigned char *src = r->gs + (size_t)(ry - r->y0) * r->w + (rx - r->x0);
     pc_status st;
     int x, y, s;
+    /* line mode: sigma half the stroke (1 at least); fill mode: 1 */
+    pc_real sig = r->kind == PC_EDGE_LINE ? PC__DIV(r->line_w, PC_RI(2)) : PC_RI(1);
+    if (sig < PC_RI(1)) sig = PC_RI(1);
     if (r->kind == PC_EDGE_LINE) {   /* the band alone when it is under half the region */
-        pc_real sig = PC__DIV(r->line_w, PC_RI(2));
         int32_t s8;
-        if (sig < PC_RI(1)) sig = PC_RI(1);
         for (s = 0; s < bd->nspan; s++) nb += (size_t)(bd->sx[2 * s + 1] - bd->sx[2 * s]);
         if (nb < n / 2 && pc__sigma_q8(sig, &s8) == PC_OK && s8 <= PC_GAUSS_EXACT_MAX * 256)
             return pc__edge_map_line_band(m, r, rx, ry, rw, rh, bd, s8, f);
     }
     b = (unsigned char *)pc__alloc(m, n);
     if (!b) return PC_ERR_NOMEM;
-    {
-        pc_real sig = PC__DIV(r->line_w, PC_RI(2));
-        if (sig < PC_RI(1)) sig = PC_RI(1);
-        if (r->kind != PC_EDGE_LINE) sig = PC_RI(1);
-        { pc_allocator ma = pc__mem_view(m); st = pc_gaussian_u8(src, rw, rh, r->w, b, rw, sig, &ma); }
-    }
+    { pc_allocator ma = pc__mem_view(m); st = pc_gaussian_u8(src, rw, rh, r->w, b, rw, sig, &ma); }
     if (st != PC_OK) { pc__free(m, b); return st; }
     if (r->kind == PC_EDGE_LINE) {
         pc_real span = PC_RI(r->paper - r->ink);
         for (y = 0; y < rh; y++)
             for (s = bd->row0[y]; s < bd->row0[y + 1]; s++) {
                 pc_real *fo = f + bd->soff[s] - bd->sx[2 * s];
-                for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++) {
-                    pc_real d = PC__DIV(PC_RI(r->paper - b[(size_t)y * rw + x]), span);
-                    fo[x] = d < 0 ? 0 : d > PC_RI(1) ? PC_RI(1) : d;
-                }
+                for (x = bd->sx[2 * s]; x < bd->sx[2 * s + 1]; x++)
+                    fo[x] = pc__line_darkness(r->paper, span, b[(size_t)y * rw + x]);
             }
     } else {
         uint16_t mx = 1;
