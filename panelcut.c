@@ -2435,97 +2435,116 @@ static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char st
 }
 
 /* Chamfer (3-4) distance to the nearest pixel where in[p] == 0, in thirds of
-   a pixel, capped at cap (<= 16383): min(distance, cap), so any test
-   "dist <= T" or "dist > T" with T < cap is the uncapped one's. Each sweep
-   takes the row above (below) first, a loop the compiler vectorises, then
-   the left (right) neighbours: d[x] = min_k d[x - k] + 3k, by doubling
-   steps (k < 2s after the step of s, each step reading the old values: the
-   loop runs against the step's direction) up to the k that can still beat
-   the cap; min is order-free, so this is the two-pass transform exactly.
-   The sums stay below 2 cap < 2^15, so the loops run on signed 16-bit
-   lanes (SSE2 has a signed 16-bit min, not an unsigned one: on unsigned
-   values the compiler widened every lane to 32 bits, 5x the instructions);
-   the caller's uint16_t buffers are read as int16_t, the same object type's
-   signed variant. */
-static int16_t pc__min16(int16_t a, int16_t b) { return b < a ? b : a; }
-
-/* d[x] = min(start, n[x] + 3, n[x-1] + 4, n[x+1] + 4), start = big where
-   r[x] (0 elsewhere), or d[x] itself when r is NULL. */
-static void pc__chamfer_row(int16_t *PC__RESTRICT d, const unsigned char *PC__RESTRICT r,
-                            const int16_t *PC__RESTRICT nb, int w, int16_t big)
-{
-    int x;
-    int16_t v0 = r ? (r[0] ? big : 0) : d[0], vl;
-    if (w == 1) { d[0] = pc__min16(v0, (int16_t)(nb[0] + 3)); return; }
-    vl = r ? (r[w - 1] ? big : 0) : d[w - 1];
-    vl = pc__min16(pc__min16(vl, (int16_t)(nb[w - 1] + 3)), (int16_t)(nb[w - 2] + 4));
-    d[0] = pc__min16(pc__min16(v0, (int16_t)(nb[0] + 3)), (int16_t)(nb[1] + 4));
-    /* the inner columns without a branch, so the loop vectorises */
-    if (r)
-        for (x = 1; x < w - 1; x++) {
-            int16_t v = r[x] ? big : 0;
-            v = pc__min16(v, (int16_t)(nb[x] + 3));
-            v = pc__min16(v, (int16_t)(nb[x - 1] + 4));
-            d[x] = pc__min16(v, (int16_t)(nb[x + 1] + 4));
-        }
-    else
-        for (x = 1; x < w - 1; x++) {
-            int16_t v = pc__min16(d[x], (int16_t)(nb[x] + 3));
-            v = pc__min16(v, (int16_t)(nb[x - 1] + 4));
-            d[x] = pc__min16(v, (int16_t)(nb[x + 1] + 4));
-        }
-    d[w - 1] = vl;
+   a pixel, capped at cap: min(distance, cap), so any test "dist <= T" or
+   "dist > T" with T < cap is the uncapped one's. Each sweep takes the row
+   above (below) first, a loop the compiler vectorises, then the left
+   (right) neighbours: d[x] = min_k d[x - k] + 3k, by doubling steps (k < 2s
+   after the step of s, each step reading the old values: the loop runs
+   against the step's direction) up to the k that can still beat the cap;
+   min is order-free, so this is the two-pass transform exactly.
+   The sums stay below 2 cap. With cap <= 127 (every opening and closing up
+   to a 41 px line) they fit unsigned 8-bit lanes (SSE2's unsigned byte
+   min): half the memory and twice the lanes of the 16-bit ones, which
+   serve larger caps (signed: SSE2 has a signed 16-bit min, not an unsigned
+   one). One body, instantiated for both lane types. */
+#define PC__CHAMFER_DEF(T, S)                                                                        \
+static T pc__min_##S(T a, T b) { return b < a ? b : a; }                                             \
+/* d[x] = min(start, n[x] + 3, n[x-1] + 4, n[x+1] + 4), start = big where                            \
+   r[x] (0 elsewhere), or d[x] itself when r is NULL. */                                            \
+static void pc__chamfer_row_##S(T *PC__RESTRICT d, const unsigned char *PC__RESTRICT r,              \
+                                const T *PC__RESTRICT nb, int w, T big)                              \
+{                                                                                                    \
+    int x;                                                                                           \
+    T v0 = r ? (r[0] ? big : 0) : d[0], vl;                                                          \
+    if (w == 1) { d[0] = pc__min_##S(v0, (T)(nb[0] + 3)); return; }                                 \
+    vl = r ? (r[w - 1] ? big : 0) : d[w - 1];                                                        \
+    vl = pc__min_##S(pc__min_##S(vl, (T)(nb[w - 1] + 3)), (T)(nb[w - 2] + 4));                       \
+    d[0] = pc__min_##S(pc__min_##S(v0, (T)(nb[0] + 3)), (T)(nb[1] + 4));                             \
+    /* the inner columns without a branch, so the loop vectorises */                                 \
+    if (r)                                                                                           \
+        for (x = 1; x < w - 1; x++) {                                                                \
+            T v = r[x] ? big : 0;                                                                    \
+            v = pc__min_##S(v, (T)(nb[x] + 3));                                                      \
+            v = pc__min_##S(v, (T)(nb[x - 1] + 4));                                                  \
+            d[x] = pc__min_##S(v, (T)(nb[x + 1] + 4));                                               \
+        }                                                                                            \
+    else                                                                                             \
+        for (x = 1; x < w - 1; x++) {                                                                \
+            T v = pc__min_##S(d[x], (T)(nb[x] + 3));                                                 \
+            v = pc__min_##S(v, (T)(nb[x - 1] + 4));                                                  \
+            d[x] = pc__min_##S(v, (T)(nb[x + 1] + 4));                                               \
+        }                                                                                            \
+    d[w - 1] = vl;                                                                                   \
+}                                                                                                    \
+/* One doubling step along a row: d[x] = min(d[x], d[x -+ s] + 3s) from the                         \
+   old values (kept in tmp, w entries), from the left (left = 1) or right. */                        \
+static void pc__chamfer_step_##S(T *PC__RESTRICT d, T *PC__RESTRICT tmp, int w, int s, int left)     \
+{                                                                                                    \
+    int x;                                                                                           \
+    T c = (T)(3 * s);                                                                                \
+    memcpy(tmp, d, (size_t)w * sizeof *tmp);                                                         \
+    if (left) for (x = s; x < w; x++) d[x] = pc__min_##S(tmp[x], (T)(tmp[x - s] + c));               \
+    else for (x = 0; x + s < w; x++) d[x] = pc__min_##S(tmp[x], (T)(tmp[x + s] + c));                \
+}                                                                                                    \
+static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T big, T *tmp)           \
+{                                                                                                    \
+    int x, y, sx, kmax = (int)((big - 1) / 3); /* d[x - k] + 3k < cap needs k <= kmax */             \
+    if (kmax > w) kmax = w;                                                                          \
+    for (y = 0; y < h; y++) {                                                                        \
+        T *d = dist + (size_t)y * w;                                                                 \
+        const unsigned char *r = in + (size_t)y * w;                                                 \
+        const T *u = d - w;                                                                          \
+        if (y == 0) for (x = 0; x < w; x++) d[x] = r[x] ? 3 : 0; /* border */                        \
+        else {                                                                                       \
+            pc__chamfer_row_##S(d, r, u, w, big);                                                    \
+            if (y == h - 1) { for (x = 0; x < w; x++) if (d[x] > 3) d[x] = 3; }                      \
+            else {                                                                                   \
+                if (d[0] > 3) d[0] = 3;                                                              \
+                for (sx = 1; sx <= kmax; sx *= 2) {                                                  \
+                    pc__chamfer_step_##S(d, tmp, w, sx, 1);                                          \
+                    if (2 * sx - 1 >= kmax) break;                                                   \
+                }                                                                                    \
+                if (d[w - 1] > 3) d[w - 1] = 3;                                                      \
+            }                                                                                        \
+        }                                                                                            \
+    }                                                                                                \
+    for (y = h - 1; y >= 0; y--) {                                                                   \
+        T *d = dist + (size_t)y * w;                                                                 \
+        const T *b = d + w;                                                                          \
+        if (y < h - 1) pc__chamfer_row_##S(d, NULL, b, w, 0);                                        \
+        for (sx = 1; sx <= kmax; sx *= 2) {                                                          \
+            pc__chamfer_step_##S(d, tmp, w, sx, 0);                                                  \
+            if (2 * sx - 1 >= kmax) break;                                                           \
+        }                                                                                            \
+    }                                                                                                \
 }
+PC__CHAMFER_DEF(unsigned char, u8)
+PC__CHAMFER_DEF(int16_t, s16)
 
-/* One doubling step along a row: d[x] = min(d[x], d[x -+ s] + 3s) from the
-   old values (kept in tmp, w entries), from the left (left = 1) or right. */
-static void pc__chamfer_step(int16_t *PC__RESTRICT d, int16_t *PC__RESTRICT tmp, int w, int s, int left)
+/* far[p] = 1 where the chamfer distance from in's zeros is cap or more (a
+   disc of radius (cap - 1) / 3 px around p holds no zero), else 0: the one
+   question every caller asks. work holds w * h uint16_t, of which the u8
+   lanes use the first w * h bytes (pages never touched cost nothing: on a
+   300-dpi sheet this halves the opening's fresh memory); far is work's
+   first w * h bytes, returned. tmp holds w uint16_t. */
+static unsigned char *pc__chamfer_far(const unsigned char *in, uint16_t *work, int w, int h, unsigned cap,
+                                      uint16_t *tmp)
 {
-    int x;
-    int16_t c = (int16_t)(3 * s);
-    memcpy(tmp, d, (size_t)w * sizeof *tmp);
-    if (left) for (x = s; x < w; x++) d[x] = pc__min16(tmp[x], (int16_t)(tmp[x - s] + c));
-    else for (x = 0; x + s < w; x++) d[x] = pc__min16(tmp[x], (int16_t)(tmp[x + s] + c));
-}
-
-static void pc__chamfer(const unsigned char *in, uint16_t *dist_u, int w, int h, unsigned cap,
-                        uint16_t *tmp_u)
-{
-    int16_t *dist = (int16_t *)(void *)dist_u, *tmp = (int16_t *)(void *)tmp_u;
-    int x, y, sx, kmax;
-    int16_t big;
-    if (cap > 16383) cap = 16383;
-    if (cap < 4) cap = 4;
-    big = (int16_t)cap;
-    kmax = (int)((cap - 1) / 3); /* d[x - k] + 3k < cap needs k <= kmax */
-    if (kmax > w) kmax = w;
-    for (y = 0; y < h; y++) {
-        int16_t *d = dist + (size_t)y * w;
-        const unsigned char *r = in + (size_t)y * w;
-        const int16_t *u = d - w;
-        if (y == 0) for (x = 0; x < w; x++) d[x] = r[x] ? 3 : 0; /* border */
-        else {
-            pc__chamfer_row(d, r, u, w, big);
-            if (y == h - 1) { for (x = 0; x < w; x++) if (d[x] > 3) d[x] = 3; }
-            else {
-                if (d[0] > 3) d[0] = 3;
-                for (sx = 1; sx <= kmax; sx *= 2) {
-                    pc__chamfer_step(d, tmp, w, sx, 1);
-                    if (2 * sx - 1 >= kmax) break;
-                }
-                if (d[w - 1] > 3) d[w - 1] = 3;
-            }
-        }
+    unsigned char *far = (unsigned char *)(void *)work;
+    size_t i, n = (size_t)w * h;
+    unsigned lanes = cap > 16383 ? 16383 : cap < 4 ? 4 : cap; /* the transform's own cap */
+    if (lanes <= 127) {
+        unsigned char t = (unsigned char)cap; /* cap <= lanes */
+        pc__chamfer_u8(in, far, w, h, (unsigned char)lanes, (unsigned char *)(void *)tmp);
+        for (i = 0; i < n; i++) far[i] = (unsigned char)(far[i] >= t);
+    } else {
+        /* int16 lanes; then narrowed in place, front to back: byte i is
+           written after element i (bytes 2i, 2i + 1) is read */
+        int16_t *d = (int16_t *)(void *)work;
+        pc__chamfer_s16(in, d, w, h, (int16_t)lanes, (int16_t *)(void *)tmp);
+        for (i = 0; i < n; i++) { unsigned v = (unsigned)d[i]; far[i] = (unsigned char)(v >= cap); }
     }
-    for (y = h - 1; y >= 0; y--) {
-        int16_t *d = dist + (size_t)y * w;
-        const int16_t *b = d + w;
-        if (y < h - 1) pc__chamfer_row(d, NULL, b, w, 0);
-        for (sx = 1; sx <= kmax; sx *= 2) {
-            pc__chamfer_step(d, tmp, w, sx, 0);
-            if (2 * sx - 1 >= kmax) break;
-        }
-    }
+    return far;
 }
 
 /* Morphological opening of the binary region (lab == 1) by a disc of radius
@@ -2533,15 +2552,15 @@ static void pc__chamfer(const unsigned char *in, uint16_t *dist_u, int w, int h,
 static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    int r3 = 3 * r;
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);
+    unsigned cap = 3u * (unsigned)r + 1;
+    const unsigned char *far = pc__chamfer_far(lab, dist, w, h, cap, tmp);
     /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
-    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? 0 : lab[i] ? 1 : 2;
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);        /* distance to the core */
+    for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : lab[i] ? 1 : 2;
+    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);        /* distance to the core */
     /* an opening lies inside the region: the chamfer counts the window's
        border as a source, which would add a frame of r px along it (and
        join a panel drawn near the border to it) */
-    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 && lab[i] != 2 ? 1 : 0;
+    for (i = 0; i < n; i++) lab[i] = !far[i] && lab[i] != 2 ? 1 : 0;
 }
 
 /* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges
@@ -2549,12 +2568,13 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, i
 static void pc__close_mask(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    int r3 = 3 * r;
+    unsigned cap = 3u * (unsigned)r + 1;
+    const unsigned char *far;
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);                /* distance to the mask */
-    for (i = 0; i < n; i++) lab[i] = dist[i] <= r3 ? 1 : 0;        /* dilated mask = 1 */
-    pc__chamfer(lab, dist, w, h, (unsigned)r3 + 1, tmp);                /* distance to outside */
-    for (i = 0; i < n; i++) lab[i] = dist[i] > r3 ? PC__L_MASK : PC__L_OUT;
+    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* near the mask: dilated */
+    for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : 1;
+    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* far from outside: eroded */
+    for (i = 0; i < n; i++) lab[i] = far[i] ? PC__L_MASK : PC__L_OUT;
 }
 
 /* Estimate the stroke width at a seed pixel of the ink mask from run lengths
@@ -5114,11 +5134,11 @@ static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len
 }
 
 /* m = 255 where the pixel is deeper than deep inside z and ink (g < ti). */
-static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const uint16_t *PC__RESTRICT d,
-                             const unsigned char *PC__RESTRICT g, int n, int deep, int ti)
+static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT deep,
+                             const unsigned char *PC__RESTRICT g, int n, int ti)
 {
     int x;
-    for (x = 0; x < n; x++) m[x] = (unsigned char)(d[x] > deep && g[x] < ti ? 255 : 0);
+    for (x = 0; x < n; x++) m[x] = (unsigned char)(deep[x] && g[x] < ti ? 255 : 0);
 }
 
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
@@ -5180,9 +5200,9 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    pc__chamfer(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow);
     {   /* ink: grey below the mid level (an integer, so compared as one) */
-        int ti = (im->paper + im->ink) / 2, deep = 3 * (2 * w + 3);
+        const unsigned char *deep = pc__chamfer_far(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow);
+        int ti = (im->paper + im->ink) / 2;
         int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
         if (xa < 0) xa = 0;
         if (xb > bw) xb = bw;
@@ -5192,8 +5212,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)bw); continue; }
             memset(mr, 0, (size_t)xa);
             memset(mr + xb, 0, (size_t)(bw - xb));
-            pc__deep_ink_row(mr + xa, dist + (size_t)y * bw + xa,
-                             im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, deep, ti);
+            pc__deep_ink_row(mr + xa, deep + (size_t)y * bw + xa,
+                             im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
         }
     }
     memset(&hp, 0, sizeof hp);

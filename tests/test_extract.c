@@ -575,6 +575,79 @@ static unsigned char *blank(int w, int h, unsigned char v)
     return p;
 }
 
+/* A rectangle drawn with a stroke lw px wide (a 1200-dpi scan's line), its
+   centre line at x = 199.5, 800.5 and y = 149.5, 650.5; with square, an
+   86 px ink square touches the stroke's right side from outside. */
+static unsigned char *thick_rect(int lw, int square, int *ox1)
+{
+    int w = 1000, h = 800, x, y, a = lw / 2, b = lw - a;
+    int ox0 = 200 - a, oy0 = 150 - a, oy1 = 650 + b;
+    unsigned char *px = pct_canvas(w, h, 235);
+    *ox1 = 800 + b;
+    for (y = oy0; y <= oy1; y++)
+        for (x = ox0; x <= *ox1; x++)
+            if (x < ox0 + lw || x > *ox1 - lw || y < oy0 + lw || y > oy1 - lw) px[(size_t)y * w + x] = 40;
+    if (square)
+        for (y = 360; y < 446; y++)
+            for (x = *ox1 + 1; x <= *ox1 + 86; x++) px[(size_t)y * w + x] = 40;
+    return px;
+}
+
+/* Lines 44 and 50 px wide need chamfer caps above 127 in the rough stage's
+   opening and the closed-dart search: the 16-bit lanes (thinner lines use
+   the 8-bit ones). The rough stage's opening keeps the union of the discs
+   of radius R = lw + 1 px that fit in the inked region; the square (86 px)
+   holds none, so no kept pixel lies more than R px right of the stroke,
+   as a label is taken off a line (discs 10 px smaller fit in the square:
+   a cap 30 too low keeps all of it). The whole job on the plain rectangle
+   must follow the centre line. */
+TEST(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre)
+{
+    int lw;
+    for (lw = 44; lw <= 50; lw += 6) {
+        pc_panel pn;
+        pc_contour rc;
+        pc_extract_diag dg;
+        pc_extract_params p;
+        pc_status st;
+        pc_image img;
+        int i, ox1;
+        double worst = 0, right = -1;
+        unsigned char *px = thick_rect(lw, 1, &ox1);
+        memset(&p, 0, sizeof p);
+        st = pc_rough_contour(px, 1000, 800, 1000, pc_point_make(PC_R(500), PC_R(150)), &p, NULL, &rc, &dg);
+        CHECK(st == PC_OK, "lw %d, rough: %s", lw, pc_status_str(st));
+        for (i = 0; st == PC_OK && i < rc.n; i++) if (R2D(rc.pts[i].x) > right) right = R2D(rc.pts[i].x);
+        if (st == PC_OK) {
+            CHECK(R2D(dg.line_width) > 41.5, "lw %d: measured width %.2f (the 16-bit lanes need > 41.5)", lw,
+                  R2D(dg.line_width));
+            CHECK(right <= ox1 + lw + 1, "lw %d: rough contour reaches x = %.1f, the stroke ends at %d", lw, right, ox1);
+            pc_contour_free(&rc);
+        }
+        free(px);
+        px = thick_rect(lw, 0, &ox1);
+        img.data = px; img.width = 1000; img.height = 800; img.stride = 1000; img.channels = 1;
+        st = pc_extract_panel(&img, pc_point_make(PC_R(500), PC_R(150)), &p, NULL, &pn);
+        CHECK(st == PC_OK, "lw %d: %s", lw, pc_status_str(st));
+        for (i = 0; st == PC_OK && i < pn.n_boundary; i++) {
+            double x = R2D(pn.boundary[i].x), y = R2D(pn.boundary[i].y), d;
+            double ex = fmax(fmax(199.5 - x, x - 800.5), 0), ey = fmax(fmax(149.5 - y, y - 650.5), 0);
+            d = ex > 0 || ey > 0 ? sqrt(ex * ex + ey * ey)
+                                 : fmin(fmin(fabs(x - 199.5), fabs(x - 800.5)), fmin(fabs(y - 149.5), fabs(y - 650.5)));
+            if (d > worst) worst = d;
+        }
+        if (st == PC_OK) {
+            CHECK(worst <= 0.25, "lw %d: outline up to %.3f px off the centre line", lw, worst);
+            CHECK(pn.n_segments == 4 && pn.n_darts == 0, "lw %d: %d segments, %d darts", lw, pn.n_segments,
+                  pn.n_darts);
+            NOTE("lw %d: width %.2f, rough contour's right end %.1f (stroke %d), outline worst %.3f px, %d segments",
+                 lw, R2D(dg.line_width), right, ox1, worst, pn.n_segments);
+            pc_panel_free(&pn);
+        }
+        free(px);
+    }
+}
+
 TEST(bad_input_gives_named_statuses)
 {
     unsigned char *white = blank(200, 200, 240), *black = blank(200, 200, 5);
@@ -816,5 +889,6 @@ int main(void)
     RUN(a_sharp_tip_whose_sides_curve_keeps_its_apex);
     RUN(drawn_dart_apexes_lie_within_a_px_of_the_truth);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
+    RUN(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre);
     return TEST_SUMMARY();
 }
