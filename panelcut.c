@@ -2496,7 +2496,11 @@ static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T bi
         const T *u = d - w;                                                                          \
         if (y == 0) for (x = 0; x < w; x++) d[x] = r[x] ? 3 : 0; /* border */                        \
         else {                                                                                       \
-            pc__chamfer_row_##S(d, r, u, w, big);                                                    \
+            if ((const void *)r != (const void *)d) pc__chamfer_row_##S(d, r, u, w, big);            \
+            else { /* in place (u8): the row's start values first */                                 \
+                for (x = 0; x < w; x++) d[x] = d[x] ? big : 0;                                       \
+                pc__chamfer_row_##S(d, NULL, u, w, big);                                             \
+            }                                                                                        \
             if (y == h - 1) { for (x = 0; x < w; x++) if (d[x] > 3) d[x] = 3; }                      \
             else {                                                                                   \
                 if (d[0] > 3) d[0] = 3;                                                              \
@@ -2521,18 +2525,23 @@ static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T bi
 PC__CHAMFER_DEF(unsigned char, u8)
 PC__CHAMFER_DEF(int16_t, s16)
 
+/* The transform's own cap: callers' caps below 4 or above 16383 test the
+   same pixels against it. */
+static unsigned pc__chamfer_lanes(unsigned cap) { return cap > 16383 ? 16383 : cap < 4 ? 4 : cap; }
+
 /* far[p] = 1 where the chamfer distance from in's zeros is cap or more (a
    disc of radius (cap - 1) / 3 px around p holds no zero), else 0: the one
-   question every caller asks. work holds w * h uint16_t, of which the u8
-   lanes use the first w * h bytes (pages never touched cost nothing: on a
-   300-dpi sheet this halves the opening's fresh memory); far is work's
-   first w * h bytes, returned. tmp holds w uint16_t. */
+   question every caller asks. work holds w * h uint16_t; far is its first
+   w * h bytes, returned. tmp holds w uint16_t. The callers use this where
+   the lanes are 16-bit (cap > 127); with 8-bit lanes they transform in
+   place (pc__chamfer_u8 with in == dist), so work is never touched: its
+   pages cost nothing (on a 300-dpi sheet, 23 MB a buffer). */
 static unsigned char *pc__chamfer_far(const unsigned char *in, uint16_t *work, int w, int h, unsigned cap,
                                       uint16_t *tmp)
 {
     unsigned char *far = (unsigned char *)(void *)work;
     size_t i, n = (size_t)w * h;
-    unsigned lanes = cap > 16383 ? 16383 : cap < 4 ? 4 : cap; /* the transform's own cap */
+    unsigned lanes = pc__chamfer_lanes(cap);
     if (lanes <= 127) {
         unsigned char t = (unsigned char)cap; /* cap <= lanes */
         pc__chamfer_u8(in, far, w, h, (unsigned char)lanes, (unsigned char *)(void *)tmp);
@@ -2547,13 +2556,50 @@ static unsigned char *pc__chamfer_far(const unsigned char *in, uint16_t *work, i
     return far;
 }
 
+/* Visits the frame of the w x h plane, the pixels fw px or less from its
+   edge, in one fixed order: save (the byte of lab == 2 into fr) or restore
+   (lab = 0 where fr is set). */
+static void pc__frame_flags(unsigned char *lab, unsigned char *fr, int w, int h, int fw, int save)
+{
+    int x, y;
+    size_t k = 0;
+    for (y = 0; y < h; y++) {
+        int mid = y > fw && y < h - 1 - fw;
+        for (x = 0; x < w; x++) {
+            size_t q;
+            if (mid && x == fw + 1 && w - 1 - fw > x) x = w - 1 - fw;
+            q = (size_t)y * w + x;
+            if (save) fr[k++] = (unsigned char)(lab[q] == 2);
+            else if (fr[k++]) lab[q] = 0;
+        }
+    }
+}
+
 /* Morphological opening of the binary region (lab == 1) by a disc of radius
    r px (chamfer metric): erosion then dilation. */
 static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    unsigned cap = 3u * (unsigned)r + 1;
-    const unsigned char *far = pc__chamfer_far(lab, dist, w, h, cap, tmp);
+    unsigned cap = 3u * (unsigned)r + 1, lanes = pc__chamfer_lanes(cap);
+    const unsigned char *far;
+    if (lanes <= 127) {
+        /* in place: lab becomes the distance (0 exactly where lab was 0).
+           The dilation's "outside" test is needed only on the frame: an
+           outside pixel is as far from every core pixel as the core pixel
+           is from it (more than 3r), so only the window's border, which
+           the chamfer counts as a source one px beyond it, can bring it
+           within 3r, and only within r px of it */
+        unsigned char t = (unsigned char)cap, *fr = (unsigned char *)(void *)dist;
+        unsigned char *t8 = (unsigned char *)(void *)tmp;
+        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);
+        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? 0 : lab[i] ? 1 : 2;
+        pc__frame_flags(lab, fr, w, h, r, 1);
+        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* distance to the core */
+        for (i = 0; i < n; i++) lab[i] = lab[i] < t ? 1 : 0;
+        pc__frame_flags(lab, fr, w, h, r, 0);
+        return;
+    }
+    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);
     /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
     for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : lab[i] ? 1 : 2;
     far = pc__chamfer_far(lab, dist, w, h, cap, tmp);        /* distance to the core */
@@ -2568,9 +2614,17 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, i
 static void pc__close_mask(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    unsigned cap = 3u * (unsigned)r + 1;
+    unsigned cap = 3u * (unsigned)r + 1, lanes = pc__chamfer_lanes(cap);
     const unsigned char *far;
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
+    if (lanes <= 127) { /* in place, as in pc__open_region */
+        unsigned char t = (unsigned char)cap, *t8 = (unsigned char *)(void *)tmp;
+        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* near the mask: dilated */
+        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? 0 : 1;
+        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* far from outside: eroded */
+        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? PC__L_MASK : PC__L_OUT;
+        return;
+    }
     far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* near the mask: dilated */
     for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : 1;
     far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* far from outside: eroded */
@@ -5134,11 +5188,12 @@ static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len
 }
 
 /* m = 255 where the pixel is deeper than deep inside z and ink (g < ti). */
-static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT deep,
-                             const unsigned char *PC__RESTRICT g, int n, int ti)
+/* m[x] = 255 where m[x] >= t (deep enough inside) and g[x] is ink. */
+static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT g, int n,
+                             unsigned char t, int ti)
 {
     int x;
-    for (x = 0; x < n; x++) m[x] = (unsigned char)(deep[x] && g[x] < ti ? 255 : 0);
+    for (x = 0; x < n; x++) m[x] = (unsigned char)(m[x] >= t && g[x] < ti ? 255 : 0);
 }
 
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
@@ -5200,9 +5255,16 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    {   /* ink: grey below the mid level (an integer, so compared as one) */
-        const unsigned char *deep = pc__chamfer_far(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow);
+    {   /* ink: grey below the mid level (an integer, so compared as one);
+           the distance in place in mask with 8-bit lanes, else the far
+           flags copied into it */
+        unsigned cap = 3u * (unsigned)(2 * w + 3) + 1, lanes = pc__chamfer_lanes(cap);
+        unsigned char t = 1;
         int ti = (im->paper + im->ink) / 2;
+        if (lanes <= 127) {
+            pc__chamfer_u8(mask, mask, bw, bh, (unsigned char)lanes, (unsigned char *)(void *)crow);
+            t = (unsigned char)cap;
+        } else memcpy(mask, pc__chamfer_far(mask, dist, bw, bh, cap, crow), nb);
         int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
         if (xa < 0) xa = 0;
         if (xb > bw) xb = bw;
@@ -5212,8 +5274,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)bw); continue; }
             memset(mr, 0, (size_t)xa);
             memset(mr + xb, 0, (size_t)(bw - xb));
-            pc__deep_ink_row(mr + xa, deep + (size_t)y * bw + xa,
-                             im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
+            pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, t, ti);
         }
     }
     memset(&hp, 0, sizeof hp);
