@@ -2413,22 +2413,44 @@ static int pc__outside_open(unsigned char v, unsigned char stop)
 {
     return v != stop && v != PC__L_BG && v != PC__L_BG_DONE;
 }
+static int pc__is_outside(unsigned char v) { return v == PC__L_BG || v == PC__L_BG_DONE; }
+
+/* Labels the run of open pixels through (x, y) of row and pushes its left
+   end. The pixels just beyond the run are stop pixels or the row's ends: a
+   run labelled earlier cannot touch it, for that run would have taken
+   these pixels in, open as they were then. So a popped run's extent is its
+   outside-labelled pixels from its left end. */
+static int pc__outside_run(unsigned char *row, int w, int y, int x, unsigned char stop, int32_t *stack, int sp)
+{
+    int l = x, e = x, i;
+    while (l > 0 && pc__outside_open(row[l - 1], stop)) l--;
+    while (e < w - 1 && pc__outside_open(row[e + 1], stop)) e++;
+    for (i = l; i <= e; i++) row[i] = pc__outside_label(row[i]);
+    stack[sp++] = y * w + l;
+    return sp;
+}
+
+/* Scanline flood: one stack entry per run (at most one per pixel: the
+   caller's stack of w h entries holds them), the same pixels and labels as
+   a pixel-by-pixel 4-connected flood. */
 static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop, int32_t *stack)
 {
     int sp = 0, x, y;
-    static const int dx4[4] = {1, 0, -1, 0}, dy4[4] = {0, 1, 0, -1};
     for (y = 0; y < h; y++)
         for (x = 0; x < w; x += (y == 0 || y == h - 1 || x == w - 1) ? 1 : w - 1) { /* the border */
-            int p = y * w + x, d;
-            if (!pc__outside_open(lab[p], stop)) continue;
-            lab[p] = pc__outside_label(lab[p]); stack[sp++] = p;
+            if (!pc__outside_open(lab[(size_t)y * w + x], stop)) continue;
+            sp = pc__outside_run(lab + (size_t)y * w, w, y, x, stop, stack, sp);
             while (sp > 0) {
-                int q = stack[--sp], qx = q % w, qy = q / w;
-                for (d = 0; d < 4; d++) {
-                    int nx = qx + dx4[d], ny = qy + dy4[d], r;
-                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                    r = ny * w + nx;
-                    if (pc__outside_open(lab[r], stop)) { lab[r] = pc__outside_label(lab[r]); stack[sp++] = r; }
+                int q = stack[--sp], qy = q / w, xl = q - qy * w, xr = xl, dy, i;
+                const unsigned char *row = lab + (size_t)qy * w;
+                while (xr < w - 1 && pc__is_outside(row[xr + 1])) xr++;
+                for (dy = -1; dy <= 1; dy += 2) {
+                    int ny = qy + dy;
+                    unsigned char *nr;
+                    if (ny < 0 || ny >= h) continue;
+                    nr = lab + (size_t)ny * w;
+                    for (i = xl; i <= xr; i++)
+                        if (pc__outside_open(nr[i], stop)) sp = pc__outside_run(nr, w, ny, i, stop, stack, sp);
                 }
             }
         }
