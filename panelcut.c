@@ -2409,11 +2409,8 @@ static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned ch
    marks the outside of a region, PC__L_BG, or PC__L_BG_DONE where the pixel
    was PC__L_DONE (a retired component stays retired). */
 static unsigned char pc__outside_label(unsigned char v) { return v == PC__L_DONE ? PC__L_BG_DONE : PC__L_BG; }
-static int pc__outside_open(unsigned char v, unsigned char stop)
-{
-    return v != stop && v != PC__L_BG && v != PC__L_BG_DONE;
-}
 static int pc__is_outside(unsigned char v) { return v == PC__L_BG || v == PC__L_BG_DONE; }
+static int pc__outside_open(unsigned char v, unsigned char stop) { return v != stop && !pc__is_outside(v); }
 
 /* Labels the run of open pixels through (x, y) of row and pushes its left
    end. The pixels just beyond the run are stop pixels or the row's ends: a
@@ -2547,35 +2544,29 @@ static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T bi
 PC__CHAMFER_DEF(unsigned char, u8)
 PC__CHAMFER_DEF(int16_t, s16)
 
-/* The transform's own cap: callers' caps below 4 or above 16383 test the
-   same pixels against it. */
-static unsigned pc__chamfer_lanes(unsigned cap) { return cap > 16383 ? 16383 : cap < 4 ? 4 : cap; }
-
-/* far[p] = 1 where the chamfer distance from in's zeros is cap or more (a
-   disc of radius (cap - 1) / 3 px around p holds no zero), else 0: the one
-   question every caller asks. work holds w * h uint16_t; far is its first
-   w * h bytes, returned. tmp holds w uint16_t. The callers use this where
-   the lanes are 16-bit (cap > 127); with 8-bit lanes they transform in
-   place (pc__chamfer_u8 with in == dist), so work is never touched: its
-   pages cost nothing (on a 300-dpi sheet, 23 MB a buffer). */
-static unsigned char *pc__chamfer_far(const unsigned char *in, uint16_t *work, int w, int h, unsigned cap,
-                                      uint16_t *tmp)
+/* The one question every caller asks of the transform, answered in place:
+   lab becomes vz where it was 0, vn where the chamfer distance from its
+   zeros is under cap, vf where it is cap or more (a disc of radius
+   (cap - 1) / 3 px around the pixel holds no zero). With cap <= 127 the 8-bit lanes
+   work in lab itself (its distance is 0 exactly where it was 0), so work
+   is never touched: its pages cost nothing (on a 300-dpi sheet, 23 MB a
+   buffer); larger caps use the 16-bit lanes in work (w * h uint16_t). tmp
+   holds w uint16_t. Caps below 4 or above 16383 test the same pixels
+   against the transform's own cap. */
+static void pc__chamfer_classes(unsigned char *lab, uint16_t *work, int w, int h, unsigned cap, uint16_t *tmp,
+                                unsigned char vz, unsigned char vn, unsigned char vf)
 {
-    unsigned char *far = (unsigned char *)(void *)work;
     size_t i, n = (size_t)w * h;
-    unsigned lanes = pc__chamfer_lanes(cap);
+    unsigned lanes = cap > 16383 ? 16383 : cap < 4 ? 4 : cap;
     if (lanes <= 127) {
         unsigned char t = (unsigned char)cap; /* cap <= lanes */
-        pc__chamfer_u8(in, far, w, h, (unsigned char)lanes, (unsigned char *)(void *)tmp);
-        for (i = 0; i < n; i++) far[i] = (unsigned char)(far[i] >= t);
+        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, (unsigned char *)(void *)tmp);
+        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? vf : lab[i] ? vn : vz;
     } else {
-        /* int16 lanes; then narrowed in place, front to back: byte i is
-           written after element i (bytes 2i, 2i + 1) is read */
         int16_t *d = (int16_t *)(void *)work;
-        pc__chamfer_s16(in, d, w, h, (int16_t)lanes, (int16_t *)(void *)tmp);
-        for (i = 0; i < n; i++) { unsigned v = (unsigned)d[i]; far[i] = (unsigned char)(v >= cap); }
+        pc__chamfer_s16(lab, d, w, h, (int16_t)lanes, (int16_t *)(void *)tmp);
+        for (i = 0; i < n; i++) lab[i] = (unsigned)d[i] >= cap ? vf : lab[i] ? vn : vz;
     }
-    return far;
 }
 
 /* Visits the frame of the w x h plane, the pixels fw px or less from its
@@ -2597,38 +2588,23 @@ static void pc__frame_flags(unsigned char *lab, unsigned char *fr, int w, int h,
     }
 }
 
-/* Morphological opening of the binary region (lab == 1) by a disc of radius
-   r px (chamfer metric): erosion then dilation. */
-static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
+/* Morphological opening of the binary region (lab != 0) by a disc of
+   radius r px (chamfer metric): erosion then dilation. The dilation's
+   "outside the region" test is needed only on the frame: an outside pixel
+   is as far from every core pixel as that core pixel is from it (more than
+   3r), so only the window's border, which the chamfer counts as a source
+   one px beyond it, can bring it within 3r, and only within r px of it
+   (that would add a frame of r px along the border and join a panel drawn
+   near it to it). fr holds the frame's flags: w * h bytes at most. */
+static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, unsigned char *fr, int w, int h,
+                            int r)
 {
-    size_t i, n = (size_t)w * h;
-    unsigned cap = 3u * (unsigned)r + 1, lanes = pc__chamfer_lanes(cap);
-    const unsigned char *far;
-    if (lanes <= 127) {
-        /* in place: lab becomes the distance (0 exactly where lab was 0).
-           The dilation's "outside" test is needed only on the frame: an
-           outside pixel is as far from every core pixel as the core pixel
-           is from it (more than 3r), so only the window's border, which
-           the chamfer counts as a source one px beyond it, can bring it
-           within 3r, and only within r px of it */
-        unsigned char t = (unsigned char)cap, *fr = (unsigned char *)(void *)dist;
-        unsigned char *t8 = (unsigned char *)(void *)tmp;
-        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);
-        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? 0 : lab[i] ? 1 : 2;
-        pc__frame_flags(lab, fr, w, h, r, 1);
-        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* distance to the core */
-        for (i = 0; i < n; i++) lab[i] = lab[i] < t ? 1 : 0;
-        pc__frame_flags(lab, fr, w, h, r, 0);
-        return;
-    }
-    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);
+    unsigned cap = 3u * (unsigned)r + 1;
     /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
-    for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : lab[i] ? 1 : 2;
-    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);        /* distance to the core */
-    /* an opening lies inside the region: the chamfer counts the window's
-       border as a source, which would add a frame of r px along it (and
-       join a panel drawn near the border to it) */
-    for (i = 0; i < n; i++) lab[i] = !far[i] && lab[i] != 2 ? 1 : 0;
+    pc__chamfer_classes(lab, dist, w, h, cap, tmp, 2, 1, 0);
+    pc__frame_flags(lab, fr, w, h, r, 1);
+    pc__chamfer_classes(lab, dist, w, h, cap, tmp, 1, 1, 0);   /* within r of the core */
+    pc__frame_flags(lab, fr, w, h, r, 0);
 }
 
 /* Morphological closing of the mask (lab == PC__L_MASK, others 0): bridges
@@ -2636,21 +2612,10 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, i
 static void pc__close_mask(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    unsigned cap = 3u * (unsigned)r + 1, lanes = pc__chamfer_lanes(cap);
-    const unsigned char *far;
+    unsigned cap = 3u * (unsigned)r + 1;
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
-    if (lanes <= 127) { /* in place, as in pc__open_region */
-        unsigned char t = (unsigned char)cap, *t8 = (unsigned char *)(void *)tmp;
-        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* near the mask: dilated */
-        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? 0 : 1;
-        pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, t8);  /* far from outside: eroded */
-        for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? PC__L_MASK : PC__L_OUT;
-        return;
-    }
-    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* near the mask: dilated */
-    for (i = 0; i < n; i++) lab[i] = far[i] ? 0 : 1;
-    far = pc__chamfer_far(lab, dist, w, h, cap, tmp);           /* far from outside: eroded */
-    for (i = 0; i < n; i++) lab[i] = far[i] ? PC__L_MASK : PC__L_OUT;
+    pc__chamfer_classes(lab, dist, w, h, cap, tmp, 1, 1, 0);                /* near the mask: dilated */
+    pc__chamfer_classes(lab, dist, w, h, cap, tmp, PC__L_OUT, PC__L_OUT, PC__L_MASK); /* far from outside: eroded */
 }
 
 /* Estimate the stroke width at a seed pixel of the ink mask from run lengths
@@ -2847,7 +2812,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         pc__threshold_u8(r->gs, lab, n, thr, 1);
         /* drop bright streaks of the table (wood grain, mat lines), then
            bridge print inside the piece */
-        pc__open_region(lab, dist, crow, w, h, PC__FILL_OPEN);
+        pc__open_region(lab, dist, crow, (unsigned char *)(void *)stack, w, h, PC__FILL_OPEN);
         pc__close_mask(lab, dist, crow, w, h, 1);
     }
     /* bridge small gaps of a worn line: dilate the mask */
@@ -2899,11 +2864,11 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         }
         /* fill holes: everything not reachable from the window edge */
         pc__flood_outside(lab, w, h, PC__L_COMP, stack);
-        for (k = 0; k < n; k++) area_f += lab[k] != PC__L_BG && lab[k] != PC__L_BG_DONE;
+        for (k = 0; k < n; k++) area_f += !pc__is_outside(lab[k]);
         if ((r->kind == PC_EDGE_FILL ? area_f > 2000 : area_f > area_c + area_c / 2) && area_f > 400) {
             /* line mode: the stroke's width; fill mode: the edge's blur scale */
             lw = r->kind == PC_EDGE_LINE ? pc__stroke_width_robust(lab, w, h, best_seed, PC__L_COMP) : PC_RI(2);
-            for (k = 0; k < n; k++) lab[k] = lab[k] == PC__L_BG || lab[k] == PC__L_BG_DONE ? 0 : 1;
+            for (k = 0; k < n; k++) lab[k] = (unsigned char)!pc__is_outside(lab[k]);
             break;
         }
         if (touch_img) { st = PC_ERR_BORDER; goto done; }
@@ -2930,7 +2895,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         /* a cut piece: print touching its edge is as dark as the table and
            eats into the region; closing bridges such bites */
         if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
-        pc__open_region(lab, dist, crow, w, h, ro);
+        pc__open_region(lab, dist, crow, (unsigned char *)(void *)stack, w, h, ro);
         /* keep the largest piece */
         for (k = 0; k < n; k++) {
             if (lab[k] != 1) continue;
@@ -5209,13 +5174,12 @@ static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len
     return 1;
 }
 
-/* m = 255 where the pixel is deeper than deep inside z and ink (g < ti). */
-/* m[x] = 255 where m[x] >= t (deep enough inside) and g[x] is ink. */
-static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT g, int n,
-                             unsigned char t, int ti)
+/* m = 255 where m is set (deep enough inside z) and the pixel is ink
+   (g < ti), else 0. */
+static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT g, int n, int ti)
 {
     int x;
-    for (x = 0; x < n; x++) m[x] = (unsigned char)(m[x] >= t && g[x] < ti ? 255 : 0);
+    for (x = 0; x < n; x++) m[x] = (unsigned char)(m[x] && g[x] < ti ? 255 : 0);
 }
 
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
@@ -5277,16 +5241,9 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    {   /* ink: grey below the mid level (an integer, so compared as one);
-           the distance in place in mask with 8-bit lanes, else the far
-           flags copied into it */
-        unsigned cap = 3u * (unsigned)(2 * w + 3) + 1, lanes = pc__chamfer_lanes(cap);
-        unsigned char t = 1;
+    pc__chamfer_classes(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow, 0, 0, 1);
+    {   /* ink: grey below the mid level (an integer, so compared as one) */
         int ti = (im->paper + im->ink) / 2;
-        if (lanes <= 127) {
-            pc__chamfer_u8(mask, mask, bw, bh, (unsigned char)lanes, (unsigned char *)(void *)crow);
-            t = (unsigned char)cap;
-        } else memcpy(mask, pc__chamfer_far(mask, dist, bw, bh, cap, crow), nb);
         int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
         if (xa < 0) xa = 0;
         if (xb > bw) xb = bw;
@@ -5296,7 +5253,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)bw); continue; }
             memset(mr, 0, (size_t)xa);
             memset(mr + xb, 0, (size_t)(bw - xb));
-            pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, t, ti);
+            pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
         }
     }
     memset(&hp, 0, sizeof hp);
