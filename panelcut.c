@@ -5698,10 +5698,12 @@ static void pc__bz_eval(const pc__wp *c, pc__w t, pc__wp *p, pc__wp *d1, pc__wp 
    stability. Converges far faster than re-solving eq. (15) with the new
    parameters. Unknowns: d1 = c[1] (x, y, or alpha1 along tan0), d2 = c[2] -
    c[3] (x, y, or alpha2 against tan3); k <= 4 normal equations solved by
-   Gaussian elimination with partial pivoting. 0 when singular. */
+   Gaussian elimination with partial pivoting. 0 when singular. dprev[i]:
+   prev's derivative at t[i] (the last Newton pass evaluated it there). */
 #define PC__BZ_TDM_LAMBDA 256
 static int pc__bz_tdm(const pc__wp *z, const pc__w *t, int m, const pc__wp *tan0,
-                      const pc__wp *tan3, const pc__wp *prev, pc__wp *d1, pc__wp *d2)
+                      const pc__wp *tan3, const pc__wp *prev, const pc__wp *dprev, pc__wp *d1,
+                      pc__wp *d2)
 {
     pc__w A[4][5], x[4], big = 0;
     pc__wp p3 = prev[3], t1 = tan0 ? *tan0 : pc__wp_make(0, 0);
@@ -5714,8 +5716,7 @@ static int pc__bz_tdm(const pc__wp *z, const pc__w *t, int m, const pc__wp *tan0
         pc__w ti = t[i], u = PC__W_ONE - ti, tu = pc__w_mul(ti, u), tl, mxx, mxy, myy;
         pc__w b1 = 3 * pc__w_mul(tu, u), b2 = 3 * pc__w_mul(tu, ti), b3 = pc__w_mul(pc__w_mul(ti, ti), ti);
         pc__wp w = pc__wp_make(z[i].x - pc__w_mul(b2 + b3, p3.x), z[i].y - pc__w_mul(b2 + b3, p3.y));
-        pc__wp p, d, col[4], mc;
-        pc__bz_eval(prev, ti, &p, &d, NULL);
+        pc__wp d = dprev[i], col[4], mc;
         tl = pc__wp_len(d);
         /* M = I - (1 - lambda) tau tau^T */
         mxx = myy = PC__W_ONE;
@@ -5772,9 +5773,10 @@ static int pc__bz_tdm(const pc__wp *z, const pc__w *t, int m, const pc__wp *tan0
    (Schneider's alpha), otherwise it is free. A (near) singular system, a
    non-positive alpha or a runaway control point falls back to thirds of the
    chord. ext: the local extent of the points. refine: c holds the previous
-   curve, refine it by pc__bz_tdm (falling back to eq. 15). */
+   curve (its derivative at t[i] in dprev[i]), refine it by pc__bz_tdm
+   (falling back to eq. 15). */
 static void pc__bz_solve(const pc__wp *z, const pc__w *t, int m, const pc__wp *tan0,
-                         const pc__wp *tan3, pc__w ext, int refine, pc__wp *c)
+                         const pc__wp *tan3, pc__w ext, int refine, const pc__wp *dprev, pc__wp *c)
 {
     pc__w a1 = 0, a2 = 0, a3 = 0, det, lim, chord = pc__wp_len(c[3]), al1, al2;
     pc__wp c1 = pc__wp_make(0, 0), c2 = pc__wp_make(0, 0), p3 = c[3], d1, d2, t1, t2;
@@ -5782,7 +5784,7 @@ static void pc__bz_solve(const pc__wp *z, const pc__w *t, int m, const pc__wp *t
     t1 = tan0 ? *tan0 : pc__wp_make(0, 0);
     t2 = tan3 ? pc__wp_make(-tan3->x, -tan3->y) : pc__wp_make(0, 0);
     d1 = d2 = pc__wp_make(0, 0);
-    if (refine && pc__bz_tdm(z, t, m, tan0, tan3, c, &d1, &d2)) {
+    if (refine && pc__bz_tdm(z, t, m, tan0, tan3, c, dprev, &d1, &d2)) {
         ok = 1;
     } else if (mi > 0) {
         for (i = 1; i <= mi; i++) {   /* eq. (15)'s sums */
@@ -5848,21 +5850,37 @@ typedef struct pc__bzfit {
     pc__w *arc;        /* arc[i] = length from q[0] to q[i]; arc[n] = perimeter */
     pc__w *t;          /* work: n + 1 parameters */
     pc__wp *z;         /* work: n + 1 local points */
+    pc__wp *d;         /* work: n + 1 derivatives of the current curve at t */
+    pc__w *tk;         /* n: the parameters of each point in the fit its
+                          segment kept (pc__bz_keep_t), for polishing */
 } pc__bzfit;
+
+/* Where a fit stopped, so that polishing it goes on from there instead of
+   repeating its rounds (the same rounds: the same numbers). open: it
+   stopped because its error reached err_max; then its current curve is its
+   best (the round that reached err_max improved on every earlier one). */
+typedef struct pc__bzrun {
+    pc__wp c1, c2;   /* its best curve's inner control points (local) */
+    pc__w err;       /* its best error (local units) */
+    int worst, r, stall, open;
+} pc__bzrun;
 
 /* Fits the m >= 2 points q[s], q[s+1], ... (indices modulo n) with one cubic
    from q[s] to q[s+m-1]. Writes the curve, its error in px (largest distance
    from an interior point to the curve at its parameter after the last
-   Newton step) and the offset (1..m-2) of the worst point, -1 if none. */
+   Newton step) and the offset (1..m-2) of the worst point, -1 if none.
+   polish: go on from run (open, its parameters in f->tk) until the error
+   stops falling, instead of stopping at err_max; else a fresh fit, its
+   state into run. */
 static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
-                           const pc__wp *tan3, pc__w err_max, int polish, pc_bezier *out,
-                           pc__w *err, int *worst)
+                           const pc__wp *tan3, pc__w err_max, int polish, pc__bzrun *run,
+                           pc_bezier *out, pc__w *err, int *worst)
 {
     const pc_point *q = f->q;
-    pc__wp *z = f->z, c[4], best[4], o = pc__wp_of(q[s]);
+    pc__wp *z = f->z, *dv = f->d, c[4], best[4], o = pc__wp_of(q[s]);
     pc__w *t = f->t, ext = 0, lim = (pc__w)PC__BZ_LOCAL * PC__W_ONE, tot, emax_l;
     pc__w best_err = -1;
-    int n = f->n, i, k = 0, r, stall, best_worst = -1;
+    int n = f->n, i, k = 0, r = 0, stall = 0, best_worst = -1, open = 0;
 
     for (i = 0; i < m; i++) {
         z[i] = pc__wp_sub(pc__wp_of(q[(s + i) % n]), o);
@@ -5872,18 +5890,30 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     while (ext > lim && k < 30) { ext /= 2; k++; }
     if (k) for (i = 0; i < m; i++) z[i] = pc__wp_make(pc__w_ldexp(z[i].x, -k), pc__w_ldexp(z[i].y, -k));
     emax_l = pc__w_ldexp(err_max, -k);
-    /* chord-length parameters */
     t[0] = 0;
-    for (i = 1; i < m; i++) t[i] = t[i - 1] + pc__wp_len(pc__wp_sub(z[i], z[i - 1]));
-    tot = t[m - 1];
-    for (i = 1; i < m - 1; i++) t[i] = tot > 0 ? pc__w_div(t[i], tot) : pc__w_q(i, m - 1);
-    t[m - 1] = PC__W_ONE;
     c[3] = z[m - 1];
     for (i = 0; i < 4; i++) best[i] = pc__wp_make(0, 0);
-    for (r = 0, stall = 0; r < PC__BZ_ROUNDS && stall < 3; r++) {
+    if (polish) { /* on from the kept fit */
+        for (i = 1; i < m - 1; i++) t[i] = f->tk[(s + i) % n];
+        c[0] = best[0] = pc__wp_make(0, 0);
+        c[1] = best[1] = run->c1;
+        c[2] = best[2] = run->c2;
+        best[3] = c[3];
+        best_err = run->err;
+        best_worst = run->worst;
+        r = run->r;
+        stall = run->stall;
+        for (i = 1; i < m - 1; i++) { pc__wp p; pc__bz_eval(c, t[i], &p, &dv[i], NULL); }
+    } else { /* chord-length parameters */
+        for (i = 1; i < m; i++) t[i] = t[i - 1] + pc__wp_len(pc__wp_sub(z[i], z[i - 1]));
+        tot = t[m - 1];
+        for (i = 1; i < m - 1; i++) t[i] = tot > 0 ? pc__w_div(t[i], tot) : pc__w_q(i, m - 1);
+    }
+    t[m - 1] = PC__W_ONE;
+    for (; r < PC__BZ_ROUNDS && stall < 3; r++) {
         pc__w e = 0, sum = 0;
         int wi = -1, it;
-        pc__bz_solve(z, t, m, tan0, tan3, ext, r > 0, c);
+        pc__bz_solve(z, t, m, tan0, tan3, ext, r > 0, dv, c);
         for (i = 1; i < m - 1; i++) {
             pc__wp p, d1, d2, dz;
             pc__w num, den, d;
@@ -5897,7 +5927,7 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
                 den = t[i] - pc__w_div(num, den);
                 t[i] = den < 0 ? 0 : den > PC__W_ONE ? PC__W_ONE : den;
             }
-            pc__bz_eval(c, t[i], &p, NULL, NULL);
+            pc__bz_eval(c, t[i], &p, &dv[i], NULL); /* dv: for the next round's pc__bz_tdm */
             d = pc__wp_len(pc__wp_sub(p, z[i]));
             sum += d;
             if (d > e) { e = d; wi = i; }
@@ -5912,8 +5942,13 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
             best_worst = wi;
             for (i = 0; i < 4; i++) best[i] = c[i];
         } else stall++;
-        if (best_err <= emax_l && !polish) break;
+        if (best_err <= emax_l && !polish) { open = 1; r++; break; }
         if (r >= 5 && best_err > 8 * emax_l) break; /* hopeless: split it */
+    }
+    if (!polish) {
+        run->c1 = best[1]; run->c2 = best[2];
+        run->err = best_err; run->worst = best_worst;
+        run->r = r; run->stall = stall; run->open = open;
     }
     out->p[0] = q[s];
     out->p[3] = q[(s + m - 1) % n];
@@ -6014,20 +6049,30 @@ typedef struct pc__bzbrk {
     pc__w err;       /* its error, px */
     int worst;       /* its worst point (offset from at) */
     int dirty;       /* needs a fit */
+    pc__bzrun run;   /* where that fit stopped */
     int nomerge[2];  /* merge pass: the neighbours' at with which dropping
                         this breakpoint failed (the same fit would fail) */
 } pc__bzbrk;
 
 static int pc__bz_seg_len(int nq, int nb, int s, int e) { return nb == 1 ? nq + 1 : (e - s + nq) % nq + 1; }
 
+/* Keeps the parameters of the fit just made of the m points from q[s] as
+   their segment's (f->tk), for polishing: the fit was taken. */
+static void pc__bz_keep_t(const pc__bzfit *f, int s, int m)
+{
+    int i;
+    for (i = 1; i < m - 1; i++) f->tk[(s + i) % f->n] = f->t[i];
+}
+
 static void pc__bz_fit_brk(const pc__bzfit *f, pc__bzbrk *b, int nb, int j, pc__w err_max,
                            int polish)
 {
     pc__bzbrk *x = &b[j], *y = &b[(j + 1) % nb];
-    pc__bz_fit_seg(f, x->at, pc__bz_seg_len(f->n, nb, x->at, y->at),
-                   x->kind == PC__BZ_SMOOTH ? &x->tan : NULL,
-                   y->kind == PC__BZ_SMOOTH ? &y->tan : NULL, err_max, polish, &x->seg, &x->err,
-                   &x->worst);
+    int m = pc__bz_seg_len(f->n, nb, x->at, y->at);
+    pc__bz_fit_seg(f, x->at, m, x->kind == PC__BZ_SMOOTH ? &x->tan : NULL,
+                   y->kind == PC__BZ_SMOOTH ? &y->tan : NULL, err_max, polish, &x->run, &x->seg,
+                   &x->err, &x->worst);
+    if (!polish) pc__bz_keep_t(f, x->at, m);
     x->dirty = 0;
 }
 
@@ -6055,8 +6100,8 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     em = err_max > 0 ? pc__w_r(err_max) : pc__w_q(1, 2);
 
     mem = pc__mem_make(a, 0);
-    f.arc = f.t = NULL;
-    f.z = NULL;
+    f.arc = f.t = f.tk = NULL;
+    f.z = f.d = NULL;
     q = (pc_point *)pc__alloc_n(&mem, (size_t)n, sizeof *q);
     map = (int *)pc__alloc_n(&mem, (size_t)n, sizeof *map);
     mark = (unsigned char *)pc__alloc_n(&mem, (size_t)n, 1);
@@ -6064,7 +6109,9 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     f.arc = (pc__w *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.arc);
     f.t = (pc__w *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.t);
     f.z = (pc__wp *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.z);
-    if (!q || !map || !mark || !b || !f.arc || !f.t || !f.z) { st = PC_ERR_NOMEM; goto done; }
+    f.d = (pc__wp *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.d);
+    f.tk = (pc__w *)pc__alloc_n(&mem, (size_t)n, sizeof *f.tk);
+    if (!q || !map || !mark || !b || !f.arc || !f.t || !f.z || !f.d || !f.tk) { st = PC_ERR_NOMEM; goto done; }
 
     /* duplicate points out (the first is not repeated at the end) */
     nq = 0;
@@ -6140,15 +6187,19 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
             int pj = (j + nb - 1) % nb, nj = (j + 1) % nb, w;
             pc_bezier sg;
             pc__w e;
+            pc__bzrun run;
+            int m;
             if (b[j].kind == PC__BZ_CORNER) continue;
             if (b[j].nomerge[0] == b[pj].at && b[j].nomerge[1] == b[nj].at) continue;
-            pc__bz_fit_seg(&f, b[pj].at, pc__bz_seg_len(nq, nb, b[pj].at, b[nj].at),
-                           b[pj].kind == PC__BZ_SMOOTH ? &b[pj].tan : NULL,
-                           b[nj].kind == PC__BZ_SMOOTH ? &b[nj].tan : NULL, em, 0, &sg, &e, &w);
+            m = pc__bz_seg_len(nq, nb, b[pj].at, b[nj].at);
+            pc__bz_fit_seg(&f, b[pj].at, m, b[pj].kind == PC__BZ_SMOOTH ? &b[pj].tan : NULL,
+                           b[nj].kind == PC__BZ_SMOOTH ? &b[nj].tan : NULL, em, 0, &run, &sg, &e, &w);
             if (e > em) { b[j].nomerge[0] = b[pj].at; b[j].nomerge[1] = b[nj].at; continue; }
+            pc__bz_keep_t(&f, b[pj].at, m);
             b[pj].seg = sg;
             b[pj].err = e;
             b[pj].worst = w;
+            b[pj].run = run;
             memmove(&b[j], &b[j + 1], (size_t)(nb - j - 1) * sizeof *b);
             nb--;
             j--;
@@ -6156,10 +6207,12 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
         }
     }
 
-    /* polish: each final segment refitted until the error stops falling
-       (keeps the better of the two fits) */
+    /* polish: each final segment's fit goes on until the error stops
+       falling (keeps the better of the two). A fit that stopped short of
+       err_max would only repeat itself. */
     for (j = 0; j < nb; j++) {
         pc__bzbrk keep = b[j];
+        if (!b[j].run.open) continue;
         pc__bz_fit_brk(&f, b, nb, j, em, 1);
         if (b[j].err > keep.err) b[j] = keep;
     }
@@ -6175,6 +6228,8 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     *n_segs = nb;
     if (max_error) *max_error = pc__w_to_r(emax);
 done:
+    pc__free(&mem, f.tk);
+    pc__free(&mem, f.d);
     pc__free(&mem, f.z);
     pc__free(&mem, f.t);
     pc__free(&mem, f.arc);
