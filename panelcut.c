@@ -2257,6 +2257,8 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
 
 #define PC__FILL_OPEN 2 /* px: opening of a cut piece's mask */
 #define PC__FILL_CLOSE 6 /* px: closing of a cut piece's region */
+/* both run the chamfer in place (no 16-bit plane: pc__chamfer_wide) */
+typedef char pc__fill_radii_narrow[3 * (PC__FILL_OPEN > PC__FILL_CLOSE ? PC__FILL_OPEN : PC__FILL_CLOSE) + 1 <= 127 ? 1 : -1];
 #define PC__ROUGH_MARGIN 64 /* px: margin of the crop around a line's extent */
 #define PC__L_OUT 0
 #define PC__L_MASK 1
@@ -2544,21 +2546,25 @@ static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T bi
 PC__CHAMFER_DEF(unsigned char, u8)
 PC__CHAMFER_DEF(int16_t, s16)
 
+/* Whether pc__chamfer_classes needs its work plane (16-bit lanes) for cap. */
+static int pc__chamfer_wide(unsigned cap) { return cap > 127; }
+
 /* The one question every caller asks of the transform, answered in place:
    lab becomes vz where it was 0, vn where the chamfer distance from its
    zeros is under cap, vf where it is cap or more (a disc of radius
    (cap - 1) / 3 px around the pixel holds no zero). With cap <= 127 the 8-bit lanes
    work in lab itself (its distance is 0 exactly where it was 0), so work
-   is never touched: its pages cost nothing (on a 300-dpi sheet, 23 MB a
-   buffer); larger caps use the 16-bit lanes in work (w * h uint16_t). tmp
-   holds w uint16_t. Caps below 4 or above 16383 test the same pixels
-   against the transform's own cap. */
+   is not used (it may be NULL; callers allocate it only when
+   pc__chamfer_wide(cap): 2 B a pixel, 46 MB on a 300-dpi panel's window);
+   larger caps use the 16-bit lanes in work (w * h uint16_t). tmp holds w
+   uint16_t. Caps below 4 or above 16383 test the same pixels against the
+   transform's own cap. */
 static void pc__chamfer_classes(unsigned char *lab, uint16_t *work, int w, int h, unsigned cap, uint16_t *tmp,
                                 unsigned char vz, unsigned char vn, unsigned char vf)
 {
     size_t i, n = (size_t)w * h;
     unsigned lanes = cap > 16383 ? 16383 : cap < 4 ? 4 : cap;
-    if (lanes <= 127) {
+    if (!pc__chamfer_wide(lanes)) {
         unsigned char t = (unsigned char)cap; /* cap <= lanes */
         pc__chamfer_u8(lab, lab, w, h, (unsigned char)lanes, (unsigned char *)(void *)tmp);
         for (i = 0; i < n; i++) lab[i] = lab[i] >= t ? vf : lab[i] ? vn : vz;
@@ -2791,9 +2797,10 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     /* the work buffers: window (or crop) size */
     lab = (unsigned char *)pc__alloc(m, n);
     stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
-    dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof *crow);
-    if (!lab || !stack || !dist || !crow) { st = PC_ERR_NOMEM; goto done; }
+    if (!lab || !stack || !crow) { st = PC_ERR_NOMEM; goto done; }
+    /* dist: the chamfer's 16-bit plane, only for a line over 41 px wide
+       (below, in place in lab: see pc__chamfer_classes) */
     if (r->kind == PC_EDGE_LINE) {
         pc__threshold_u8(r->gs, lab, n, thr, 0);
     } else {
@@ -2892,6 +2899,10 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : PC__FILL_OPEN;
         size_t best_area = 0, area;
         int best = -1, touch = 0;
+        if (pc__chamfer_wide(3u * (unsigned)(ro > PC__FILL_CLOSE ? ro : PC__FILL_CLOSE) + 1)) {
+            dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
+            if (!dist) { st = PC_ERR_NOMEM; goto done; }
+        }
         /* a cut piece: print touching its edge is as dark as the table and
            eats into the region; closing bridges such bites */
         if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
@@ -2929,8 +2940,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
 done:
     pc__free(m, ys);
     pc__free(m, xs);
-    pc__free(m, crow);
     pc__free(m, dist);
+    pc__free(m, crow);
     pc__free(m, stack);
     pc__free(m, lab);
     if (st != PC_OK) { pc__free(m, r->gs); r->gs = NULL; }
@@ -5210,10 +5221,14 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     if (bw < 8 || bh < 8) return PC_OK;
     nb = (size_t)bw * bh;
     mask = (unsigned char *)pc__alloc(m, nb);
-    dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
+    /* the chamfer's 16-bit plane only for w >= 20 (below, in place) */
+    if (pc__chamfer_wide(3u * (unsigned)(2 * w + 3) + 1)) dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
     cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)bw, sizeof *crow);
-    if (!mask || !dist || !cb || !crow) { st = PC_ERR_NOMEM; goto done; }
+    if (!mask || (!dist && pc__chamfer_wide(3u * (unsigned)(2 * w + 3) + 1)) || !cb || !crow) {
+        st = PC_ERR_NOMEM;
+        goto done;
+    }
     pc__chunk_boxes(z, n, cb);
     /* inside of z, by even-odd crossings of each row */
     memset(mask, 0, nb);
