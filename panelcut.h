@@ -129,6 +129,15 @@
      caller block into an allocator, and pc_extract_workspace_size() tells how
      big that block must be for an extraction on an image of a given size.
      Size maths is overflow-checked; PC_MAX_SIDE bounds either side of an image.
+     Each call takes and gives back its own working memory (no caches). In a
+     loop of calls, what the allocator hands back to the system is touched
+     fresh again by the next call (a page fault per 4 KiB page, about 10 us
+     on the VMs of bench/README.md); glibc's malloc trims its heap whenever
+     its free top exceeds twice the largest block it has unmapped, so how
+     much a click re-faults depends on its block sizes. For steady times,
+     keep the memory: pc_block_allocator over a block you keep, a pooling
+     allocator of your own, or, with glibc, mallopt(M_TRIM_THRESHOLD) and
+     mallopt(M_MMAP_THRESHOLD).
 
    Numbers
      Image kernels are integer arithmetic in every build (8-bit in, 16/32-bit
