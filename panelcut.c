@@ -6071,7 +6071,8 @@ typedef struct pc__bzbrk {
     int dirty;       /* needs a fit */
     pc__bzrun run;   /* where that fit stopped */
     int nomerge[2];  /* merge pass: the neighbours' at with which dropping
-                        this breakpoint failed (the same fit would fail) */
+                        this breakpoint failed (the same fit would fail):
+                        its insertion's, or a failed merge's; -1 none */
 } pc__bzbrk;
 
 static int pc__bz_seg_len(int nq, int nb, int s, int e) { return nb == 1 ? nq + 1 : (e - s + nq) % nq + 1; }
@@ -6172,7 +6173,11 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     }
     nb = 0;
     for (i = 0; i < nq; i++)
-        if (mark[i]) { b[nb].at = i; b[nb].kind = mark[i]; b[nb].dirty = 1; nb++; }
+        if (mark[i]) {
+            b[nb].at = i; b[nb].kind = mark[i]; b[nb].dirty = 1;
+            b[nb].nomerge[0] = b[nb].nomerge[1] = -1;
+            nb++;
+        }
     for (j = 0; j < nb; j++)
         if (b[j].kind == PC__BZ_SMOOTH &&
             !pc__bz_tangent(&f, b[j].at, b[(j + nb - 1) % nb].at, b[(j + 1) % nb].at, &b[j].tan))
@@ -6195,12 +6200,15 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
         b[wj + 1].at = k;
         b[wj + 1].kind = pc__bz_tangent(&f, k, b[wj].at, b[(wj + 2) % nb].at, &b[wj + 1].tan)
                        ? PC__BZ_SMOOTH : PC__BZ_FREE;
+        /* dropping it again between the same two is the fit that just
+           failed (same ends, kinds and tangents: the same numbers) */
+        b[wj + 1].nomerge[0] = b[wj].at;
+        b[wj + 1].nomerge[1] = b[(wj + 2) % nb].at;
         b[wj].dirty = b[wj + 1].dirty = 1;
     }
 
     /* merge pass: drop each breakpoint that is not a given corner when the
        two segments it joins fit as one within err_max */
-    for (j = 0; j < nb; j++) b[j].nomerge[0] = b[j].nomerge[1] = -1;
     for (iter = 1; iter && nb > 2;) {
         iter = 0;
         for (j = 0; j < nb && nb > 2; j++) {
