@@ -3352,16 +3352,17 @@ static int32_t pc__band_at(const pc__band *b, int x, int y)
     return -1;
 }
 
-/* The band of mask (rw x rh, non-zero = in). */
+/* The band of mask (rw x rh, 1 = in, else 0). */
 static pc_status pc__band_make(pc__mem *m, const unsigned char *mask, int w, int h, pc__band *b)
 {
     int x, y, ns = 0, pass;
     size_t nd = 0;
     memset(b, 0, sizeof *b);
     b->w = w; b->h = h;
+    /* the spans: runs of 1 in each row (mask is 0 or 1; 8 px a step) */
     for (y = 0; y < h; y++) {
         const unsigned char *r = mask + (size_t)y * w;
-        for (x = 0; x < w; x++) if (r[x] && (x == 0 || !r[x - 1])) ns++;
+        for (x = pc__find_u8(r, 0, w, 1); x < w; x = pc__find_u8(r, pc__run_end(r, x, w, 1) + 1, w, 1)) ns++;
     }
     if (ns == 0) return PC_ERR_DEGENERATE;
     b->row0 = (int32_t *)pc__alloc_n(m, (size_t)h + 1, sizeof *b->row0);
@@ -3372,16 +3373,14 @@ static pc_status pc__band_make(pc__mem *m, const unsigned char *mask, int w, int
     for (y = 0; y < h; y++) {
         const unsigned char *r = mask + (size_t)y * w;
         b->row0[y] = ns;
-        for (x = 0; x < w; x++) {
-            int e;
-            if (!r[x]) continue;
-            for (e = x; e < w && r[e]; e++) {}
+        for (x = pc__find_u8(r, 0, w, 1); x < w; ) {
+            int e = pc__run_end(r, x, w, 1) + 1;
             b->sx[2 * ns] = x; b->sx[2 * ns + 1] = e;
             b->soff[ns] = (int32_t)(nd + 1);
             nd += (size_t)(e - x) + 2;
             if (nd > (size_t)INT32_MAX / 2) return PC_ERR_SIZE;
             ns++;
-            x = e;
+            x = pc__find_u8(r, e, w, 1);
         }
     }
     b->row0[h] = ns;
