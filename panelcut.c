@@ -2363,9 +2363,7 @@ static int pc__find_u8(const unsigned char *r, int i, int end, unsigned char v)
    Scanline form: a run is filled when found and its start index pushed;
    popped, its extent is the run of `to` there (to-pixels beside it are of
    the same component), and the rows above and below are scanned one pixel
-   beyond it. One push per run, and runs pushed in a row are apart (each
-   was a whole run of `from`, and no pixel becomes `from`): at most
-   (w + 1) / 2 a row, so stack holds h (w + 1) / 2 entries. */
+   beyond it. At most one push per run, so stack (w*h entries) suffices. */
 static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned char from,
                          unsigned char to, int32_t *stack, int *touch)
 {
@@ -2431,9 +2429,9 @@ static int pc__outside_run(unsigned char *row, int w, int y, int x, unsigned cha
     return sp;
 }
 
-/* Scanline flood: one stack entry per run, the same pixels and labels as a
-   pixel-by-pixel 4-connected flood. Runs of a row are at least one pixel
-   apart, so the stack holds at most h (w + 1) / 2 entries. */
+/* Scanline flood: one stack entry per run (at most one per pixel: the
+   caller's stack of w h entries holds them), the same pixels and labels as
+   a pixel-by-pixel 4-connected flood. */
 static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop, int32_t *stack)
 {
     int sp = 0, x, y;
@@ -2798,10 +2796,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     }
     /* the work buffers: window (or crop) size */
     lab = (unsigned char *)pc__alloc(m, n);
-    /* the floods' stack: one entry per run, at most (w + 1) / 2 a row (a
-       run is labelled whole, so the next one in its row starts past a
-       pixel it could not take); the opening's frame flags (< n bytes) */
-    stack = (int32_t *)pc__alloc_n(m, (size_t)h * (size_t)((w + 1) / 2), sizeof *stack);
+    stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof *crow);
     if (!lab || !stack || !crow) { st = PC_ERR_NOMEM; goto done; }
     /* dist: the chamfer's 16-bit plane, only for a line over 41 px wide
