@@ -7126,10 +7126,10 @@ PCDEF pc_status pc_extract_workspace_size(int w, int h, const pc_extract_params 
     *bytes = 0;
     if (w < 1 || h < 1 || w > PC_MAX_SIDE || h > PC_MAX_SIDE) return PC_ERR_SIZE;
     px = (size_t)w * h;
-    /* grey copy 1 + window (gs 1, labels 1, flood stack 2, dist 2 for lines
-       over 41 px, trace 8) + region (f, u, v 12; GVF temporaries 20; blur
-       1+2) per pixel, plus contour work */
-    per = 1 + 14 + 35;
+    /* grey copy 1 + window (gs 1, labels 1, stack 4, dist 2 for lines over
+       41 px, trace 8) + region (f, u, v 12; GVF temporaries 20; blur 1+2)
+       per pixel, plus contour work */
+    per = 1 + 16 + 35;
     if (px > ((size_t)-1 - 65536) / per / 2) return PC_ERR_SIZE;
     *bytes = px * per + (size_t)(w + h) * 4096 + 65536;
     return PC_OK;
