@@ -2546,8 +2546,20 @@ static void pc__chamfer_##S(const unsigned char *in, T *dist, int w, int h, T bi
 PC__CHAMFER_DEF(unsigned char, u8)
 PC__CHAMFER_DEF(int16_t, s16)
 
+/* The chamfer cap of a disc of radius r px (distances in thirds of a px). */
+static unsigned pc__disc_cap(int r) { return 3u * (unsigned)r + 1; }
+
 /* Whether pc__chamfer_classes needs its work plane (16-bit lanes) for cap. */
 static int pc__chamfer_wide(unsigned cap) { return cap > 127; }
+
+/* The work plane (n uint16_t) for pc__chamfer_classes at cap, allocated
+   into *work only when cap needs it and it is not there yet. */
+static pc_status pc__chamfer_work(pc__mem *m, size_t n, unsigned cap, uint16_t **work)
+{
+    if (*work || !pc__chamfer_wide(cap)) return PC_OK;
+    *work = (uint16_t *)pc__alloc_n(m, n, sizeof **work);
+    return *work ? PC_OK : PC_ERR_NOMEM;
+}
 
 /* The one question every caller asks of the transform, answered in place:
    lab becomes vz where it was 0, vn where the chamfer distance from its
@@ -2605,7 +2617,7 @@ static void pc__frame_flags(unsigned char *lab, unsigned char *fr, int w, int h,
 static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, unsigned char *fr, int w, int h,
                             int r)
 {
-    unsigned cap = 3u * (unsigned)r + 1;
+    unsigned cap = pc__disc_cap(r);
     /* 0 = eroded core, 1 = the rest of the region, 2 = outside it */
     pc__chamfer_classes(lab, dist, w, h, cap, tmp, 2, 1, 0);
     pc__frame_flags(lab, fr, w, h, r, 1);
@@ -2618,7 +2630,7 @@ static void pc__open_region(unsigned char *lab, uint16_t *dist, uint16_t *tmp, u
 static void pc__close_mask(unsigned char *lab, uint16_t *dist, uint16_t *tmp, int w, int h, int r)
 {
     size_t i, n = (size_t)w * h;
-    unsigned cap = 3u * (unsigned)r + 1;
+    unsigned cap = pc__disc_cap(r);
     for (i = 0; i < n; i++) lab[i] = lab[i] == PC__L_MASK ? 0 : 1; /* 0 = mask */
     pc__chamfer_classes(lab, dist, w, h, cap, tmp, 1, 1, 0);                /* near the mask: dilated */
     pc__chamfer_classes(lab, dist, w, h, cap, tmp, PC__L_OUT, PC__L_OUT, PC__L_MASK); /* far from outside: eroded */
@@ -2899,10 +2911,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         int ro = r->kind == PC_EDGE_LINE ? pc_r_round(lw) + 1 : PC__FILL_OPEN;
         size_t best_area = 0, area;
         int best = -1, touch = 0;
-        if (pc__chamfer_wide(3u * (unsigned)(ro > PC__FILL_CLOSE ? ro : PC__FILL_CLOSE) + 1)) {
-            dist = (uint16_t *)pc__alloc_n(m, n, sizeof *dist);
-            if (!dist) { st = PC_ERR_NOMEM; goto done; }
-        }
+        st = pc__chamfer_work(m, n, pc__disc_cap(ro > PC__FILL_CLOSE ? ro : PC__FILL_CLOSE), &dist);
+        if (st != PC_OK) goto done;
         /* a cut piece: print touching its edge is as dark as the table and
            eats into the region; closing bridges such bites */
         if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
@@ -5199,6 +5209,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     int n = *np, i, j, x, y, bx0, by0, bw, bh, nl = 0, w = pc_r_round(line_w);
     size_t nb;
     unsigned char *mask = NULL;
+    unsigned cap;
     uint16_t *dist = NULL, *crow = NULL;
     pc_real *cb = NULL;
     pc_line lines[48];
@@ -5208,6 +5219,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     pc_real tcos = pc__cos_deg(p->dart_t1_deg);
     *found = 0;
     if (w < 1) w = 1;
+    cap = pc__disc_cap(2 * w + 3); /* ink at least 2w + 3 px inside z */
     if (im->kind != PC_EDGE_LINE) return PC_OK;
     for (i = 1; i < n; i++) {
         if (z[i].x < minx) minx = z[i].x;
@@ -5221,13 +5233,10 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     nb = (size_t)bw * bh;
     mask = (unsigned char *)pc__alloc(m, nb);
     /* the chamfer's 16-bit plane only for w >= 20 (below, in place) */
-    if (pc__chamfer_wide(3u * (unsigned)(2 * w + 3) + 1)) dist = (uint16_t *)pc__alloc_n(m, nb, sizeof *dist);
+    st = pc__chamfer_work(m, nb, cap, &dist);
     cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)bw, sizeof *crow);
-    if (!mask || (!dist && pc__chamfer_wide(3u * (unsigned)(2 * w + 3) + 1)) || !cb || !crow) {
-        st = PC_ERR_NOMEM;
-        goto done;
-    }
+    if (!mask || st != PC_OK || !cb || !crow) { st = PC_ERR_NOMEM; goto done; }
     pc__chunk_boxes(z, n, cb);
     /* inside of z, by even-odd crossings of each row */
     memset(mask, 0, nb);
@@ -5255,7 +5264,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
         }
     }
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    pc__chamfer_classes(mask, dist, bw, bh, 3u * (unsigned)(2 * w + 3) + 1, crow, 0, 0, 1);
+    pc__chamfer_classes(mask, dist, bw, bh, cap, crow, 0, 0, 1);
     {   /* ink: grey below the mid level (an integer, so compared as one) */
         int ti = (im->paper + im->ink) / 2;
         int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
