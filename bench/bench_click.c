@@ -32,45 +32,16 @@
 #include <malloc.h>
 #endif
 #include "panelcut.h"
+#include "bench_stages.h"
 
 #define MAX_RUNS 101
 #define N_STAGES 6
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
 
 static long minor_faults(void)
 {
     struct rusage u;
     getrusage(RUSAGE_SELF, &u);
     return u.ru_minflt;
-}
-
-/* When each stage first reported (PC_STAGE_ROUGH .. PC_STAGE_BEZIER). */
-typedef struct stamps { double at[N_STAGES + 2]; int seen[N_STAGES + 2]; } stamps;
-
-static int on_progress(void *user, int stage, int done, int total)
-{
-    stamps *s = (stamps *)user;
-    (void)done; (void)total;
-    if (stage >= 1 && stage <= N_STAGES && !s->seen[stage]) { s->seen[stage] = 1; s->at[stage] = now_ms(); }
-    return 0;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return v[n / 2];
 }
 
 int main(int argc, char **argv)
@@ -112,7 +83,7 @@ int main(int argc, char **argv)
     img.data = grey; img.width = w; img.height = h; img.stride = w; img.channels = 1;
     click = pc_point_make((pc_real)atof(argv[i + 1]), (pc_real)atof(argv[i + 2]));
     for (r = 0; r < runs; r++) {
-        stamps s;
+        stamp s;
         pc_extract_params p;
         pc_panel pn;
         pc_status st;
@@ -129,10 +100,10 @@ int main(int argc, char **argv)
         t1 = now_ms();
         if (st != PC_OK) { fprintf(stderr, "bench_click: %s\n", pc_status_str(st)); return 1; }
         /* a stage that did not report took no time */
-        s.at[0] = t0;
-        for (k = 1; k <= N_STAGES; k++) if (!s.seen[k]) s.at[k] = s.at[k - 1];
-        s.at[N_STAGES + 1] = t1;
-        for (k = 0; k < N_STAGES; k++) t_stage[k][r] = s.at[k + 2] - s.at[k + 1];
+        s.t[0] = t0;
+        for (k = 1; k <= N_STAGES; k++) if (!s.seen[k]) s.t[k] = s.t[k - 1];
+        s.t[N_STAGES + 1] = t1;
+        for (k = 0; k < N_STAGES; k++) t_stage[k][r] = s.t[k + 2] - s.t[k + 1];
         t_total[r] = t1 - t0;
         if (r == 0)
             printf("region %dx%d, %d GVF and %d snake iterations, %d segments, peak %.1f MB\n",

@@ -11,35 +11,9 @@
 #include <string.h>
 #include <time.h>
 #include "panelcut.h"
+#include "bench_stages.h"
 
 #define RUNS 7
-#define NSTAGE 8
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-typedef struct stamp { double t[NSTAGE]; int seen[NSTAGE]; } stamp;
-
-static int on_progress(void *user, int stage, int done, int total)
-{
-    stamp *s = (stamp *)user;
-    (void)done; (void)total;
-    if (stage > 0 && stage < NSTAGE && !s->seen[stage]) { s->seen[stage] = 1; s->t[stage] = now_ms(); }
-    return 0;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n) { qsort(v, (size_t)n, sizeof *v, cmp); return v[n / 2]; }
-
 int main(int argc, char **argv)
 {
     const char *fix = argc > 1 ? argv[1] : "fixtures/gen-line-bodice.png";
