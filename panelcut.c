@@ -2257,8 +2257,6 @@ static pc_status pc__resample_closed(pc__mem *m, pc_point **pts, int *n, pc_real
 
 #define PC__FILL_OPEN 2 /* px: opening of a cut piece's mask */
 #define PC__FILL_CLOSE 6 /* px: closing of a cut piece's region */
-/* both run the chamfer in place (no 16-bit plane: pc__chamfer_wide) */
-typedef char pc__fill_radii_narrow[3 * (PC__FILL_OPEN > PC__FILL_CLOSE ? PC__FILL_OPEN : PC__FILL_CLOSE) + 1 <= 127 ? 1 : -1];
 #define PC__ROUGH_MARGIN 64 /* px: margin of the crop around a line's extent */
 #define PC__L_OUT 0
 #define PC__L_MASK 1
@@ -2831,6 +2829,8 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         pc__threshold_u8(r->gs, lab, n, thr, 1);
         /* drop bright streaks of the table (wood grain, mat lines), then
            bridge print inside the piece */
+        st = pc__chamfer_work(m, n, pc__disc_cap(PC__FILL_OPEN), &dist);
+        if (st != PC_OK) goto done;
         pc__open_region(lab, dist, crow, (unsigned char *)(void *)stack, w, h, PC__FILL_OPEN);
         pc__close_mask(lab, dist, crow, w, h, 1);
     }
