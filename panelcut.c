@@ -1836,6 +1836,68 @@ static int32_t pc__hough_at(const int32_t *acc, int nt, int nrho, int nb, int t,
     return acc[(size_t)t * (size_t)nrho + (size_t)b];
 }
 
+/* The votes of theta rows [nt k / parts, nt (k + 1) / parts) (part k of
+   job.parts): each part writes only its rows of acc and its cells of ys and
+   bins, so the parts may run on any threads in any order. */
+#define PC__HOUGH_PAR_MIN 65536
+#define PC__HOUGH_PARTS 8
+#define PC__HOUGH_PAD 16
+typedef struct pc__hough_job {
+    const unsigned char *edges, *mask;
+    int w, h, stride, mask_stride, nt, nrho, q, fold, parts;
+    int32_t off;
+    const int32_t *ct, *stt, *tro;
+    int32_t *ys, *bins, *acc;
+} pc__hough_job;
+
+static void pc__hough_vote(void *ctx, int part)
+{
+    const pc__hough_job *J = (const pc__hough_job *)ctx;
+    const int w = J->w, q = J->q, nrho = J->nrho;
+    const int t0 = (int)((int64_t)J->nt * part / J->parts), t1 = (int)((int64_t)J->nt * (part + 1) / J->parts);
+    const int32_t *ct = J->ct, *stt = J->stt, *tro = J->tro;
+    /* each part's ys and bins PC__HOUGH_PAD cells past the last part's, so
+       that no two parts write one cache line */
+    int32_t *ys = J->ys + PC__HOUGH_PAD * part, *bins = J->bins + PC__HOUGH_PAD * part, *acc = J->acc;
+    int x, y, t;
+    for (y = 0; y < J->h; y++) {
+        const unsigned char *er = J->edges + (size_t)y * (size_t)J->stride;
+        const unsigned char *mk = J->mask ? J->mask + (size_t)y * (size_t)J->mask_stride : NULL;
+        int row_done = 0, xe;
+        for (x = 0; x < w; ) {
+            /* edge maps are mostly zero: skip 8 bare pixels at a time */
+            if (x <= w - 8) {
+                uint64_t wd;
+                memcpy(&wd, er + x, 8);
+                if (!wd) { x += 8; continue; }
+                xe = x + 8;
+            } else xe = w;
+            for (; x < xe; x++) {
+                if (!er[x] || (mk && !mk[x])) continue;
+                if (!row_done) {
+                    /* y sin + offset once per row; x cos + this is the same
+                       sum (the value at x = 0, in int32 like any pixel's) */
+                    for (t = t0; t < t1; t++) ys[t] = y * stt[t] + J->off;
+                    row_done = 1;
+                }
+                if (J->fold) {
+                    for (t = t0; t < t1; t++) bins[t] = ((x * ct[t] + ys[t]) >> q) + tro[t];
+                    /* unrolled: the loop's own steps were half of a vote */
+                    for (t = t0; t + 4 <= t1; t += 4) {
+                        acc[bins[t]]++; acc[bins[t + 1]]++;
+                        acc[bins[t + 2]]++; acc[bins[t + 3]]++;
+                    }
+                    for (; t < t1; t++) acc[bins[t]]++;
+                } else {
+                    int32_t *ar = acc + (size_t)t0 * (size_t)nrho;
+                    for (t = t0; t < t1; t++) bins[t] = (x * ct[t] + ys[t]) >> q;
+                    for (t = t0; t < t1; t++, ar += nrho) ar[bins[t]]++;
+                }
+            }
+        }
+    }
+}
+
 /* Hough: cos/sin of theta_t = t pi / theta_steps by integer Taylor series
    (Q30, no floating point), turned into per-theta steps in fixed-point rho
    bins; votes in int32. Peaks refined by parabola fits in theta and rho. */
@@ -1845,7 +1907,7 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
                                const pc_allocator *a)
 {
     pc__mem m;
-    int nt = 180, minv = 20, nmt = 2, nmr = 2, nb, nrho, t, b, x, y, n = 0, i;
+    int nt = 180, minv = 20, nmt = 2, nmr = 2, nb, nrho, t, b, n = 0, i;
     int32_t rr16 = 65536;
     int32_t *acc = NULL;
     int32_t *ct = NULL, *stt = NULL;
@@ -1882,8 +1944,8 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     acc = (int32_t *)pc__alloc_n(&m, cells, sizeof(int32_t));
     ct = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     stt = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
-    bins = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
-    ys = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
+    bins = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__HOUGH_PARTS, sizeof(int32_t));
+    ys = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__HOUGH_PARTS, sizeof(int32_t));
     tro = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     if (!acc || !ct || !stt || !bins || !ys || !tro) { st = PC_ERR_NOMEM; goto done; }
     memset(acc, 0, cells * sizeof(int32_t));
@@ -1897,48 +1959,21 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
         stt[t] = (int32_t)pc__div_round(s * ((int64_t)1 << (q - 14)), rr16);
     }
     {
-        int32_t off = (int32_t)(((int64_t)nb << q) + ((int64_t)1 << (q - 1)));
+        pc__hough_job job;
+        job.edges = edges; job.mask = mask; job.w = w; job.h = h; job.stride = stride;
+        job.mask_stride = mask_stride; job.nt = nt; job.nrho = nrho; job.q = q;
+        job.off = (int32_t)(((int64_t)nb << q) + ((int64_t)1 << (q - 1)));
         /* the cell index t nrho + bin folded into the bin when every cell
            index fits in int32 (one load and an add per vote); otherwise a
            row pointer per theta */
-        int fold = cells <= (size_t)INT32_MAX;
-        if (fold) for (t = 0; t < nt; t++) tro[t] = t * nrho;
-        for (y = 0; y < h; y++) {
-            const unsigned char *er = edges + (size_t)y * (size_t)stride;
-            const unsigned char *mk = mask ? mask + (size_t)y * (size_t)mask_stride : NULL;
-            int row_done = 0, xe;
-            for (x = 0; x < w; ) {
-                /* edge maps are mostly zero: skip 8 bare pixels at a time */
-                if (x <= w - 8) {
-                    uint64_t wd;
-                    memcpy(&wd, er + x, 8);
-                    if (!wd) { x += 8; continue; }
-                    xe = x + 8;
-                } else xe = w;
-                for (; x < xe; x++) {
-                    if (!er[x] || (mk && !mk[x])) continue;
-                    if (!row_done) {
-                        /* y sin + offset once per row; x cos + this is the same
-                           sum (the value at x = 0, in int32 like any pixel's) */
-                        for (t = 0; t < nt; t++) ys[t] = y * stt[t] + off;
-                        row_done = 1;
-                    }
-                    if (fold) {
-                        for (t = 0; t < nt; t++) bins[t] = ((x * ct[t] + ys[t]) >> q) + tro[t];
-                        /* unrolled: the loop's own steps were half of a vote */
-                        for (t = 0; t + 4 <= nt; t += 4) {
-                            acc[bins[t]]++; acc[bins[t + 1]]++;
-                            acc[bins[t + 2]]++; acc[bins[t + 3]]++;
-                        }
-                        for (; t < nt; t++) acc[bins[t]]++;
-                    } else {
-                        int32_t *ar = acc;
-                        for (t = 0; t < nt; t++) bins[t] = (x * ct[t] + ys[t]) >> q;
-                        for (t = 0; t < nt; t++, ar += nrho) ar[bins[t]]++;
-                    }
-                }
-            }
-        }
+        job.fold = cells <= (size_t)INT32_MAX;
+        if (job.fold) for (t = 0; t < nt; t++) tro[t] = t * nrho;
+        job.ct = ct; job.stt = stt; job.tro = tro; job.ys = ys; job.bins = bins; job.acc = acc;
+        /* theta rows in parts when a "parallel for" is given and the map is
+           big enough to be worth it */
+        job.parts = p && p->parallel.run && (size_t)w * (size_t)h >= (size_t)PC__HOUGH_PAR_MIN && nt >= 16 ? PC__HOUGH_PARTS : 1;
+        if (job.parts > 1) p->parallel.run(p->parallel.user, job.parts, pc__hough_vote, &job);
+        else pc__hough_vote(&job, 0);
     }
     for (t = 0; t < nt; t++) {
         const int32_t *row = acc + (size_t)t * (size_t)nrho;
@@ -3331,6 +3366,40 @@ done:
    another, each with a ghost cell either side (Neumann borders, as pc_gvf's
    at the region's edge), and the up/down neighbours of each run of a span
    are found once (segments), so an iteration is a plain stencil loop. */
+/* ---- threads within one extraction (pc_extract_params.parallel) ----
+   A stage whose steps are independent (the GVF iteration's segments, the
+   refinement's points, the Hough's theta rows) is cut into up to
+   PC__PAR_PARTS parts of about equal work and handed to the caller's
+   "parallel for"; each part writes only its own cells, so the result is the
+   same whatever runs where. Below PC__PAR_MIN steps a stage runs in turn
+   (handing out the parts would cost more than they save). */
+#define PC__PAR_PARTS 8
+#define PC__PAR_MIN 32768
+
+static void pc__par_run(const pc_parallel *par, int parts, pc_job_fn job, void *ctx)
+{
+    int k;
+    if (parts > 1 && par && par->run) par->run(par->user, parts, job, ctx);
+    else for (k = 0; k < parts; k++) job(ctx, k);
+}
+
+/* cut[0..parts]: the first of each part's items (cells[] of 4 int32 each,
+   the first their length), parts of about equal cells; returns parts (1
+   without a parallel for or below PC__PAR_MIN cells). */
+static int pc__par_cut(const pc_parallel *par, const int32_t *items, int n, size_t cells, int *cut)
+{
+    int parts = par && par->run && cells >= PC__PAR_MIN && n >= PC__PAR_PARTS ? PC__PAR_PARTS : 1, k, i = 0;
+    size_t acc = 0;
+    cut[0] = 0;
+    for (k = 1; k < parts; k++) {
+        size_t want = cells / (size_t)parts * (size_t)k;
+        while (i < n && acc < want) acc += (size_t)items[4 * (size_t)i++];
+        cut[k] = i;
+    }
+    cut[parts] = n;
+    return parts;
+}
+
 typedef struct pc__band {
     int w, h;                  /* region */
     int32_t *row0;             /* h + 1: first span of each row */
@@ -3483,12 +3552,34 @@ static void pc__gvf_span(int n, const pc_real *PC__RESTRICT x, const pc_real *PC
     }
 }
 
+/* One iteration's segments [cut[k], cut[k+1]) of part k: the parts write
+   disjoint cells, so they may run on any threads in any order. */
+typedef struct pc__gvf_job {
+    const pc__band *bd;
+    const int *cut;
+    const pc_real *u, *v, *b, *c1, *c2;
+    pc_real *un, *vn, mu;
+} pc__gvf_job;
+
+static void pc__gvf_part(void *ctx, int k)
+{
+    const pc__gvf_job *J = (const pc__gvf_job *)ctx;
+    int g;
+    for (g = J->cut[k]; g < J->cut[k + 1]; g++) {
+        const int32_t *sg = J->bd->seg + 4 * (size_t)g;
+        int n = sg[0];
+        pc__gvf_span(n, J->u + sg[1], J->u + sg[2], J->u + sg[3], J->b + sg[1], J->c1 + sg[1], J->mu, J->un + sg[1]);
+        pc__gvf_span(n, J->v + sg[1], J->v + sg[2], J->v + sg[3], J->b + sg[1], J->c2 + sg[1], J->mu, J->vn + sg[1]);
+    }
+}
+
 static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_real mu, int iterations,
                               pc_real *u, pc_real *v, const pc_extract_params *p)
 {
     size_t nd = bd->nd;
     pc_real *b, *c1, *c2, *un, *vn, *u0 = u, *v0 = v;
-    int it, g;
+    int it, g, cut[PC__PAR_PARTS + 1], parts;
+    pc__gvf_job job;
     pc_status st = PC_OK;
     b = (pc_real *)pc__alloc_n(m, nd, sizeof *b);
     c1 = (pc_real *)pc__alloc_n(m, nd, sizeof *c1);
@@ -3509,19 +3600,14 @@ static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_rea
             u[k] = fx; v[k] = fy;
         }
     }
+    parts = pc__par_cut(&p->parallel, bd->seg, bd->nseg, nd, cut);
+    job.bd = bd; job.cut = cut; job.b = b; job.c1 = c1; job.c2 = c2; job.mu = mu;
     for (it = 0; it < iterations; it++) {
         pc_real *t;
         pc__band_ghosts(bd, u);
         pc__band_ghosts(bd, v);
-        for (g = 0; g < bd->nseg; g++) {
-            const int32_t *sg = bd->seg + 4 * (size_t)g;
-            int n = sg[0];
-            const pc_real *ur = u + sg[1], *uu = u + sg[2], *ud = u + sg[3];
-            const pc_real *vr = v + sg[1], *vu = v + sg[2], *vd = v + sg[3];
-            const pc_real *br = b + sg[1], *c1r = c1 + sg[1], *c2r = c2 + sg[1];
-            pc__gvf_span(n, ur, uu, ud, br, c1r, mu, un + sg[1]);
-            pc__gvf_span(n, vr, vu, vd, br, c2r, mu, vn + sg[1]);
-        }
+        job.u = u; job.v = v; job.un = un; job.vn = vn;
+        pc__par_run(&p->parallel, parts, pc__gvf_part, &job);
         t = un; un = u; u = t; t = vn; vn = v; v = t;
         if (p->progress && (it & 7) == 7 && p->progress(p->progress_user, PC_STAGE_GVF, it + 1, iterations)) {
             st = PC_ERR_CANCELLED; break;
@@ -3794,77 +3880,111 @@ static pc_point pc__normal_at(const pc_point *p, int n, int i, int k)
     return r;
 }
 
-/* Moves each point to the centroid of the profile near it; returns how many
-   points moved. reach: how far (px) a point may move. */
+/* Point i of p moved to the centroid of the profile near it, into *q;
+   returns 1 when it moved. reach: how far (px) a point may move; hw: the
+   centroid's half window; pmin0: the weakest response taken. */
 #define PC__PROFILE_KEEP 256
-static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line_w, pc_real reach, pc_point *tmp)
+static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, pc_real reach, pc_real hw,
+                            pc_real pmin0, pc_point *q)
 {
     pc_real prof[PC__PROFILE_KEEP];
-    int i, moved = 0, pass;
     pc_real step = PC_RQ(1, 4);
+    pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
+    pc_real c = 0, peak = 0, t, pmin = pmin0;
+    int it;
+    *q = p[i];
+    if (nrm.x == 0 && nrm.y == 0) return 0;
+    /* near a corner the normal is a guess: strong responses only */
+    if (PC__MUL(nrm.x, nrm4.x) + PC__MUL(nrm.y, nrm4.y) < PC_RQ(9, 10)) pmin = PC_RQ(35, 100);
+    /* start from the response peak nearest the point (not the
+       strongest: the other leg of a narrow dart may be in reach) */
+    {
+        pc_real prev2 = -PC_RI(1), prev = -PC_RI(1), tp = -reach - step, bestd = PC_REAL_MAX, top = 0, lim;
+        int ns = 0, k;
+        /* the profile once (kept for the second scan when it fits) */
+        for (t = -reach; t <= reach; t += step) {
+            pc_real d = pc__profile(im, p[i], nrm, t);
+            if (ns < PC__PROFILE_KEEP) prof[ns] = d;
+            ns++;
+            if (d > top) top = d;
+        }
+        lim = PC__MUL(top, PC_RQ(7, 10));
+        if (lim < pmin) lim = pmin;
+        for (t = -reach, k = 0; t <= reach + step; t += step, k++) {
+            pc_real d = t > reach ? -PC_RI(1) :
+                        k < ns && ns <= PC__PROFILE_KEEP ? prof[k] : pc__profile(im, p[i], nrm, t);
+            if (prev >= prev2 && prev >= d && prev >= lim && pc_r_abs(tp) < bestd) {
+                bestd = pc_r_abs(tp); peak = prev; c = tp;
+            }
+            prev2 = prev; prev = d; tp = t;
+        }
+    }
+    if (peak < pmin) return 0;
+    for (it = 0; it < 4; it++) {
+        pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
+        for (t = c - hw; t <= c + hw; t += step) {
+            pc_real d = pc__profile(im, p[i], nrm, t) - floor_;
+            if (d <= 0) continue;
+            sw += d; st += PC__MUL(d, t);
+        }
+        if (sw <= 0) break;
+        c = PC__DIV(st, sw);
+    }
+    if (im->kind != PC_EDGE_LINE) {   /* fill: no step in the point's place (see pmin0) */
+        if (c > reach) c = reach;
+        if (c < -reach) c = -reach;
+    }
+    if (pc_r_abs(c) > reach) return 0;
+    if (im->kind != PC_EDGE_LINE && peak < pmin + PC_RQ(1, 10))
+        c = PC__DIV(PC__MUL(c, peak - pmin), PC_RQ(1, 10));
+    q->x = p[i].x + PC__MUL(c, nrm.x);
+    q->y = p[i].y + PC__MUL(c, nrm.y);
+    return 1;
+}
+
+/* One pass over the points [k n / parts, (k + 1) n / parts) of part k:
+   each reads p and writes only its own tmp cells and count. */
+typedef struct pc__refine_job {
+    const pc__img *im;
+    const pc_point *p;
+    pc_point *tmp;
+    int n, parts, moved[PC__PAR_PARTS];
+    pc_real reach, hw, pmin0;
+} pc__refine_job;
+
+static void pc__refine_part(void *ctx, int k)
+{
+    pc__refine_job *J = (pc__refine_job *)ctx;
+    int i = (int)((int64_t)J->n * k / J->parts), e = (int)((int64_t)J->n * (k + 1) / J->parts), moved = 0;
+    for (; i < e; i++) moved += pc__refine_point(J->im, J->p, J->n, i, J->reach, J->hw, J->pmin0, &J->tmp[i]);
+    J->moved[k] = moved;
+}
+
+/* Moves each point to the centroid of the profile near it (two passes, the
+   second within the stroke); returns the moves of both passes.
+   reach: how far (px) a point may move. */
+static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line_w, pc_real reach, pc_point *tmp,
+                             const pc_parallel *par)
+{
+    pc__refine_job job;
+    int pass, k, moved = 0;
     pc_real hw = im->kind == PC_EDGE_LINE ? PC__MUL(line_w, PC_RQ(3, 4)) : PC_RQ(3, 2);
+    if (hw < PC_RI(1)) hw = PC_RI(1);
+    job.im = im; job.p = p; job.tmp = tmp; job.n = n; job.hw = hw;
     /* the weakest response taken: a drawn stroke's, or a cut edge's
        steepest step (fill mode; a photo's edge blurred over 3-4 px steps
        by a quarter of the contrast per px, and was left where the snake
        put it, 1-1.3 px inside). In fill mode the move ramps in over the
        first 0.1 above it, so no threshold decides a point's place (the
        fixed and the float build differ in the last bits of a response). */
-    pc_real pmin0 = im->kind == PC_EDGE_LINE ? PC_RQ(35, 100) : PC_RQ(15, 100);
-    if (hw < PC_RI(1)) hw = PC_RI(1);
+    job.pmin0 = im->kind == PC_EDGE_LINE ? PC_RQ(35, 100) : PC_RQ(15, 100);
+    /* about 300 profile samples a point: parts worth handing out from
+       PC__PAR_MIN / 64 points */
+    job.parts = par && par->run && n >= PC__PAR_MIN / 64 ? PC__PAR_PARTS : 1;
     for (pass = 0; pass < 2; pass++) {
-        for (i = 0; i < n; i++) {
-            pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
-            pc_real c = 0, peak = 0, t, pmin = pmin0;
-            int it;
-            tmp[i] = p[i];
-            if (nrm.x == 0 && nrm.y == 0) continue;
-            /* near a corner the normal is a guess: strong responses only */
-            if (PC__MUL(nrm.x, nrm4.x) + PC__MUL(nrm.y, nrm4.y) < PC_RQ(9, 10)) pmin = PC_RQ(35, 100);
-            /* start from the response peak nearest the point (not the
-               strongest: the other leg of a narrow dart may be in reach) */
-            {
-                pc_real prev2 = -PC_RI(1), prev = -PC_RI(1), tp = -reach - step, bestd = PC_REAL_MAX, top = 0, lim;
-                int ns = 0, k;
-                /* the profile once (kept for the second scan when it fits) */
-                for (t = -reach; t <= reach; t += step) {
-                    pc_real d = pc__profile(im, p[i], nrm, t);
-                    if (ns < PC__PROFILE_KEEP) prof[ns] = d;
-                    ns++;
-                    if (d > top) top = d;
-                }
-                lim = PC__MUL(top, PC_RQ(7, 10));
-                if (lim < pmin) lim = pmin;
-                for (t = -reach, k = 0; t <= reach + step; t += step, k++) {
-                    pc_real d = t > reach ? -PC_RI(1) :
-                                k < ns && ns <= PC__PROFILE_KEEP ? prof[k] : pc__profile(im, p[i], nrm, t);
-                    if (prev >= prev2 && prev >= d && prev >= lim && pc_r_abs(tp) < bestd) {
-                        bestd = pc_r_abs(tp); peak = prev; c = tp;
-                    }
-                    prev2 = prev; prev = d; tp = t;
-                }
-            }
-            if (peak < pmin) continue;
-            for (it = 0; it < 4; it++) {
-                pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
-                for (t = c - hw; t <= c + hw; t += step) {
-                    pc_real d = pc__profile(im, p[i], nrm, t) - floor_;
-                    if (d <= 0) continue;
-                    sw += d; st += PC__MUL(d, t);
-                }
-                if (sw <= 0) break;
-                c = PC__DIV(st, sw);
-            }
-            if (im->kind != PC_EDGE_LINE) {   /* fill: no step in the point's place (see pmin0) */
-                if (c > reach) c = reach;
-                if (c < -reach) c = -reach;
-            }
-            if (pc_r_abs(c) > reach) continue;
-            if (im->kind != PC_EDGE_LINE && peak < pmin + PC_RQ(1, 10))
-                c = PC__DIV(PC__MUL(c, peak - pmin), PC_RQ(1, 10));
-            tmp[i].x = p[i].x + PC__MUL(c, nrm.x);
-            tmp[i].y = p[i].y + PC__MUL(c, nrm.y);
-            moved++;
-        }
+        job.reach = reach;
+        pc__par_run(par, job.parts, pc__refine_part, &job);
+        for (k = 0; k < job.parts; k++) moved += job.moved[k];
         memcpy(p, tmp, (size_t)n * sizeof *p);
         reach = hw;
     }
@@ -5282,7 +5402,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     memset(&hp, 0, sizeof hp);
     hp.theta_steps = 360;
     hp.min_votes = 24 * w > 60 ? 24 * w : 60;
-    hp.nms_theta = 3; hp.nms_rho = w + 2;
+    hp.nms_theta = 3; hp.nms_rho = w + 2; hp.parallel = p->parallel;
     { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
     if (st != PC_OK) goto done;
     for (i = 0; i < nl && !*found; i++)
@@ -6722,11 +6842,11 @@ static pc_status pc__fit_panel(pc__mem *m, pc_panel *out, const pc_point *pts, i
 /* Stage 4 (beyond the paper): each point of z to the stroke's centre (line
    mode) or the step edge (fill mode); line mode then drops lone spikes. */
 static pc_status pc__refine_stage(pc__mem *m, const pc__img *im, pc_real line_w, pc_point *pts, int n,
-                                  int *refined)
+                                  const pc_parallel *par, int *refined)
 {
     pc_point *tmp = (pc_point *)pc__alloc_n(m, (size_t)n, sizeof *tmp);
     if (!tmp) return PC_ERR_NOMEM;
-    *refined = pc__refine_points(im, pts, n, line_w, PC_RI(pc_r_round(line_w) + 2), tmp);
+    *refined = pc__refine_points(im, pts, n, line_w, PC_RI(pc_r_round(line_w) + 2), tmp, par);
     if (im->kind == PC_EDGE_LINE) { pc__refine_despike(pts, n); pc__refine_debump(pts, n, line_w); }
     pc__free(m, tmp);
     return PC_OK;
@@ -6882,7 +7002,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     if ((st = pc__progress(&p, PC_STAGE_REFINE, 0, 1)) != PC_OK) goto fail;
     im.g = r.gs; im.w = r.w; im.h = r.h; im.stride = r.w; im.x0 = r.x0; im.y0 = r.y0;
     im.paper = r.paper; im.ink = r.ink; im.kind = r.kind;
-    st = pc__refine_stage(&m, &im, r.line_w, c.pts, c.n, &out->diag.refine_points);
+    st = pc__refine_stage(&m, &im, r.line_w, c.pts, c.n, &p.parallel, &out->diag.refine_points);
     if (st != PC_OK) goto fail;
 
     /* Stage 5: notches, closed darts, corners and darts */
@@ -7059,7 +7179,7 @@ PCDEF pc_status pc_refine_boundary(const unsigned char *grey, int w, int h, int 
     st = pc__stage_window(&m, grey, w, h, stride, rough, box[0], box[1], box[2], box[3],
                           PC__ROUGH_MARGIN + PC__LEVEL_HALO, &im, &buf);
     if (st != PC_OK) return st;
-    st = pc__refine_stage(&m, &im, rough->line_width, z->pts, z->n, &refined);
+    st = pc__refine_stage(&m, &im, rough->line_width, z->pts, z->n, NULL, &refined);
     pc__free(&m, buf);
     if (n_refined) *n_refined = refined;
     return st;
@@ -9124,6 +9244,9 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
         pc__sheet_job job;
         job.img = img; job.s = &s; job.sd = sd; job.fill = fill; job.max_run = max_run;
         job.ep = p.extract;
+        /* panels on threads: each extraction in turn (no parallel for
+           inside a job of another) */
+        if (p.parallel.run) memset(&job.ep.parallel, 0, sizeof job.ep.parallel);
         job.ep.px_per_mm = scale;
         job.ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
         job.al = al; job.out_alloc = m.a; job.seeds_only = p.seeds_only; job.n = nseed;

@@ -351,16 +351,25 @@ typedef enum pc_stage {
 } pc_stage;
 
 /* ---- optional threads: a caller-supplied "parallel for" ------------------- */
-/* The library creates no threads. A call that has independent jobs (the
-   panels of pc_find_panels) hands them to run, which must call job(ctx, i)
-   once for every i in [0, n), on any threads in any order, and return when
-   all have returned. With run NULL the jobs run in turn on the calling
-   thread. The results do not depend on the order or the threads (each job
-   writes only its own slot). While run is set, the allocator and the
-   progress callback are called from those threads, possibly at once: both
-   must be thread-safe (the C library's malloc is; pc_block_allocator is
-   not); each job's working memory is capped on its own (max_memory), so the
-   peak is up to the number of threads times one job's. */
+/* The library creates no threads. A call that has independent jobs hands
+   them to run, which must call job(ctx, i) once for every i in [0, n), on
+   any threads in any order, and return when all have returned. With run
+   NULL the jobs run in turn on the calling thread. The results do not
+   depend on the order or the threads (each job writes only its own slot).
+   Two kinds of jobs:
+   - the panels of pc_find_panels (pc_sheet_params.parallel). While run is
+     set, the allocator and the progress callback are called from those
+     threads, possibly at once: both must be thread-safe (the C library's
+     malloc is; pc_block_allocator is not); each job's working memory is
+     capped on its own (max_memory), so the peak is up to the number of
+     threads times one job's.
+   - the steps of one extraction (pc_extract_params.parallel): each GVF
+     iteration's rows, each refinement pass's points, the closed-dart
+     Hough's theta rows (pc_hough_params.parallel), in 8 parts when the work
+     is large enough (a 60-dpi panel's refinement and up). These jobs neither
+     allocate nor report progress; run is called once per iteration (about
+     50 times a click), so a pool of waiting threads serves it better than
+     threads created per call. Measured on 2 cores: README, Performance. */
 typedef void (*pc_job_fn)(void *ctx, int index);
 typedef struct pc_parallel {
     void (*run)(void *user, int n, pc_job_fn job, void *ctx);
@@ -470,6 +479,7 @@ typedef struct pc_hough_params {
     int min_votes;    /* 0 = 20 */
     int nms_theta;    /* 0 = 2 bins */
     int nms_rho;      /* 0 = 2 bins */
+    pc_parallel parallel; /* the votes in parts of theta rows; zero: in turn */
 } pc_hough_params;
 PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int stride,
                                const unsigned char *mask, int mask_stride,
@@ -516,6 +526,10 @@ typedef struct pc_extract_params {
     size_t max_memory;        /* cap on working memory, bytes; 0 = none */
     pc_progress_fn progress;  /* may be NULL */
     void *progress_user;
+    pc_parallel parallel;     /* a "parallel for" for the steps of one
+                                 extraction (GVF iterations, refinement,
+                                 the closed-dart Hough); zero: in turn.
+                                 Same result either way. */
 } pc_extract_params;
 
 /* Diagnostics per stage. */
@@ -931,7 +945,10 @@ typedef struct pc_sheet_params {
     int max_panels;             /* 0 = 256; more seeds: PC_ERR_LIMIT */
     int max_runs;               /* 0 = 1 << 23 (about 140 MB); more: PC_ERR_LIMIT */
     int seeds_only;             /* 1: no extraction (boxes and seeds only) */
-    pc_parallel parallel;       /* the panels' extractions as jobs; zero: in turn */
+    pc_parallel parallel;       /* the panels' extractions as jobs; zero: in
+                                   turn (then extract.parallel, if set,
+                                   serves each extraction; with this set
+                                   it is not used) */
 } pc_sheet_params;
 
 /* Per panel, parallel to the panels array (index = id - 1). */

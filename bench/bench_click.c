@@ -1,6 +1,6 @@
 /* bench_click.c - one click on a sheet, timed stage by stage, in a loop.
 
-   bench_click [--kept | --block MB] [--runs N] sheet.png x y
+   bench_click [--kept | --block MB] [--runs N] [--jobs N] sheet.png x y
 
    Runs pc_extract_panel at (x, y) N times (default 9) in one process and
    prints the median time of each stage (from the progress callback: a
@@ -12,13 +12,15 @@
                  never given back, so a run touches no fresh pages;
      --block MB  a pc_block_allocator over one block of MB megabytes,
                  touched before the first run.
-   A single run (--runs 1) in a fresh process is the cold case.
+   A single run (--runs 1) in a fresh process is the cold case. --jobs N
+   hands the extraction a "parallel for" (pc_extract_params.parallel) over a
+   pool of N threads (tests/pool.h), started before the first run.
 
    Build from the repository root (GNU C mode, as bench/README.md's
    figures: gcc contracts a * b + c into FMAs there, about 6 % faster than
    -std=c99, which keeps them apart):
      cc -O3 -march=x86-64-v3 -I. -isystem /usr/include/stb \
-        bench/bench_click.c panelcut.c -lm -o bench_click */
+        bench/bench_click.c panelcut.c -lm -pthread -o bench_click */
 #define _POSIX_C_SOURCE 200809L
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
@@ -33,6 +35,7 @@
 #endif
 #include "panelcut.h"
 #include "bench_stages.h"
+#include "../tests/pool.h"
 
 #define MAX_RUNS 101
 #define N_STAGES 6
@@ -48,7 +51,8 @@ int main(int argc, char **argv)
 {
     static const char *names[N_STAGES] = { "rough", "gvf", "snake", "refine", "darts", "bezier" };
     static double t_stage[N_STAGES][MAX_RUNS], t_total[MAX_RUNS];
-    int runs = 9, kept = 0, i = 1, r, k, w, h, c;
+    int runs = 9, kept = 0, i = 1, r, k, w, h, c, jobs = 1;
+    pool pl;
     size_t block_mb = 0;
     unsigned char *grey, *block = NULL;
     pc_block_allocator ba;
@@ -59,10 +63,12 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "--kept")) kept = 1;
         else if (!strcmp(argv[i], "--block") && i + 1 < argc) block_mb = (size_t)atol(argv[++i]);
         else if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = atoi(argv[++i]);
         else break;
     }
-    if (argc - i != 3 || runs < 1 || runs > MAX_RUNS) {
-        fprintf(stderr, "usage: bench_click [--kept | --block MB] [--runs N (1..%d)] sheet.png x y\n", MAX_RUNS);
+    if (argc - i != 3 || runs < 1 || runs > MAX_RUNS || jobs < 1 || jobs > POOL_MAX) {
+        fprintf(stderr, "usage: bench_click [--kept | --block MB] [--runs N (1..%d)] [--jobs N (1..%d)] sheet.png x y\n",
+                MAX_RUNS, POOL_MAX);
         return 2;
     }
     if (kept) {
@@ -82,6 +88,7 @@ int main(int argc, char **argv)
     }
     img.data = grey; img.width = w; img.height = h; img.stride = w; img.channels = 1;
     click = pc_point_make((pc_real)atof(argv[i + 1]), (pc_real)atof(argv[i + 2]));
+    if (jobs > 1) pool_start(&pl, jobs);
     for (r = 0; r < runs; r++) {
         stamp s;
         pc_extract_params p;
@@ -93,6 +100,7 @@ int main(int argc, char **argv)
         memset(&p, 0, sizeof p);
         p.progress = on_progress;
         p.progress_user = &s;
+        if (jobs > 1) p.parallel = pool_parallel(&pl);
         if (block) alloc = pc_block_allocator_init(&ba, block, block_mb << 20);
         f0 = minor_faults();
         t0 = now_ms();
@@ -115,6 +123,7 @@ int main(int argc, char **argv)
     printf("median of %d, ms:", runs);
     for (k = 0; k < N_STAGES; k++) printf(" %s %.1f", names[k], median(t_stage[k], runs));
     printf(" total %.1f\n", median(t_total, runs));
+    if (jobs > 1) pool_stop(&pl);
     stbi_image_free(grey);
     free(block);
     return 0;

@@ -114,9 +114,9 @@ static const char *extract_help =
     "  --png-scale F     the PNG overlay at F times the scan's size (0.01..1,\n"
     "                    default 1)\n"
     "                    Default: JSON on standard output (also for OUT \"-\")\n"
-    "  -j, --jobs N      clicks extracted on N threads at once (1..64; default\n"
-    "                    the online processors, at most 8; the output is the\n"
-    "                    same for every N)\n"
+    "  -j, --jobs N      clicks extracted on N threads at once, or one click's\n"
+    "                    steps (1..64; default the online processors, at most\n"
+    "                    8; the output is the same for every N)\n"
     "  -q, --quiet       no progress bar (it is shown only when standard\n"
     "                    error is a terminal)\n"
     "  -h, --help        this text\n";
@@ -895,7 +895,7 @@ static int cmd_extract(int argc, char **argv)
 #endif
     {   /* one job per click, on --jobs threads; the first failing click is reported */
         click_job cj;
-        cli_runner run;
+        cli_runner run, inner;
         memset(&cj, 0, sizeof cj);
         cj.al = cli_allocator();
         cj.view = &view; cj.clicks = clicks; cj.panels = panels; cj.st = sts; cj.cp = cps;
@@ -905,6 +905,11 @@ static int cmd_extract(int argc, char **argv)
         cj.p.no_darts = no_darts;
         for (i = 0; i < n_clicks; i++) { cps[i].pr = &pr; cps[i].click = i + 1; sts[i] = PC_ERR_CANCELLED; }
         run.jobs = jobs;
+        if (n_clicks == 1 && jobs > 1) {   /* one click: its stages' steps on the threads */
+            inner.jobs = jobs;
+            cj.p.parallel.run = cli_run;
+            cj.p.parallel.user = &inner;
+        }
         cli_run(&run, n_clicks, click_job_run, &cj);
     }
 #ifdef CLI_THREADS

@@ -8,7 +8,7 @@
    and totals per set.
 
    Usage: eval [--set gen|dev|all] [--sheet FILE.json]... [--pred-out DIR]
-               [--score-pred DIR] [--edge] [--quiet]
+               [--score-pred DIR] [--edge] [--quiet] [--jobs N]
      --set        which fixtures (default all)
      --sheet      one sheet (repeatable; replaces --set)
      --pred-out   also write DIR/NAME.json predictions (README format)
@@ -16,6 +16,8 @@
                   (panels paired with the truth as in pct_pair_panels)
      --edge       pass the truth's edge kind (line/fill) instead of AUTO
      --quiet      totals only
+     --jobs N     each extraction's steps on a pool of N threads
+                  (pc_extract_params.parallel): the same scores
    Exit status 0 when it ran (the scores are not a pass/fail), 2 on usage or
    I/O errors. */
 #define _POSIX_C_SOURCE 200809L
@@ -28,6 +30,7 @@
 #include <time.h>
 #include "panelcut.h"
 #include "pct_eval.h"
+#include "pool.h"
 
 #ifndef PCT_FIXTURES_DIR
 #define PCT_FIXTURES_DIR "fixtures"
@@ -41,7 +44,7 @@ static pc_real to_real(double v) { return (pc_real)v; }
 static double from_real(pc_real v) { return (double)v; }
 #endif
 
-typedef struct Opts { int edge, quiet; const char *pred_out, *score_pred; } Opts;
+typedef struct Opts { int edge, quiet, jobs; pool *pl; const char *pred_out, *score_pred; } Opts;
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
@@ -129,6 +132,7 @@ static int eval_sheet_extract(const char *json, const pct_sheet *sh, const Opts 
         img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = px;
         p.px_per_mm = to_real(sh->px_per_mm);
         if (o->edge) p.edge = !strcmp(t->edge, "fill") ? PC_EDGE_FILL : PC_EDGE_LINE;
+        if (o->pl) p.parallel = pool_parallel(o->pl);
         t0 = clock();
         st = pc_extract_panel(&img, pc_point_make(to_real(t->click.x), to_real(t->click.y)), &p, NULL, &panel);
         st_x = st;
@@ -253,8 +257,12 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--score-pred") && i + 1 < argc) o.score_pred = argv[++i];
         else if (!strcmp(argv[i], "--edge")) o.edge = 1;
         else if (!strcmp(argv[i], "--quiet")) o.quiet = 1;
-        else { fprintf(stderr, "usage: eval [--set gen|dev|all] [--sheet FILE.json]... [--pred-out DIR] [--score-pred DIR] [--edge] [--quiet]\n"); return 2; }
+        else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) o.jobs = atoi(argv[++i]);
+        else { fprintf(stderr, "usage: eval [--set gen|dev|all] [--sheet FILE.json]... [--pred-out DIR] [--score-pred DIR] [--edge] [--quiet] [--jobs N]\n"); return 2; }
     }
+    /* --jobs N > 1: each extraction's steps on a pool of N threads
+       (pc_extract_params.parallel); the scores must not change */
+    if (o.jobs > 1) { static pool pl; pool_start(&pl, o.jobs); o.pl = &pl; }
     if (none) { bad |= run_set("selected", one, none, &o, &all, &wall); nsets++; }
     else {
         if (!strcmp(set, "gen") || !strcmp(set, "all")) {
@@ -273,5 +281,6 @@ int main(int argc, char **argv)
     }
     if (nsets > 1) print_totals("all", &all, &wall);
     free(one);
+    if (o.pl) pool_stop(o.pl);
     return bad ? 2 : 0;
 }

@@ -365,10 +365,92 @@ TEST(a_cancel_in_a_parallel_job_fails_the_call_and_frees_everything)
     free(px);
 }
 
+/* ---- pc_extract_params.parallel: one extraction's steps on threads ---- */
+TEST(one_extraction_on_a_parallel_runner_gives_the_panel_of_the_run_in_turn)
+{
+    static const char *const sheets[2] = { "patterns-dev/breanna-f40-1.json", "patterns-dev/breanna-f40-fill1.json" };
+    int s, k, first = g_nj, first_px = g_np, darts = 0;
+    /* breanna-f40-1: the sleeve and the front (two darts); fill1: the back */
+    for (s = 0; s < (pct_quick() ? 1 : 2); s++) add_fixture(sheets[s], 2 - s);
+    CHECK(g_nj > first, "fixtures loaded");
+    for (k = first; k < g_nj; k++) {
+        job *j = &g_jobs[k];
+        result ref, par, rev;
+        runner r3, r1;
+        run_job(j, NULL, &ref);
+        CHECK(ref.st == PC_OK, "%s in turn: %s", j->name, pc_status_str(ref.st));
+        darts += ref.nd;
+        memset(&r3, 0, sizeof r3); pthread_mutex_init(&r3.lock, NULL); r3.threads = PCT_THREADS - 1;
+        memset(&r1, 0, sizeof r1); pthread_mutex_init(&r1.lock, NULL); r1.threads = 0; r1.reverse = 1;
+        j->p.parallel.run = runner_run; j->p.parallel.user = &r3;
+        run_job(j, NULL, &par);
+        j->p.parallel.user = &r1;
+        run_job(j, NULL, &rev);
+        memset(&j->p.parallel, 0, sizeof j->p.parallel);
+        /* every GVF iteration and both refinement passes go through run */
+        CHECK(r3.calls >= 20 && r3.n_seen == 8, "%s: runner called %d times (last with %d jobs)", j->name,
+              r3.calls, r3.n_seen);
+        CHECK(result_equal(&par, &ref), "%s on %d threads: %s, %d segments, %zu JSON bytes vs %zu in turn", j->name,
+              PCT_THREADS, pc_status_str(par.st), par.ns, par.json.n, ref.json.n);
+        CHECK(result_equal(&rev, &ref), "%s, parts in reverse order: %s, %zu JSON bytes", j->name,
+              pc_status_str(rev.st), rev.json.n);
+        NOTE("%s: %d runner calls, %d segments, %d darts, %zu JSON bytes, identical in turn, on %d threads and reversed",
+             j->name, r3.calls, ref.ns, ref.nd, ref.json.n, PCT_THREADS);
+        result_free(&ref); result_free(&par); result_free(&rev);
+        pthread_mutex_destroy(&r3.lock); pthread_mutex_destroy(&r1.lock);
+    }
+    CHECK(darts >= 2, "%d darts among the panels (the closed-dart search's Hough ran on threads)", darts);
+    g_nj = first;
+    for (k = first_px; k < g_np; k++) free(g_pixels[k]);
+    g_np = first_px;
+}
+
+/* The Hough's theta rows in parts give the lines of the run in turn. */
+TEST(hough_votes_in_parts_give_the_lines_of_the_run_in_turn)
+{
+    int w = 400, h = 300, x, y, i, n_ref = 0, n_par = 0;
+    unsigned char *e = (unsigned char *)calloc((size_t)w * h, 1);
+    pc_line ref[64], par[64];
+    pc_hough_params hp;
+    runner r3;
+    uint32_t seed = 12345;
+    CHECK(e != NULL, "map");
+    if (!e) return;
+    for (i = 0; i < 12; i++) {   /* 12 random lines and some noise */
+        int x0 = (int)((seed = seed * 1103515245u + 12345u) >> 8) % w, y0 = (int)((seed = seed * 1103515245u + 12345u) >> 8) % h;
+        int x1 = (int)((seed = seed * 1103515245u + 12345u) >> 8) % w, y1 = (int)((seed = seed * 1103515245u + 12345u) >> 8) % h;
+        int k, steps = abs(x1 - x0) > abs(y1 - y0) ? abs(x1 - x0) : abs(y1 - y0);
+        for (k = 0; k <= steps; k++) {
+            x = x0 + (steps ? (x1 - x0) * k / steps : 0); y = y0 + (steps ? (y1 - y0) * k / steps : 0);
+            e[(size_t)y * w + x] = 255;
+        }
+    }
+    for (i = 0; i < 3000; i++) {
+        x = (int)((seed = seed * 1103515245u + 12345u) >> 8) % w; y = (int)((seed = seed * 1103515245u + 12345u) >> 8) % h;
+        e[(size_t)y * w + x] = 255;
+    }
+    memset(&hp, 0, sizeof hp);
+    hp.theta_steps = 360; hp.min_votes = 30;
+    CHECK(pc_hough_lines(e, w, h, w, NULL, 0, &hp, ref, 64, &n_ref, NULL) == PC_OK && n_ref >= 8,
+          "in turn: %d lines", n_ref);
+    memset(&r3, 0, sizeof r3); pthread_mutex_init(&r3.lock, NULL); r3.threads = PCT_THREADS - 1;
+    hp.parallel.run = runner_run; hp.parallel.user = &r3;
+    CHECK(pc_hough_lines(e, w, h, w, NULL, 0, &hp, par, 64, &n_par, NULL) == PC_OK, "in parts");
+    CHECK(r3.calls == 1 && r3.n_seen == 8, "runner called %d times with %d jobs", r3.calls, r3.n_seen);
+    CHECK(n_par == n_ref && !memcmp(par, ref, sizeof *ref * (size_t)n_ref), "%d lines in parts vs %d in turn, %s",
+          n_par, n_ref, n_par == n_ref && !memcmp(par, ref, sizeof *ref * (size_t)n_ref) ? "equal" : "different");
+    NOTE("%d lines (votes %d..%d), equal in 8 parts on %d threads", n_ref, ref[n_ref > 0 ? n_ref - 1 : 0].votes,
+         ref[0].votes, PCT_THREADS);
+    pthread_mutex_destroy(&r3.lock);
+    free(e);
+}
+
 int main(void)
 {
     RUN(concurrent_extractions_equal_the_single_threaded_ones);
     RUN(find_panels_with_a_parallel_runner_gives_the_bytes_of_the_run_in_turn);
     RUN(a_cancel_in_a_parallel_job_fails_the_call_and_frees_everything);
+    RUN(one_extraction_on_a_parallel_runner_gives_the_panel_of_the_run_in_turn);
+    RUN(hough_votes_in_parts_give_the_lines_of_the_run_in_turn);
     return TEST_SUMMARY();
 }
