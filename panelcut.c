@@ -2952,17 +2952,17 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
            eats into the region; closing bridges such bites */
         if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
         pc__open_region(lab, dist, crow, (unsigned char *)(void *)stack, w, h, ro);
-        /* keep the largest piece */
-        for (k = 0; k < n; k++) {
-            if (lab[k] != 1) continue;
+        /* keep the largest piece (each flood turns its piece's 1s to 2s,
+           so the next piece starts at the next 1) */
+        for (k = (size_t)pc__find_u8(lab, 0, (int)n, 1); k < n; k = (size_t)pc__find_u8(lab, (int)k + 1, (int)n, 1)) {
             area = pc__flood8(lab, w, h, (int)k, 1, 2, stack, &touch);
             if (area > best_area) { best_area = area; best = (int)k; }
         }
         if (best < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
         pc__flood8(lab, w, h, best, 2, 1, stack, &touch);
         for (k = 0; k < n; k++) lab[k] = (unsigned char)(lab[k] == 2 ? 0 : lab[k]);
-        best_seed = -1;
-        for (k = 0; k < n; k++) if (lab[k] == 1) { best_seed = (int)k; break; }
+        k = (size_t)pc__find_u8(lab, 0, (int)n, 1);
+        best_seed = k < n ? (int)k : -1;
         if (best_seed < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
     }
 
@@ -5314,19 +5314,44 @@ static int pc__refine_leg(const pc__img *im, pc_point p, pc_point d, pc_real len
     return 1;
 }
 
+/* r[x] = r[0] ^ ... ^ r[x] along a row of 0/1 bytes (the even-odd fill),
+   8 bytes a step: within a word, XOR-shifting by 1, 2 and 4 bytes towards
+   the row's end gives each byte the XOR of those before it (no carries
+   cross bytes), and the last byte carries into the next word. */
+static void pc__row_parity(unsigned char *r, int n)
+{
+    const uint64_t ones = UINT64_C(0x0101010101010101);
+    const uint16_t probe = 1;
+    unsigned char first;
+    uint64_t carry = 0;
+    int x = 0, j;
+    memcpy(&first, &probe, 1);   /* 1: little-endian (byte 0 the low one) */
+    for (; x <= n - 8; x += 8) {
+        uint64_t wd;
+        memcpy(&wd, r + x, 8);
+        if (first) { wd ^= wd << 8; wd ^= wd << 16; wd ^= wd << 32; }
+        else { wd ^= wd >> 8; wd ^= wd >> 16; wd ^= wd >> 32; }
+        wd ^= carry;
+        memcpy(r + x, &wd, 8);
+        carry = ((first ? wd >> 56 : wd) & 1) * ones;
+    }
+    for (j = (int)(carry & 1); x < n; x++) { j ^= r[x]; r[x] = (unsigned char)j; }
+}
+
 /* m = 255 where m is set (deep enough inside z) and the pixel is ink
    (g < ti), else 0. */
 static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char *PC__RESTRICT g, int n, int ti)
 {
     int x;
-    for (x = 0; x < n; x++) m[x] = (unsigned char)(m[x] && g[x] < ti ? 255 : 0);
+    /* & rather than &&: no branch, so the loop vectorises */
+    for (x = 0; x < n; x++) m[x] = (unsigned char)(((m[x] != 0) & (g[x] < ti)) ? 255 : 0);
 }
 
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
                                   pc_real line_w, const pc_extract_params *p, int *found)
 {
     pc_point *z = *pts, *out = NULL;
-    int n = *np, i, j, x, y, bx0, by0, bw, bh, nl = 0, w = pc_r_round(line_w);
+    int n = *np, i, j, y, bx0, by0, bw, bh, nl = 0, w = pc_r_round(line_w);
     size_t nb;
     unsigned char *mask = NULL;
     unsigned cap;
@@ -5377,12 +5402,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             }
         }
     }
-    for (y = 0; y < bh; y++) {
-        for (x = 0, j = 0; x < bw; x++) {
-            j ^= mask[(size_t)y * bw + x];
-            mask[(size_t)y * bw + x] = (unsigned char)j;
-        }
-    }
+    for (y = 0; y < bh; y++) pc__row_parity(mask + (size_t)y * bw, bw);
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
     pc__chamfer_classes(mask, dist, bw, bh, cap, crow, 0, 0, 1);
     {   /* ink: grey below the mid level (an integer, so compared as one) */
