@@ -3564,12 +3564,18 @@ typedef struct pc__gvf_job {
 static void pc__gvf_part(void *ctx, int k)
 {
     const pc__gvf_job *J = (const pc__gvf_job *)ctx;
-    int g;
+    const int32_t *seg = J->bd->seg;
+    int g, nseg = J->bd->nseg;
     for (g = J->cut[k]; g < J->cut[k + 1]; g++) {
-        const int32_t *sg = J->bd->seg + 4 * (size_t)g;
-        int n = sg[0];
-        pc__gvf_span(n, J->u + sg[1], J->u + sg[2], J->u + sg[3], J->b + sg[1], J->c1 + sg[1], J->mu, J->un + sg[1]);
-        pc__gvf_span(n, J->v + sg[1], J->v + sg[2], J->v + sg[3], J->b + sg[1], J->c2 + sg[1], J->mu, J->vn + sg[1]);
+        const int32_t *sg = seg + 4 * (size_t)g;
+        int32_t n = sg[0], c = sg[1];
+        pc__gvf_span(n, J->u + c, J->u + sg[2], J->u + sg[3], J->b + c, J->c1 + c, J->mu, J->un + c);
+        pc__gvf_span(n, J->v + c, J->v + sg[2], J->v + sg[3], J->b + c, J->c2 + c, J->mu, J->vn + c);
+        /* the ghost cells of the output (what pc__band_ghosts would write),
+           here while their lines are in cache: segments of one span are
+           contiguous, a span's ends have a ghost cell beyond them */
+        if (g == 0 || sg[-4] + sg[-3] != c) { J->un[c - 1] = J->un[c]; J->vn[c - 1] = J->vn[c]; }
+        if (g == nseg - 1 || sg[5] != c + n) { J->un[c + n] = J->un[c + n - 1]; J->vn[c + n] = J->vn[c + n - 1]; }
     }
 }
 
@@ -3602,10 +3608,10 @@ static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_rea
     }
     parts = pc__par_cut(&p->parallel, bd->seg, bd->nseg, nd, cut);
     job.bd = bd; job.cut = cut; job.b = b; job.c1 = c1; job.c2 = c2; job.mu = mu;
+    pc__band_ghosts(bd, u);   /* later iterations write their own (pc__gvf_part) */
+    pc__band_ghosts(bd, v);
     for (it = 0; it < iterations; it++) {
         pc_real *t;
-        pc__band_ghosts(bd, u);
-        pc__band_ghosts(bd, v);
         job.u = u; job.v = v; job.un = un; job.vn = vn;
         pc__par_run(&p->parallel, parts, pc__gvf_part, &job);
         t = un; un = u; u = t; t = vn; vn = v; v = t;
