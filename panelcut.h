@@ -105,7 +105,10 @@
        such a short bump out of a run that carries on straight goes back on
        the curve joining the runs either side (line mode).
      - Threads. The library makes none; pc_find_panels hands its panels'
-       extractions to a caller's "parallel for" (pc_parallel) when given one.
+       extractions to a caller's "parallel for" (pc_parallel) when given one,
+       and pc_extract_panel the steps of one extraction (GVF iterations,
+       refinement passes, the closed-dart Hough; pc_extract_params.parallel).
+       Either way the output is byte-identical to the run in turn.
      - Line or fill is decided in a 41 px box at the click: a stroke fills
        under a quarter of it, a piece's edge about half.
 
@@ -207,7 +210,8 @@
             along their bisector by the ink's end, AUTO trying the other
             edge kind on "no edge" and "border" too (clicks 10 px off a
             cut piece), print clipped by a cut edge no longer pulling the
-            outline in.
+            outline in; one extraction's steps on a caller's parallel for
+            (pc_extract_params.parallel, pc_hough_params.parallel).
 
    License: MIT (see the end of this file).
 */
