@@ -145,7 +145,7 @@ stress-eval: check-stb $(B)/eval
 	$(B)/gen_fixtures --stress $(STRESS_N) $(B)/stress
 	$(B)/eval $$(for f in $(B)/stress/stress-*.json; do printf -- '--sheet %s ' $$f; done)
 
-$(B)/eval: tests/eval.c tests/pct_eval.h tests/pct_json.h tests/pool.h $(B)/libpanelcut.a
+$(B)/eval: tests/eval.c tests/pct_eval.h tests/pct_json.h tests/pct_pool.h $(B)/libpanelcut.a
 	$(CC) $(APPFLAGS) tests/eval.c $(B)/libpanelcut.a $(LDLIBS) -pthread -o $@
 
 eval: check-stb $(B)/eval

@@ -257,6 +257,40 @@ static uint32_t pc__isqrt64(uint64_t n)
     return (uint32_t)r;
 }
 
+/* ---- threads within one call (pc_extract_params.parallel) -------------
+   A stage whose steps are independent (the GVF iteration's segments, the
+   refinement's points, the Hough's theta rows) is cut into up to
+   PC__PAR_PARTS parts of about equal work and handed to the caller's
+   "parallel for"; each part writes only its own cells, so the result is the
+   same whatever runs where. Below PC__PAR_MIN steps a stage runs in turn
+   (handing out the parts would cost more than they save). */
+#define PC__PAR_PARTS 8
+#define PC__PAR_MIN 32768
+
+static void pc__par_run(const pc_parallel *par, int parts, pc_job_fn job, void *ctx)
+{
+    int k;
+    if (parts > 1 && par && par->run) par->run(par->user, parts, job, ctx);
+    else for (k = 0; k < parts; k++) job(ctx, k);
+}
+
+/* cut[0..parts]: the first item of each part, parts of about equal cells
+   (items: 4 int32 each, the first its length in cells); returns parts (1
+   without a parallel for or below PC__PAR_MIN cells). */
+static int pc__par_cut(const pc_parallel *par, const int32_t *items, int n, size_t cells, int *cut)
+{
+    int parts = par && par->run && cells >= PC__PAR_MIN && n >= PC__PAR_PARTS ? PC__PAR_PARTS : 1, k, i = 0;
+    size_t acc = 0;
+    cut[0] = 0;
+    for (k = 1; k < parts; k++) {
+        size_t want = cells / (size_t)parts * (size_t)k;
+        while (i < n && acc < want) acc += (size_t)items[4 * (size_t)i++];
+        cut[k] = i;
+    }
+    cut[parts] = n;
+    return parts;
+}
+
 /* ==== KERNELS-BEGIN (grey, gaussian, gradient, canny, harris, hough, nearest edge) */
 /* Shared kernel helpers. Everything below is integer arithmetic; pc_real is
    only read at entry (parameters) and written at exit (positions, angles). */
@@ -1840,7 +1874,6 @@ static int32_t pc__hough_at(const int32_t *acc, int nt, int nrho, int nb, int t,
    job.parts): each part writes only its rows of acc and its cells of ys and
    bins, so the parts may run on any threads in any order. */
 #define PC__HOUGH_PAR_MIN 65536
-#define PC__HOUGH_PARTS 8
 #define PC__HOUGH_PAD 16
 typedef struct pc__hough_job {
     const unsigned char *edges, *mask;
@@ -1944,8 +1977,8 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
     acc = (int32_t *)pc__alloc_n(&m, cells, sizeof(int32_t));
     ct = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     stt = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
-    bins = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__HOUGH_PARTS, sizeof(int32_t));
-    ys = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__HOUGH_PARTS, sizeof(int32_t));
+    bins = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__PAR_PARTS, sizeof(int32_t));
+    ys = (int32_t *)pc__alloc_n(&m, (size_t)nt + PC__HOUGH_PAD * PC__PAR_PARTS, sizeof(int32_t));
     tro = (int32_t *)pc__alloc_n(&m, (size_t)nt, sizeof(int32_t));
     if (!acc || !ct || !stt || !bins || !ys || !tro) { st = PC_ERR_NOMEM; goto done; }
     memset(acc, 0, cells * sizeof(int32_t));
@@ -1971,9 +2004,8 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
         job.ct = ct; job.stt = stt; job.tro = tro; job.ys = ys; job.bins = bins; job.acc = acc;
         /* theta rows in parts when a "parallel for" is given and the map is
            big enough to be worth it */
-        job.parts = p && p->parallel.run && (size_t)w * (size_t)h >= (size_t)PC__HOUGH_PAR_MIN && nt >= 16 ? PC__HOUGH_PARTS : 1;
-        if (job.parts > 1) p->parallel.run(p->parallel.user, job.parts, pc__hough_vote, &job);
-        else pc__hough_vote(&job, 0);
+        job.parts = p && p->parallel.run && (size_t)w * (size_t)h >= (size_t)PC__HOUGH_PAR_MIN && nt >= 16 ? PC__PAR_PARTS : 1;
+        pc__par_run(p ? &p->parallel : NULL, job.parts, pc__hough_vote, &job);
     }
     for (t = 0; t < nt; t++) {
         const int32_t *row = acc + (size_t)t * (size_t)nrho;
@@ -3366,40 +3398,6 @@ done:
    another, each with a ghost cell either side (Neumann borders, as pc_gvf's
    at the region's edge), and the up/down neighbours of each run of a span
    are found once (segments), so an iteration is a plain stencil loop. */
-/* ---- threads within one extraction (pc_extract_params.parallel) ----
-   A stage whose steps are independent (the GVF iteration's segments, the
-   refinement's points, the Hough's theta rows) is cut into up to
-   PC__PAR_PARTS parts of about equal work and handed to the caller's
-   "parallel for"; each part writes only its own cells, so the result is the
-   same whatever runs where. Below PC__PAR_MIN steps a stage runs in turn
-   (handing out the parts would cost more than they save). */
-#define PC__PAR_PARTS 8
-#define PC__PAR_MIN 32768
-
-static void pc__par_run(const pc_parallel *par, int parts, pc_job_fn job, void *ctx)
-{
-    int k;
-    if (parts > 1 && par && par->run) par->run(par->user, parts, job, ctx);
-    else for (k = 0; k < parts; k++) job(ctx, k);
-}
-
-/* cut[0..parts]: the first of each part's items (cells[] of 4 int32 each,
-   the first their length), parts of about equal cells; returns parts (1
-   without a parallel for or below PC__PAR_MIN cells). */
-static int pc__par_cut(const pc_parallel *par, const int32_t *items, int n, size_t cells, int *cut)
-{
-    int parts = par && par->run && cells >= PC__PAR_MIN && n >= PC__PAR_PARTS ? PC__PAR_PARTS : 1, k, i = 0;
-    size_t acc = 0;
-    cut[0] = 0;
-    for (k = 1; k < parts; k++) {
-        size_t want = cells / (size_t)parts * (size_t)k;
-        while (i < n && acc < want) acc += (size_t)items[4 * (size_t)i++];
-        cut[k] = i;
-    }
-    cut[parts] = n;
-    return parts;
-}
-
 typedef struct pc__band {
     int w, h;                  /* region */
     int32_t *row0;             /* h + 1: first span of each row */

@@ -14,7 +14,7 @@
                  touched before the first run.
    A single run (--runs 1) in a fresh process is the cold case. --jobs N
    hands the extraction a "parallel for" (pc_extract_params.parallel) over a
-   pool of N threads (tests/pool.h), started before the first run.
+   pool of N threads (tests/pct_pool.h), started before the first run.
 
    Build from the repository root (GNU C mode, as bench/README.md's
    figures: gcc contracts a * b + c into FMAs there, about 6 % faster than
@@ -35,7 +35,7 @@
 #endif
 #include "panelcut.h"
 #include "bench_stages.h"
-#include "../tests/pool.h"
+#include "../tests/pct_pool.h"
 
 #define MAX_RUNS 101
 #define N_STAGES 6

@@ -30,7 +30,7 @@
 #include <time.h>
 #include "panelcut.h"
 #include "pct_eval.h"
-#include "pool.h"
+#include "pct_pool.h"
 
 #ifndef PCT_FIXTURES_DIR
 #define PCT_FIXTURES_DIR "fixtures"

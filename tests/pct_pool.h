@@ -1,4 +1,4 @@
-/* pool.h - a pthreads pool behind pc_parallel, for the tests and benches.
+/* pct_pool.h - a pthreads pool behind pc_parallel, for the tests and benches.
 
    pool_start(&pl, N) starts N - 1 workers that wait between calls (a "parallel
    for" that created threads on every call would time pthread_create, not
