@@ -274,12 +274,26 @@ static void pc__par_run(const pc_parallel *par, int parts, pc_job_fn job, void *
     else for (k = 0; k < parts; k++) job(ctx, k);
 }
 
+/* How many parts a stage of `work` units (at least `min` to be worth it)
+   and n items is cut into: PC__PAR_PARTS, or 1 without a parallel for. */
+static int pc__par_parts(const pc_parallel *par, size_t work, size_t min, int n)
+{
+    return par && par->run && work >= min && n >= PC__PAR_PARTS ? PC__PAR_PARTS : 1;
+}
+
+/* Part k of `parts` even parts of [0, n): [*b, *e). */
+static void pc__par_range(int n, int k, int parts, int *b, int *e)
+{
+    *b = (int)((int64_t)n * k / parts);
+    *e = (int)((int64_t)n * (k + 1) / parts);
+}
+
 /* cut[0..parts]: the first item of each part, parts of about equal cells
    (items: 4 int32 each, the first its length in cells); returns parts (1
    without a parallel for or below PC__PAR_MIN cells). */
 static int pc__par_cut(const pc_parallel *par, const int32_t *items, int n, size_t cells, int *cut)
 {
-    int parts = par && par->run && cells >= PC__PAR_MIN && n >= PC__PAR_PARTS ? PC__PAR_PARTS : 1, k, i = 0;
+    int parts = pc__par_parts(par, cells, PC__PAR_MIN, n), k, i = 0;
     size_t acc = 0;
     cut[0] = 0;
     for (k = 1; k < parts; k++) {
@@ -1887,12 +1901,12 @@ static void pc__hough_vote(void *ctx, int part)
 {
     const pc__hough_job *J = (const pc__hough_job *)ctx;
     const int w = J->w, q = J->q, nrho = J->nrho;
-    const int t0 = (int)((int64_t)J->nt * part / J->parts), t1 = (int)((int64_t)J->nt * (part + 1) / J->parts);
     const int32_t *ct = J->ct, *stt = J->stt, *tro = J->tro;
     /* each part's ys and bins PC__HOUGH_PAD cells past the last part's, so
        that no two parts write one cache line */
     int32_t *ys = J->ys + PC__HOUGH_PAD * part, *bins = J->bins + PC__HOUGH_PAD * part, *acc = J->acc;
-    int x, y, t;
+    int x, y, t, t0, t1;
+    pc__par_range(J->nt, part, J->parts, &t0, &t1);
     for (y = 0; y < J->h; y++) {
         const unsigned char *er = J->edges + (size_t)y * (size_t)J->stride;
         const unsigned char *mk = J->mask ? J->mask + (size_t)y * (size_t)J->mask_stride : NULL;
@@ -2004,7 +2018,7 @@ PCDEF pc_status pc_hough_lines(const unsigned char *edges, int w, int h, int str
         job.ct = ct; job.stt = stt; job.tro = tro; job.ys = ys; job.bins = bins; job.acc = acc;
         /* theta rows in parts when a "parallel for" is given and the map is
            big enough to be worth it */
-        job.parts = p && p->parallel.run && (size_t)w * (size_t)h >= (size_t)PC__HOUGH_PAR_MIN && nt >= 16 ? PC__PAR_PARTS : 1;
+        job.parts = pc__par_parts(p ? &p->parallel : NULL, (size_t)w * (size_t)h, PC__HOUGH_PAR_MIN, nt);
         pc__par_run(p ? &p->parallel : NULL, job.parts, pc__hough_vote, &job);
     }
     for (t = 0; t < nt; t++) {
@@ -3959,7 +3973,8 @@ typedef struct pc__refine_job {
 static void pc__refine_part(void *ctx, int k)
 {
     pc__refine_job *J = (pc__refine_job *)ctx;
-    int i = (int)((int64_t)J->n * k / J->parts), e = (int)((int64_t)J->n * (k + 1) / J->parts), moved = 0;
+    int i, e, moved = 0;
+    pc__par_range(J->n, k, J->parts, &i, &e);
     for (; i < e; i++) moved += pc__refine_point(J->im, J->p, J->n, i, J->reach, J->hw, J->pmin0, &J->tmp[i]);
     J->moved[k] = moved;
 }
@@ -3984,7 +3999,7 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
     job.pmin0 = im->kind == PC_EDGE_LINE ? PC_RQ(35, 100) : PC_RQ(15, 100);
     /* about 300 profile samples a point: parts worth handing out from
        PC__PAR_MIN / 64 points */
-    job.parts = par && par->run && n >= PC__PAR_MIN / 64 ? PC__PAR_PARTS : 1;
+    job.parts = pc__par_parts(par, (size_t)n, PC__PAR_MIN / 64, n);
     for (pass = 0; pass < 2; pass++) {
         job.reach = reach;
         pc__par_run(par, job.parts, pc__refine_part, &job);
