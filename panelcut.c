@@ -2242,8 +2242,10 @@ static pc_real pc__hypot(pc_real dx, pc_real dy)
 #endif
 }
 
-/* Bilinear sample of a u8 plane at (x, y), clamped to the plane. */
-static pc_real pc__sample_u8(const unsigned char *g, int w, int h, int stride, pc_real x, pc_real y)
+/* Bilinear sample of a u8 plane at (x, y), clamped to the plane. inline:
+   the refinement calls it about 300 times a point, and the calls were 10 %
+   of a 60-dpi click. */
+static inline pc_real pc__sample_u8(const unsigned char *g, int w, int h, int stride, pc_real x, pc_real y)
 {
     int ix = pc_r_floor(x), iy = pc_r_floor(y), ix1, iy1;
     pc_real fx = x - PC_RI(ix), fy = y - PC_RI(iy), a, b;
@@ -3429,7 +3431,7 @@ static void pc__band_free(pc__mem *m, pc__band *b)
 }
 
 /* Data index of pixel (x, y), or -1 outside the band. */
-static int32_t pc__band_at(const pc__band *b, int x, int y)
+static inline int32_t pc__band_at(const pc__band *b, int x, int y)
 {
     int s;
     if (x < 0 || y < 0 || x >= b->w || y >= b->h) return -1;
@@ -3527,8 +3529,8 @@ static void pc__band_ghosts(const pc__band *b, pc_real *a)
 }
 
 /* Bilinear sample of a band field (zero outside the band, clamped to the
-   region as pc__sample_r). */
-static pc_real pc__band_sample(const pc__band *b, const pc_real *f, pc_real x, pc_real y)
+   region as pc__sample_r); inline, as pc__sample_u8, for the snake's loop. */
+static inline pc_real pc__band_sample(const pc__band *b, const pc_real *f, pc_real x, pc_real y)
 {
     int ix = pc_r_floor(x), iy = pc_r_floor(y), ix1, iy1;
     pc_real fx = x - PC_RI(ix), fy = y - PC_RI(iy), a, c, v00, v01, v10, v11;
@@ -3864,7 +3866,7 @@ typedef struct pc__img {
 } pc__img;
 
 /* Profile value at image point (x, y) offset t along n. */
-static pc_real pc__profile(const pc__img *im, pc_point p, pc_point nrm, pc_real t)
+static inline pc_real pc__profile(const pc__img *im, pc_point p, pc_point nrm, pc_real t)
 {
 #ifdef PANELCUT_FIXED
     /* saturating: p + t n can pass 32767 at the edge of a 32767 px image
