@@ -3552,17 +3552,27 @@ static inline pc_real pc__band_sample(const pc__band *b, const pc_real *f, pc_re
 
 /* pc_gvf on the band: f (band layout, ghosts free) in; u, v (band layout)
    out. Same update and borders as pc_gvf, the band's edge a border. */
-/* One span of eq. (6) for one component: o = x - b x + mu lap(x) + c, x the
-   span (with ghost cells at -1 and n), xu/xd the rows above/below. The
-   pointers never alias, which lets the compiler vectorise the loop. */
-static void pc__gvf_span(int n, const pc_real *PC__RESTRICT x, const pc_real *PC__RESTRICT xu,
-                         const pc_real *PC__RESTRICT xd, const pc_real *PC__RESTRICT b,
-                         const pc_real *PC__RESTRICT c, pc_real mu, pc_real *PC__RESTRICT o)
+/* One span of eq. (6) for both components: o = x - b x + mu lap(x) + c,
+   x the span (with ghost cells at -1 and n), xu/xd the rows above/below;
+   b = |grad f|^2 and c = b grad f from f's span and rows (the same
+   products as pc_gvf's set-up, made again each iteration rather than kept:
+   three planes fewer to fault in and stream). The pointers never alias,
+   which lets the compiler vectorise the loop. */
+static void pc__gvf_span(int n, const pc_real *PC__RESTRICT f, const pc_real *PC__RESTRICT fu,
+                         const pc_real *PC__RESTRICT fd, const pc_real *PC__RESTRICT x,
+                         const pc_real *PC__RESTRICT xu, const pc_real *PC__RESTRICT xd,
+                         const pc_real *PC__RESTRICT y, const pc_real *PC__RESTRICT yu,
+                         const pc_real *PC__RESTRICT yd, pc_real mu,
+                         pc_real *PC__RESTRICT ox, pc_real *PC__RESTRICT oy)
 {
     int i;
     for (i = 0; i < n; i++) {
-        pc_real l = x[i - 1] + x[i + 1] + xu[i] + xd[i] - 4 * x[i];
-        o[i] = x[i] - PC__MUL(b[i], x[i]) + PC__MUL(mu, l) + c[i];
+        pc_real fx = (f[i + 1] - f[i - 1]) / 2, fy = (fd[i] - fu[i]) / 2;
+        pc_real b = PC__MUL(fx, fx) + PC__MUL(fy, fy);
+        pc_real lx = x[i - 1] + x[i + 1] + xu[i] + xd[i] - 4 * x[i];
+        pc_real ly = y[i - 1] + y[i + 1] + yu[i] + yd[i] - 4 * y[i];
+        ox[i] = x[i] - PC__MUL(b, x[i]) + PC__MUL(mu, lx) + PC__MUL(b, fx);
+        oy[i] = y[i] - PC__MUL(b, y[i]) + PC__MUL(mu, ly) + PC__MUL(b, fy);
     }
 }
 
@@ -3571,7 +3581,7 @@ static void pc__gvf_span(int n, const pc_real *PC__RESTRICT x, const pc_real *PC
 typedef struct pc__gvf_job {
     const pc__band *bd;
     const int *cut;
-    const pc_real *u, *v, *b, *c1, *c2;
+    const pc_real *u, *v, *f;
     pc_real *un, *vn, mu;
 } pc__gvf_job;
 
@@ -3583,8 +3593,8 @@ static void pc__gvf_part(void *ctx, int k)
     for (g = J->cut[k]; g < J->cut[k + 1]; g++) {
         const int32_t *sg = seg + 4 * (size_t)g;
         int32_t n = sg[0], c = sg[1];
-        pc__gvf_span(n, J->u + c, J->u + sg[2], J->u + sg[3], J->b + c, J->c1 + c, J->mu, J->un + c);
-        pc__gvf_span(n, J->v + c, J->v + sg[2], J->v + sg[3], J->b + c, J->c2 + c, J->mu, J->vn + c);
+        pc__gvf_span(n, J->f + c, J->f + sg[2], J->f + sg[3], J->u + c, J->u + sg[2], J->u + sg[3],
+                     J->v + c, J->v + sg[2], J->v + sg[3], J->mu, J->un + c, J->vn + c);
         /* the ghost cells of the output (what pc__band_ghosts would write),
            here while their lines are in cache: segments of one span are
            contiguous, a span's ends have a ghost cell beyond them */
@@ -3597,31 +3607,25 @@ static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_rea
                               pc_real *u, pc_real *v, const pc_extract_params *p)
 {
     size_t nd = bd->nd;
-    pc_real *b, *c1, *c2, *un, *vn, *u0 = u, *v0 = v;
+    pc_real *un, *vn, *u0 = u, *v0 = v;
     int it, g, cut[PC__PAR_PARTS + 1], parts;
     pc__gvf_job job;
     pc_status st = PC_OK;
-    b = (pc_real *)pc__alloc_n(m, nd, sizeof *b);
-    c1 = (pc_real *)pc__alloc_n(m, nd, sizeof *c1);
-    c2 = (pc_real *)pc__alloc_n(m, nd, sizeof *c2);
     un = (pc_real *)pc__alloc_n(m, nd, sizeof *un);
     vn = (pc_real *)pc__alloc_n(m, nd, sizeof *vn);
-    if (!b || !c1 || !c2 || !un || !vn) { st = PC_ERR_NOMEM; goto done; }
+    if (!un || !vn) { st = PC_ERR_NOMEM; goto done; }
     pc__band_ghosts(bd, f);
     for (g = 0; g < bd->nseg; g++) {
         const int32_t *sg = bd->seg + 4 * (size_t)g;
         int n = sg[0], i;
         const pc_real *fc = f + sg[1], *fu = f + sg[2], *fd = f + sg[3];
         for (i = 0; i < n; i++) {
-            pc_real fx = (fc[i + 1] - fc[i - 1]) / 2, fy = (fd[i] - fu[i]) / 2;
-            pc_real bb = PC__MUL(fx, fx) + PC__MUL(fy, fy);
             size_t k = (size_t)sg[1] + i;
-            b[k] = bb; c1[k] = PC__MUL(bb, fx); c2[k] = PC__MUL(bb, fy);
-            u[k] = fx; v[k] = fy;
+            u[k] = (fc[i + 1] - fc[i - 1]) / 2; v[k] = (fd[i] - fu[i]) / 2;
         }
     }
     parts = pc__par_cut(&p->parallel, bd->seg, bd->nseg, nd, cut);
-    job.bd = bd; job.cut = cut; job.b = b; job.c1 = c1; job.c2 = c2; job.mu = mu;
+    job.bd = bd; job.cut = cut; job.f = f; job.mu = mu;
     pc__band_ghosts(bd, u);   /* later iterations write their own (pc__gvf_part) */
     pc__band_ghosts(bd, v);
     for (it = 0; it < iterations; it++) {
@@ -3641,9 +3645,6 @@ static pc_status pc__gvf_band(pc__mem *m, const pc__band *bd, pc_real *f, pc_rea
 done:
     pc__free(m, vn);
     pc__free(m, un);
-    pc__free(m, c2);
-    pc__free(m, c1);
-    pc__free(m, b);
     return st;
 }
 
