@@ -3775,7 +3775,7 @@ static void pc__snake_defaults(pc_snake_params *s)
 
 static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, const pc_real *v,
                                int w, int h, int ox, int oy, const pc_snake_params *sp,
-                               int *iterations_used, pc_real *last_motion, const pc__band *band)
+                               int *iterations_used, pc_real *last_motion, const pc__band *band, int half)
 {
     pc_snake_params s;
     pc__mem m = *mp;
@@ -3807,9 +3807,13 @@ static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, con
             if (!bx || !by) { st = PC_ERR_NOMEM; break; }
         }
         for (i = 0; i < n; i++) {
-            pc_real fx = c->pts[i].x - PC_RI(ox), fy = c->pts[i].y - PC_RI(oy);
-            pc_real su = band ? pc__band_sample(band, u, fx, fy) : pc__sample_r(u, w, h, fx, fy);
-            pc_real sv = band ? pc__band_sample(band, v, fx, fy) : pc__sample_r(v, w, h, fx, fy);
+            pc_real fx = c->pts[i].x - PC_RI(ox), fy = c->pts[i].y - PC_RI(oy), su, sv;
+            if (half) {   /* a field of half the resolution: its pixel i spans 2i, 2i + 1 */
+                fx = (fx - PC_RQ(1, 2)) / 2; fy = (fy - PC_RQ(1, 2)) / 2;
+            }
+            su = band ? pc__band_sample(band, u, fx, fy) : pc__sample_r(u, w, h, fx, fy);
+            sv = band ? pc__band_sample(band, v, fx, fy) : pc__sample_r(v, w, h, fx, fy);
+            if (half) { su /= 2; sv /= 2; }   /* per px of the image, not of the field */
             /* solved for the step d = x' - x: (A + gamma I) d = kappa v - A x.
                Same x' as the textbook form, but rounding acts on the small
                step, not on coordinates of thousands of px (Q16.16 drifted). */
@@ -3850,7 +3854,7 @@ PCDEF pc_status pc_snake(pc_contour *c, const pc_real *u, const pc_real *v, int 
     pc__mem m;
     if (!c) return PC_ERR_ARG;
     m = pc__mem_make(&c->alloc, 0);
-    return pc__snake_run(&m, c, u, v, w, h, ox, oy, sp, iterations_used, last_motion, NULL);
+    return pc__snake_run(&m, c, u, v, w, h, ox, oy, sp, iterations_used, last_motion, NULL, 0);
 }
 
 /* ==== refine: sub-pixel boundary (beyond the paper) =====================
@@ -6853,6 +6857,56 @@ static pc_status pc__contour_band(pc__mem *m, const pc_point *pts, int n, int rx
     return st;
 }
 
+/* Stage 2 at half resolution, for a line PC__HALF_LW px wide or more (a
+   300-dpi scan): the GVF's band, edge map and field on the region's grey
+   averaged over 2 x 2 px, where the stroke is still 3 px wide or more.
+   Four times fewer cells, and the same reach in image px with fewer
+   iterations; the snake samples this field (pc__snake_run's half) and the
+   refinement after it works at full resolution. u, v: the band's layout. */
+#define PC__HALF_LW 6
+static pc_status pc__gvf_half(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
+                              pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
+{
+    int w2 = (rw + 1) / 2, h2 = (rh + 1) / 2, x, y, i;
+    unsigned char *g2 = (unsigned char *)pc__alloc_n(m, (size_t)w2, (size_t)h2);
+    pc_point *pts = (pc_point *)pc__alloc_n(m, (size_t)r->n, sizeof *pts);
+    pc_real *f = NULL;
+    pc__rough r2;
+    pc_status st;
+    if (!g2 || !pts) { st = PC_ERR_NOMEM; goto done; }
+    for (y = 0; y < h2; y++) {
+        const unsigned char *a = r->gs + (size_t)(ry - r->y0 + 2 * y) * r->w + (rx - r->x0);
+        const unsigned char *b = 2 * y + 1 < rh ? a + r->w : a;
+        for (x = 0; x < w2; x++) {
+            int x1 = 2 * x + 1 < rw ? 2 * x + 1 : 2 * x;
+            g2[(size_t)y * w2 + x] = (unsigned char)((a[2 * x] + a[x1] + b[2 * x] + b[x1] + 2) >> 2);
+        }
+    }
+    for (i = 0; i < r->n; i++) {
+        pts[i].x = (r->pts[i].x - PC_RI(rx) - PC_RQ(1, 2)) / 2;
+        pts[i].y = (r->pts[i].y - PC_RI(ry) - PC_RQ(1, 2)) / 2;
+    }
+    r2 = *r;
+    r2.gs = g2; r2.w = w2; r2.h = h2; r2.x0 = 0; r2.y0 = 0;
+    r2.line_w = r->line_w / 2;
+    r2.pts = NULL;
+    st = pc__contour_band(m, pts, r->n, 0, 0, w2, h2, pc__region_margin(r2.line_w), band);
+    if (st != PC_OK) goto done;
+    f = (pc_real *)pc__alloc_n(m, band->nd, sizeof *f);
+    *u = (pc_real *)pc__alloc_n(m, band->nd, sizeof **u);
+    *v = (pc_real *)pc__alloc_n(m, band->nd, sizeof **v);
+    if (!f || !*u || !*v) { st = PC_ERR_NOMEM; goto done; }
+    st = pc__edge_map(m, &r2, 0, 0, w2, h2, band, f);
+    if (st != PC_OK) goto done;
+    if (p->gvf_iterations == 0) p->gvf_iterations = 20 + 6 * pc_r_round(r2.line_w);
+    st = pc__gvf_band(m, band, f, p->gvf_mu, p->gvf_iterations, *u, *v, p);
+done:
+    pc__free(m, f);
+    pc__free(m, pts);
+    pc__free(m, g2);
+    return st;
+}
+
 /* Bezier fit of the final boundary with the corners as breakpoints. */
 static pc_status pc__fit_panel(pc__mem *m, pc_panel *out, const pc_point *pts, int n,
                                const pc__cornerset *cs, pc_real err_max)
@@ -6962,7 +7016,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     pc_status st;
     unsigned char *greybuf = NULL;
     const unsigned char *grey;
-    int gstride, W, H, rx, ry, rw, rh, margin;
+    int gstride, W, H, rx, ry, rw, rh, margin, half;
     pc_real *f = NULL, *u = NULL, *v = NULL;
     pc_contour c;
     pc__cornerset cs;
@@ -7006,23 +7060,30 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     if (st != PC_OK) goto fail;
     pc__rough_diag(&r, &out->diag);
 
-    /* Stage 2: GVF over the panel's region only */
+    /* Stage 2: GVF over a band of the panel's region (at half resolution
+       for a wide line; a region under 64 px has too few cells to gain) */
     if ((st = pc__progress(&p, PC_STAGE_GVF, 0, 1)) != PC_OK) goto fail;
     rx = out->diag.region_x; ry = out->diag.region_y; rw = out->diag.region_w; rh = out->diag.region_h;
-    margin = pc__region_margin(r.line_w);
-    st = pc__contour_band(&m, r.pts, r.n, rx, ry, rw, rh, margin, &band);
-    if (st != PC_OK) goto fail;
-    f = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *f);
-    u = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *u);
-    v = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *v);
-    if (!f || !u || !v) { st = PC_ERR_NOMEM; goto fail; }
-    st = pc__edge_map(&m, &r, rx, ry, rw, rh, &band, f);
-    if (st != PC_OK) goto fail;
-    if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
-    st = pc__gvf_band(&m, &band, f, p.gvf_mu, p.gvf_iterations, u, v, &p);
-    if (st != PC_OK) goto fail;
+    half = r.kind == PC_EDGE_LINE && pc_r_round(r.line_w) >= PC__HALF_LW && rw >= 64 && rh >= 64;
+    if (half) {
+        st = pc__gvf_half(&m, &r, rx, ry, rw, rh, &p, &band, &u, &v);
+        if (st != PC_OK) goto fail;
+    } else {
+        margin = pc__region_margin(r.line_w);
+        st = pc__contour_band(&m, r.pts, r.n, rx, ry, rw, rh, margin, &band);
+        if (st != PC_OK) goto fail;
+        f = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *f);
+        u = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *u);
+        v = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *v);
+        if (!f || !u || !v) { st = PC_ERR_NOMEM; goto fail; }
+        st = pc__edge_map(&m, &r, rx, ry, rw, rh, &band, f);
+        if (st != PC_OK) goto fail;
+        if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
+        st = pc__gvf_band(&m, &band, f, p.gvf_mu, p.gvf_iterations, u, v, &p);
+        if (st != PC_OK) goto fail;
+        pc__free(&m, f); f = NULL;
+    }
     out->diag.gvf_iterations = p.gvf_iterations;
-    pc__free(&m, f); f = NULL;
 
     /* Stage 3: snake */
     if ((st = pc__progress(&p, PC_STAGE_SNAKE, 0, 1)) != PC_OK) goto fail;
@@ -7032,8 +7093,8 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
         memset(&sp, 0, sizeof sp);
         sp.alpha = p.snake_alpha; sp.beta = p.snake_beta; sp.gamma = p.snake_gamma;
         sp.iterations = p.snake_iterations; sp.tolerance = p.snake_tolerance;
-        st = pc__snake_run(&m, &c, u, v, rw, rh, rx, ry, &sp, &out->diag.snake_iterations,
-                           &out->diag.snake_motion, &band);
+        st = pc__snake_run(&m, &c, u, v, half ? (rw + 1) / 2 : rw, half ? (rh + 1) / 2 : rh, rx, ry, &sp,
+                           &out->diag.snake_iterations, &out->diag.snake_motion, &band, half);
         if (st != PC_OK) goto fail;
     }
     pc__free(&m, v); v = NULL;

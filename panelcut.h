@@ -29,8 +29,9 @@
      pc_write_dxf) go through a write callback. Each stage is a public call
      (an app can tune or replace one): run in turn with the rough stage's
      pc_extract_diag passed on, they give pc_extract_panel's curves (which
-     runs GVF on a band of the region only: tests/test_stages.c measures
-     the two 0.000 px apart on 13 fixture panels).
+     runs GVF on a band of the region only, at half resolution for a line
+     6 px wide or more: tests/test_stages.c measures the two 0.000 px apart
+     on 13 fixture panels).
 
    Notes on the method (where panelcut departs from the paper, and why)
      - Rough boundary. The paper traces Canny(G_sigma * |grad I|) from the
@@ -44,6 +45,14 @@
      - Edge map. For drawn lines f is the stroke's darkness (its ridge is
        the line's centre, where the ground truth puts the outline); the
        paper's |grad I|^2 puts the snake on a flank. Fill mode uses |grad I|.
+     - GVF at half resolution. For a drawn line 6 px wide or more (a
+       300-dpi scan) the band, the edge map and the field are made on the
+       region's grey averaged over 2 x 2 px (the stroke is still 3 px wide
+       there), with 20 + 6 x that half width iterations; the snake samples
+       that field, and everything after it runs at full resolution. A
+       quarter of the cells and fewer iterations, for the same accuracy
+       (bench/README.md, seventh session). gvf_iterations counts the
+       iterations at the resolution the field is made at.
      - Refinement. After the snake each point moves along its normal to the
        darkness centroid of the stroke (or of |dI/dn| for a step edge), from
        the strong peak nearest it: sub-pixel and unbiased by blur.
@@ -211,7 +220,8 @@
             edge kind on "no edge" and "border" too (clicks 10 px off a
             cut piece), print clipped by a cut edge no longer pulling the
             outline in; one extraction's steps on a caller's parallel for
-            (pc_extract_params.parallel, pc_hough_params.parallel).
+            (pc_extract_params.parallel, pc_hough_params.parallel); GVF at
+            half resolution for lines 6 px wide or more.
 
    License: MIT (see the end of this file).
 */
@@ -518,7 +528,8 @@ typedef struct pc_extract_params {
     pc_real rough_sigma;      /* sigma of I_gg; 0 = measured default */
     int search_radius;        /* px around the click for P_e; 0 = 25 */
     pc_real gvf_mu;           /* 0 = 0.2 */
-    int gvf_iterations;       /* 0 = measured default */
+    int gvf_iterations;       /* 0 = measured default (at half
+                                 resolution for a line 6+ px wide) */
     pc_real snake_alpha, snake_beta, snake_gamma; /* 0 = defaults */
     int snake_iterations;     /* cap; 0 = default */
     pc_real snake_tolerance;  /* px of largest motion to stop; 0 = 0.05 */

@@ -648,6 +648,88 @@ TEST(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre)
     }
 }
 
+/* A line 6 px wide or more (a 300-dpi scan's) runs the GVF on the region
+   at half resolution (20 + 6 x the half width iterations: the diagnostics
+   show which ran) and the refinement at full resolution: the outline still
+   follows the centre line within 0.25 px, with its 4 corners. A 4 px line
+   keeps the full-resolution field. */
+TEST(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy)
+{
+    static const int widths[] = {4, 8, 12, 20};
+    int k;
+    for (k = 0; k < 4; k++) {
+        int lw = widths[k], i, ox1, want, wide;
+        double worst = 0;
+        pc_panel pn;
+        pc_extract_params p;
+        pc_image img;
+        pc_status st;
+        unsigned char *px = thick_rect(lw, 0, &ox1);
+        memset(&p, 0, sizeof p);
+        p.edge = PC_EDGE_LINE;   /* a 12-20 px stroke fills much of the box AUTO looks at */
+        img.data = px; img.width = 1000; img.height = 800; img.stride = 1000; img.channels = 1;
+        st = pc_extract_panel(&img, pc_point_make(PC_R(500), PC_R(150)), &p, NULL, &pn);
+        CHECK(st == PC_OK, "lw %d: %s", lw, pc_status_str(st));
+        if (st != PC_OK) { free(px); continue; }
+        for (i = 0; i < pn.n_boundary; i++) {
+            double x = R2D(pn.boundary[i].x), y = R2D(pn.boundary[i].y), d;
+            double ex = fmax(fmax(199.5 - x, x - 800.5), 0), ey = fmax(fmax(149.5 - y, y - 650.5), 0);
+            d = ex > 0 || ey > 0 ? sqrt(ex * ex + ey * ey)
+                                 : fmin(fmin(fabs(x - 199.5), fabs(x - 800.5)), fmin(fabs(y - 149.5), fabs(y - 650.5)));
+            if (d > worst) worst = d;
+        }
+        wide = (int)floor(R2D(pn.diag.line_width) + 0.5) >= 6;
+        want = 20 + 6 * (int)floor((wide ? R2D(pn.diag.line_width) / 2 : R2D(pn.diag.line_width)) + 0.5);
+        CHECK(wide == (lw >= 8), "lw %d: measured width %.2f", lw, R2D(pn.diag.line_width));
+        CHECK(pn.diag.gvf_iterations == want, "lw %d (width %.2f): %d GVF iterations, %d at %s resolution", lw,
+              R2D(pn.diag.line_width), pn.diag.gvf_iterations, want, wide ? "half" : "full");
+        CHECK(worst <= 0.25, "lw %d: outline up to %.3f px off the centre line", lw, worst);
+        CHECK(pn.n_segments == 4 && pn.n_darts == 0, "lw %d: %d segments, %d darts", lw, pn.n_segments, pn.n_darts);
+        NOTE("lw %d: width %.2f, %d GVF iterations (%s resolution), outline worst %.3f px", lw,
+             R2D(pn.diag.line_width), pn.diag.gvf_iterations, wide ? "half" : "full", worst);
+        pc_panel_free(&pn);
+        free(px);
+    }
+    {   /* a ring 10 px wide round a centre off the pixel grid: every
+           direction of the outline, against the circle its centre line is */
+        const double cx = 320.3, cy = 300.7, R = 220;
+        int w = 640, h = 600, x, y;
+        double worst = 0, sum = 0;
+        pc_panel pn;
+        pc_extract_params p;
+        pc_image img;
+        pc_status st;
+        unsigned char *px = pct_canvas(w, h, 235);
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++)
+                if (fabs(hypot(x - cx, y - cy) - R) <= 5) px[(size_t)y * w + x] = 40;
+        memset(&p, 0, sizeof p);
+        p.edge = PC_EDGE_LINE;
+        img.data = px; img.width = w; img.height = h; img.stride = w; img.channels = 1;
+        st = pc_extract_panel(&img, pc_point_make(PC_R(cx + R), PC_R(cy)), &p, NULL, &pn);
+        CHECK(st == PC_OK, "ring: %s", pc_status_str(st));
+        if (st == PC_OK) {
+            for (x = 0; x < pn.n_boundary; x++) {
+                double d = fabs(hypot(R2D(pn.boundary[x].x) - cx, R2D(pn.boundary[x].y) - cy) - R);
+                sum += d;
+                if (d > worst) worst = d;
+            }
+            CHECK(pn.diag.gvf_iterations == 20 + 6 * (int)floor(R2D(pn.diag.line_width) / 2 + 0.5),
+                  "ring (width %.2f): %d GVF iterations", R2D(pn.diag.line_width), pn.diag.gvf_iterations);
+            /* the full-resolution field gave 0.101 and 0.514 (the hard-edged
+               ring's own digitisation), the half one 0.099 and 0.516 */
+            CHECK(sum / pn.n_boundary <= 0.12 && worst <= 0.6, "ring: %.3f px off the circle on average, %.3f at worst",
+                  sum / pn.n_boundary, worst);
+            CHECK(pn.n_darts == 0, "ring: %d darts", pn.n_darts);
+            NOTE("ring 10 px wide, radius %.0f: width %.2f, %d GVF iterations, %.3f px off the circle on average, "
+                 "%.3f at worst, %d segments", R, R2D(pn.diag.line_width), pn.diag.gvf_iterations,
+                 sum / pn.n_boundary, worst, pn.n_segments);
+            pc_panel_free(&pn);
+        }
+        free(px);
+    }
+}
+
 TEST(bad_input_gives_named_statuses)
 {
     unsigned char *white = blank(200, 200, 240), *black = blank(200, 200, 5);
@@ -890,5 +972,6 @@ int main(void)
     RUN(drawn_dart_apexes_lie_within_a_px_of_the_truth);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     RUN(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre);
+    RUN(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy);
     return TEST_SUMMARY();
 }
