@@ -3407,6 +3407,11 @@ done:
     return st;
 }
 
+/* A drawn line this many px wide or more (a 300-dpi scan's) gets its GVF
+   field (pc__gvf_half) and its closed-dart votes at half resolution: the
+   stroke is still 3 px wide there. */
+#define PC__HALF_LW 6
+
 /* ---- GVF on a band around the rough contour --------------------------------
    The snake only samples the field near where it starts, so the extraction
    runs GVF on the pixels within d px (Chebyshev) of the rough contour rather
@@ -5447,10 +5452,35 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     }
     memset(&hp, 0, sizeof hp);
     hp.theta_steps = 360;
-    hp.min_votes = 24 * w > 60 ? 24 * w : 60;
-    hp.nms_theta = 3; hp.nms_rho = w + 2; hp.parallel = p->parallel;
-    { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
-    if (st != PC_OK) goto done;
+    hp.nms_theta = 3; hp.parallel = p->parallel;
+    if (w >= PC__HALF_LW) {
+        /* a wide line (as the GVF, pc__gvf_half): the votes of the mask
+           at half resolution, a pixel of it set where any of its 2 x 2 is;
+           the legs are fitted on the full-resolution ink below anyway */
+        int hw = (w + 1) / 2, b2 = (bw + 1) / 2, h2 = (bh + 1) / 2, x;
+        unsigned char *m2 = (unsigned char *)pc__alloc_n(m, (size_t)b2, (size_t)h2);
+        if (!m2) { st = PC_ERR_NOMEM; goto done; }
+        for (y = 0; y < h2; y++) {
+            const unsigned char *ra = mask + (size_t)(2 * y) * bw, *rb = 2 * y + 1 < bh ? ra + bw : ra;
+            unsigned char *o = m2 + (size_t)y * b2;
+            for (x = 0; x < bw / 2; x++) o[x] = (unsigned char)(ra[2 * x] | ra[2 * x + 1] | rb[2 * x] | rb[2 * x + 1]);
+            if (bw & 1) o[x] = (unsigned char)(ra[2 * x] | rb[2 * x]);
+        }
+        hp.min_votes = 24 * hw;
+        hp.nms_rho = hw + 2;
+        { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(m2, b2, h2, b2, NULL, 0, &hp, lines, 48, &nl, &ma); }
+        pc__free(m, m2);
+        if (st != PC_OK) goto done;
+        for (i = 0; i < nl; i++) {   /* x = 2 x' + 1/2: rho = 2 rho' + (cos + sin) / 2 */
+            pc_real deg = PC__MUL(lines[i].theta, PC_RQ(18000000, 314159));
+            lines[i].rho = 2 * lines[i].rho + (pc__cos_deg(deg) + pc__cos_deg(PC_RI(90) - deg)) / 2;
+        }
+    } else {
+        hp.min_votes = 24 * w > 60 ? 24 * w : 60;
+        hp.nms_rho = w + 2;
+        { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
+        if (st != PC_OK) goto done;
+    }
     for (i = 0; i < nl && !*found; i++)
         for (j = i + 1; j < nl && !*found; j++) {
             pc_real ci_ = pc__cos_deg(PC__MUL(lines[i].theta, PC_RQ(18000000, 314159)));
@@ -6863,7 +6893,6 @@ static pc_status pc__contour_band(pc__mem *m, const pc_point *pts, int n, int rx
    Four times fewer cells, and the same reach in image px with fewer
    iterations; the snake samples this field (pc__snake_run's half) and the
    refinement after it works at full resolution. u, v: the band's layout. */
-#define PC__HALF_LW 6
 static pc_status pc__gvf_half(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
                               pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
 {

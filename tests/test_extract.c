@@ -730,6 +730,51 @@ TEST(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accu
     }
 }
 
+/* A closed dart drawn inside a square panel with a 7 or 9 px line (the
+   closed-dart votes then run at half resolution, as the GVF): found, its
+   apex within 2 px of where the legs' centre lines meet and its legs' ends
+   on the mouth. */
+TEST(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex)
+{
+    static const int xy[] = {100, 100, 800, 100, 800, 800, 100, 800};
+    int r;
+    for (r = 3; r <= 4; r++) {   /* pen radius: 7 and 9 px lines */
+        int w = 900, h = 900;
+        unsigned char *px = pct_canvas(w, h, 235);
+        pc_panel pn;
+        pc_extract_params p;
+        pc_image img;
+        pc_status st;
+        pct_poly(px, w, h, xy, 4, r, 40);
+        pct_line(px, w, h, 400, 100, 450, 400, r, 40);
+        pct_line(px, w, h, 500, 100, 450, 400, r, 40);
+        memset(&p, 0, sizeof p);
+        p.edge = PC_EDGE_LINE;
+        img.data = px; img.width = w; img.height = h; img.stride = w; img.channels = 1;
+        st = pc_extract_panel(&img, pc_point_make(PC_R(650), PC_R(100)), &p, NULL, &pn);
+        CHECK(st == PC_OK, "pen %d: %s", r, pc_status_str(st));
+        if (st == PC_OK) {
+            double ax = 0, ay = 0, l0 = 99, l1 = 99;
+            CHECK(R2D(pn.diag.line_width) >= 6, "pen %d: measured width %.2f", r, R2D(pn.diag.line_width));
+            CHECK(pn.n_darts == 1, "pen %d: %d darts", r, pn.n_darts);
+            if (pn.n_darts == 1) {
+                const pc_dart *d = &pn.darts[0];
+                ax = R2D(d->apex.x); ay = R2D(d->apex.y);
+                l0 = fmin(hypot(R2D(d->legs[0].x) - 400, R2D(d->legs[0].y) - 100),
+                          hypot(R2D(d->legs[0].x) - 500, R2D(d->legs[0].y) - 100));
+                l1 = fmin(hypot(R2D(d->legs[1].x) - 400, R2D(d->legs[1].y) - 100),
+                          hypot(R2D(d->legs[1].x) - 500, R2D(d->legs[1].y) - 100));
+                CHECK(hypot(ax - 450, ay - 400) <= 2, "pen %d: apex (%.2f, %.2f)", r, ax, ay);
+                CHECK(l0 <= 2 && l1 <= 2, "pen %d: legs end %.2f and %.2f px from the mouth", r, l0, l1);
+            }
+            NOTE("pen %d: width %.2f, %d dart, apex (%.2f, %.2f), legs %.2f / %.2f px from the mouth", r,
+                 R2D(pn.diag.line_width), pn.n_darts, ax, ay, l0, l1);
+            pc_panel_free(&pn);
+        }
+        free(px);
+    }
+}
+
 TEST(bad_input_gives_named_statuses)
 {
     unsigned char *white = blank(200, 200, 240), *black = blank(200, 200, 5);
@@ -973,5 +1018,6 @@ int main(void)
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     RUN(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre);
     RUN(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy);
+    RUN(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex);
     return TEST_SUMMARY();
 }
