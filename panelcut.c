@@ -849,6 +849,87 @@ static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows
         for (x = 0; x < n; x++) rows[j][x0 + x] = blk[x * PC__BT + j];
 }
 
+/* In-register tile transposes (x86 AVX2; PANELCUT_NO_SIMD, or another
+   target, keeps the interleave loops above): the same values moved, so the
+   same outputs. A 16 x 16 block of u16 as two 8 x 8 ones per 256-bit
+   register (128-bit lane 0: rows or columns 0..7, lane 1: 8..15), each
+   transposed within its lanes by three rounds of unpacks. */
+#if defined(__AVX2__) && !defined(PANELCUT_NO_SIMD)
+#include <immintrin.h>
+#define PC__GAUSS_AVX2 1
+
+/* v[j] = element j of each lane's 8 x 8 block as rows: afterwards v[k] =
+   column k (in each 128-bit lane on its own). */
+static void pc__tr8x2(__m256i *v)
+{
+    __m256i a0 = _mm256_unpacklo_epi16(v[0], v[1]), a1 = _mm256_unpackhi_epi16(v[0], v[1]);
+    __m256i a2 = _mm256_unpacklo_epi16(v[2], v[3]), a3 = _mm256_unpackhi_epi16(v[2], v[3]);
+    __m256i a4 = _mm256_unpacklo_epi16(v[4], v[5]), a5 = _mm256_unpackhi_epi16(v[4], v[5]);
+    __m256i a6 = _mm256_unpacklo_epi16(v[6], v[7]), a7 = _mm256_unpackhi_epi16(v[6], v[7]);
+    __m256i b0 = _mm256_unpacklo_epi32(a0, a2), b1 = _mm256_unpackhi_epi32(a0, a2);
+    __m256i b2 = _mm256_unpacklo_epi32(a1, a3), b3 = _mm256_unpackhi_epi32(a1, a3);
+    __m256i b4 = _mm256_unpacklo_epi32(a4, a6), b5 = _mm256_unpackhi_epi32(a4, a6);
+    __m256i b6 = _mm256_unpacklo_epi32(a5, a7), b7 = _mm256_unpackhi_epi32(a5, a7);
+    v[0] = _mm256_unpacklo_epi64(b0, b4); v[1] = _mm256_unpackhi_epi64(b0, b4);
+    v[2] = _mm256_unpacklo_epi64(b1, b5); v[3] = _mm256_unpackhi_epi64(b1, b5);
+    v[4] = _mm256_unpacklo_epi64(b2, b6); v[5] = _mm256_unpackhi_epi64(b2, b6);
+    v[6] = _mm256_unpacklo_epi64(b3, b7); v[7] = _mm256_unpackhi_epi64(b3, b7);
+}
+
+static __m256i pc__ld2x128(const void *lo, const void *hi)
+{
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_loadu_si128((const __m128i *)lo)),
+                                   _mm_loadu_si128((const __m128i *)hi), 1);
+}
+
+/* Columns x0..x0+15 of the PC__BT rows (u8 if !is16) into tile t: A[j] =
+   columns 0..7 of rows j, j + 8, B[j] columns 8..15; transposed, A[k] is
+   column k and B[k] column k + 8. */
+static void pc__tile_in16(const void *const *rows, int is16, int x0, uint16_t *t)
+{
+    __m256i A[8], B[8];
+    int j;
+    if (is16) {
+        for (j = 0; j < 8; j++) {
+            const uint16_t *p = (const uint16_t *)rows[j] + x0, *q = (const uint16_t *)rows[j + 8] + x0;
+            A[j] = pc__ld2x128(p, q);
+            B[j] = pc__ld2x128(p + 8, q + 8);
+        }
+    } else {
+        const __m256i z = _mm256_setzero_si256();
+        for (j = 0; j < 8; j++) {
+            __m256i v = pc__ld2x128((const unsigned char *)rows[j] + x0, (const unsigned char *)rows[j + 8] + x0);
+            A[j] = _mm256_unpacklo_epi8(v, z);
+            B[j] = _mm256_unpackhi_epi8(v, z);
+        }
+    }
+    pc__tr8x2(A);
+    pc__tr8x2(B);
+    t += (size_t)x0 * PC__BT;
+    for (j = 0; j < 8; j++) {
+        _mm256_storeu_si256((__m256i *)(void *)(t + j * PC__BT), A[j]);
+        _mm256_storeu_si256((__m256i *)(void *)(t + (j + 8) * PC__BT), B[j]);
+    }
+}
+
+/* The inverse for a whole 16 x 16 block: A[i] = rows 0..7 of columns i,
+   i + 8, B[i] rows 8..15; transposed, A[k] is row k, B[k] row k + 8. */
+static void pc__tile_out16(const uint16_t *t, int x0, uint16_t *const *rows, int nrows)
+{
+    const uint16_t *blk = t + (size_t)x0 * PC__BT;
+    __m256i A[8], B[8];
+    int j;
+    for (j = 0; j < 8; j++) {
+        A[j] = pc__ld2x128(blk + j * PC__BT, blk + (j + 8) * PC__BT);
+        B[j] = pc__ld2x128(blk + j * PC__BT + 8, blk + (j + 8) * PC__BT + 8);
+    }
+    pc__tr8x2(A);
+    pc__tr8x2(B);
+    for (j = 0; j < nrows; j++)
+        _mm256_storeu_si256((__m256i *)(void *)(rows[j] + x0), j < 8 ? A[j] : B[j - 8]);
+}
+#endif
+
 /* Replicates columns 0 and w-1 of a transposed tile to -r..-1 and w..w+r
    (one body for the 16- and 32-bit tiles). */
 #define PC__BOX_TEDGE(name, T)                                                          \
@@ -907,14 +988,22 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
                               : (const void *)((const unsigned char *)p->src + y * p->ss);
             orows[j] = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
         }
-        for (x = 0; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
+        x = 0;
+#ifdef PC__GAUSS_AVX2
+        for (; x + PC__BT <= w; x += PC__BT) pc__tile_in16(rows, p->is16, x, ta);
+#endif
+        for (; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
         pc__box_tedge(ta, w, p->rad[0]);
         pc__box_tpass(ta, w, p->rad[0], !p->is16, tb);
         pc__box_tedge(tb, w, p->rad[1]);
         pc__box_tpass_to32(tb, w, p->rad[1], tc);
         pc__box_tedge32(tc, w, p->rad[2]);
         pc__box_tpass_from32(tc, w, p->rad[2], tb);
-        for (x = 0; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
+        x = 0;
+#ifdef PC__GAUSS_AVX2
+        for (; x + PC__BT <= w; x += PC__BT) pc__tile_out16(tb, x, orows, n);
+#endif
+        for (; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
         v->got += n;
     }
 }
