@@ -912,6 +912,26 @@ static void pc__tile_in16(const void *const *rows, int is16, int x0, uint16_t *t
     }
 }
 
+/* pc__box_tpass for u8 pixels (q8) in 16-bit lanes, one register per
+   column, the same operations as the portable loop (which gcc widens to
+   32-bit lanes for pl). */
+static void pc__box_tpass8v(const uint16_t *in, int w, int r, uint16_t *out)
+{
+    int width = 2 * r + 1, x, k;
+    uint32_t recip = (uint32_t)((((uint64_t)1 << 24) + (uint64_t)width / 2) / (uint64_t)width);
+    const __m256i rh = _mm256_set1_epi16((short)(recip >> 16)), rl = _mm256_set1_epi16((short)(recip & 65535u));
+    __m256i s = _mm256_setzero_si256();
+    for (k = -r; k <= r; k++) s = _mm256_add_epi16(s, _mm256_loadu_si256((const __m256i *)(const void *)(in + k * PC__BT)));
+    for (x = 0; x < w; x++) {
+        __m256i a = _mm256_loadu_si256((const __m256i *)(const void *)(in + (x + r + 1) * PC__BT));
+        __m256i b = _mm256_loadu_si256((const __m256i *)(const void *)(in + (x - r) * PC__BT));
+        __m256i o = _mm256_add_epi16(_mm256_add_epi16(_mm256_mullo_epi16(s, rh), _mm256_mulhi_epu16(s, rl)),
+                                     _mm256_srli_epi16(_mm256_mullo_epi16(s, rl), 15));
+        _mm256_storeu_si256((__m256i *)(void *)(out + x * PC__BT), o);
+        s = _mm256_add_epi16(s, _mm256_sub_epi16(a, b));
+    }
+}
+
 /* The inverse for a whole 16 x 16 block: A[i] = rows 0..7 of columns i,
    i + 8, B[i] rows 8..15; transposed, A[k] is row k, B[k] row k + 8. */
 static void pc__tile_out16(const uint16_t *t, int x0, uint16_t *const *rows, int nrows)
@@ -994,6 +1014,10 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
 #endif
         for (; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
         pc__box_tedge(ta, w, p->rad[0]);
+#ifdef PC__GAUSS_AVX2
+        if (!p->is16) pc__box_tpass8v(ta, w, p->rad[0], tb);
+        else
+#endif
         pc__box_tpass(ta, w, p->rad[0], !p->is16, tb);
         pc__box_tedge(tb, w, p->rad[1]);
         pc__box_tpass_to32(tb, w, p->rad[1], tc);
