@@ -54,6 +54,26 @@ $(B)/tests-san/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(B)/tests-san
 	$(CC) -std=c99 -Wall -Wextra $(DEFS) $(SANFLAGS) -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
 
+# The box Gaussian has AVX2 kernels (panelcut.c, when the compiler targets
+# AVX2 and PANELCUT_NO_SIMD is not defined) beside the portable code that
+# every other build runs. On an x86 host with AVX2 the suite adds
+# tests/test_gauss_box.c (the box path against a brute-force reference) built
+# with -mavx2 twice: the AVX2 path, and with -DPANELCUT_NO_SIMD the portable
+# one (panelcut.c compiled with the library's warning flags both times).
+AVX2_OK := $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && \
+             $(CC) -mavx2 -dM -E -x c /dev/null 2>/dev/null | grep -q __AVX2__ && echo y)
+ifeq ($(AVX2_OK),y)
+SIMD_TESTS = $(B)/tests-avx2/test_gauss_box $(B)/tests-avx2-nosimd/test_gauss_box
+endif
+$(B)/tests-avx2/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(B)/tests-avx2
+	$(CC) $(LIBFLAGS) -mavx2 -c panelcut.c -o $@.o
+	$(CC) $(APPFLAGS) -mavx2 $< $@.o $(LDLIBS) -o $@
+$(B)/tests-avx2-nosimd/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
+	@mkdir -p $(B)/tests-avx2-nosimd
+	$(CC) $(LIBFLAGS) -mavx2 -DPANELCUT_NO_SIMD -c panelcut.c -o $@.o
+	$(CC) $(APPFLAGS) -mavx2 -DPANELCUT_NO_SIMD $< $@.o $(LDLIBS) -o $@
+
 # The whole suite runs twice: optimised, then under ASan+UBSan.
 # The tool's end-to-end tests (tests/test_cli.sh on $(B)/panelcut) join the
 # suite once the extraction is in panelcut.c (the tool links only then).
@@ -62,11 +82,11 @@ CLI_BIN  = $(B)/panelcut
 CLI_TEST = tests/test_cli.sh
 endif
 
-test: check-stb $(TESTS) $(TESTS_SAN) $(CLI_BIN)
-	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(TESTS_SAN) $(CLI_TEST)
+test: check-stb $(TESTS) $(SIMD_TESTS) $(TESTS_SAN) $(CLI_BIN)
+	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(SIMD_TESTS) $(TESTS_SAN) $(CLI_TEST)
 
-test-plain: check-stb $(TESTS) $(CLI_BIN)
-	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(CLI_TEST)
+test-plain: check-stb $(TESTS) $(SIMD_TESTS) $(CLI_BIN)
+	@PANELCUT_BIN=$(CLI_BIN) sh tests/run.sh $(TESTS) $(SIMD_TESTS) $(CLI_TEST)
 
 test-cli: check-stb $(B)/panelcut
 	@PANELCUT_BIN=$(B)/panelcut sh tests/run.sh tests/test_cli.sh
