@@ -54,12 +54,13 @@ $(B)/tests-san/%: tests/%.c panelcut.c panelcut.h $(TEST_DEPS)
 	@mkdir -p $(B)/tests-san
 	$(CC) -std=c99 -Wall -Wextra $(DEFS) $(SANFLAGS) -I. -isystem $(STB_INCLUDE) $< panelcut.c $(LDLIBS) -o $@
 
-# The box Gaussian has AVX2 kernels (panelcut.c, when the compiler targets
-# AVX2 and PANELCUT_NO_SIMD is not defined) beside the portable code that
-# every other build runs. On an x86 host with AVX2 the suite adds
-# tests/test_gauss_box.c (the box path against a brute-force reference) built
-# with -mavx2 twice: the AVX2 path, and with -DPANELCUT_NO_SIMD the portable
-# one (panelcut.c compiled with the library's warning flags both times).
+# The box Gaussian has x86 kernels (panelcut.c: SSE2, which every x86-64
+# build has, or AVX2 when the compiler targets it; not with PANELCUT_NO_SIMD)
+# beside the portable code that other targets run. The suite's own builds
+# run the SSE2 ones; on an x86 host with AVX2 it adds tests/test_gauss_box.c
+# (the box path against a brute-force reference) built with -mavx2 twice:
+# the AVX2 path, and with -DPANELCUT_NO_SIMD the portable one (panelcut.c
+# compiled with the library's warning flags both times).
 AVX2_OK := $(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && \
              $(CC) -mavx2 -dM -E -x c /dev/null 2>/dev/null | grep -q __AVX2__ && echo y)
 ifeq ($(AVX2_OK),y)

@@ -849,14 +849,15 @@ static void pc__tile_out(const uint16_t *t, int x0, int n, uint16_t *const *rows
         for (x = 0; x < n; x++) rows[j][x0 + x] = blk[x * PC__BT + j];
 }
 
-/* In-register tile transposes (x86 AVX2; PANELCUT_NO_SIMD, or another
-   target, keeps the interleave loops above): the same values moved, so the
-   same outputs. A 16 x 16 block of u16 as two 8 x 8 ones per 256-bit
+/* In-register tile transposes (x86: AVX2, else SSE2; PANELCUT_NO_SIMD, or
+   another target, keeps the interleave loops above): the same values
+   moved, so the same outputs. A 16 x 16 block of u16 as two 8 x 8 ones per 256-bit
    register (128-bit lane 0: rows or columns 0..7, lane 1: 8..15), each
    transposed within its lanes by three rounds of unpacks. */
 #if defined(__AVX2__) && !defined(PANELCUT_NO_SIMD)
 #include <immintrin.h>
 #define PC__GAUSS_AVX2 1
+#define PC__GAUSS_TR16 1
 
 /* v[j] = element j of each lane's 8 x 8 block as rows: afterwards v[k] =
    column k (in each 128-bit lane on its own). */
@@ -882,7 +883,7 @@ static __m256i pc__ld2x128(const void *lo, const void *hi)
                                    _mm_loadu_si128((const __m128i *)hi), 1);
 }
 
-/* Columns x0..x0+15 of the PC__BT rows (u8 if !is16) into tile t: A[j] =
+/* Columns x0..x0+15 of the PC__BT rows (u8 if !is16) to t (column x0 at t): A[j] =
    columns 0..7 of rows j, j + 8, B[j] columns 8..15; transposed, A[k] is
    column k and B[k] column k + 8. */
 static void pc__tile_in16(const void *const *rows, int is16, int x0, uint16_t *t)
@@ -905,7 +906,6 @@ static void pc__tile_in16(const void *const *rows, int is16, int x0, uint16_t *t
     }
     pc__tr8x2(A);
     pc__tr8x2(B);
-    t += (size_t)x0 * PC__BT;
     for (j = 0; j < 8; j++) {
         _mm256_storeu_si256((__m256i *)(void *)(t + j * PC__BT), A[j]);
         _mm256_storeu_si256((__m256i *)(void *)(t + (j + 8) * PC__BT), B[j]);
@@ -932,11 +932,10 @@ static void pc__box_tpass8v(const uint16_t *in, int w, int r, uint16_t *out)
     }
 }
 
-/* The inverse for a whole 16 x 16 block: A[i] = rows 0..7 of columns i,
+/* The inverse for a whole 16 x 16 block blk (to columns x0..x0+15): A[i] = rows 0..7 of columns i,
    i + 8, B[i] rows 8..15; transposed, A[k] is row k, B[k] row k + 8. */
-static void pc__tile_out16(const uint16_t *t, int x0, uint16_t *const *rows, int nrows)
+static void pc__tile_out16(const uint16_t *blk, int x0, uint16_t *const *rows, int nrows)
 {
-    const uint16_t *blk = t + (size_t)x0 * PC__BT;
     __m256i A[8], B[8];
     int j;
     for (j = 0; j < 8; j++) {
@@ -947,6 +946,59 @@ static void pc__tile_out16(const uint16_t *t, int x0, uint16_t *const *rows, int
     pc__tr8x2(B);
     for (j = 0; j < nrows; j++)
         _mm256_storeu_si256((__m256i *)(void *)(rows[j] + x0), j < 8 ? A[j] : B[j - 8]);
+}
+#elif defined(__SSE2__) && !defined(PANELCUT_NO_SIMD)
+/* x86 without AVX2 (SSE2 is part of x86-64): the 16 x 16 block as four
+   8 x 8 ones, each transposed by the same three rounds of unpacks. */
+#include <emmintrin.h>
+#define PC__GAUSS_TR16 1
+
+/* v[j] = row j of an 8 x 8 block; afterwards v[k] = column k. */
+static void pc__tr8(__m128i *v)
+{
+    __m128i a0 = _mm_unpacklo_epi16(v[0], v[1]), a1 = _mm_unpackhi_epi16(v[0], v[1]);
+    __m128i a2 = _mm_unpacklo_epi16(v[2], v[3]), a3 = _mm_unpackhi_epi16(v[2], v[3]);
+    __m128i a4 = _mm_unpacklo_epi16(v[4], v[5]), a5 = _mm_unpackhi_epi16(v[4], v[5]);
+    __m128i a6 = _mm_unpacklo_epi16(v[6], v[7]), a7 = _mm_unpackhi_epi16(v[6], v[7]);
+    __m128i b0 = _mm_unpacklo_epi32(a0, a2), b1 = _mm_unpackhi_epi32(a0, a2);
+    __m128i b2 = _mm_unpacklo_epi32(a1, a3), b3 = _mm_unpackhi_epi32(a1, a3);
+    __m128i b4 = _mm_unpacklo_epi32(a4, a6), b5 = _mm_unpackhi_epi32(a4, a6);
+    __m128i b6 = _mm_unpacklo_epi32(a5, a7), b7 = _mm_unpackhi_epi32(a5, a7);
+    v[0] = _mm_unpacklo_epi64(b0, b4); v[1] = _mm_unpackhi_epi64(b0, b4);
+    v[2] = _mm_unpacklo_epi64(b1, b5); v[3] = _mm_unpackhi_epi64(b1, b5);
+    v[4] = _mm_unpacklo_epi64(b2, b6); v[5] = _mm_unpackhi_epi64(b2, b6);
+    v[6] = _mm_unpacklo_epi64(b3, b7); v[7] = _mm_unpackhi_epi64(b3, b7);
+}
+
+/* As the AVX2 pc__tile_in16: columns x0..x0+15 of the rows to t (column x0
+   at t), sub-block (rows rb..rb+7, columns cb..cb+7) by sub-block. */
+static void pc__tile_in16(const void *const *rows, int is16, int x0, uint16_t *t)
+{
+    __m128i v[8];
+    const __m128i z = _mm_setzero_si128();
+    int rb, cb, j;
+    for (rb = 0; rb < PC__BT; rb += 8)
+        for (cb = 0; cb < PC__BT; cb += 8) {
+            for (j = 0; j < 8; j++)
+                v[j] = is16 ? _mm_loadu_si128((const __m128i *)(const void *)((const uint16_t *)rows[rb + j] + x0 + cb))
+                            : _mm_unpacklo_epi8(_mm_loadl_epi64((const __m128i *)(const void *)(
+                                                    (const unsigned char *)rows[rb + j] + x0 + cb)), z);
+            pc__tr8(v);
+            for (j = 0; j < 8; j++) _mm_storeu_si128((__m128i *)(void *)(t + (cb + j) * PC__BT + rb), v[j]);
+        }
+}
+
+/* As the AVX2 pc__tile_out16 (blk: the block's column 0). */
+static void pc__tile_out16(const uint16_t *blk, int x0, uint16_t *const *rows, int nrows)
+{
+    __m128i v[8];
+    int rb, cb, j;
+    for (rb = 0; rb < nrows; rb += 8)
+        for (cb = 0; cb < PC__BT; cb += 8) {
+            for (j = 0; j < 8; j++) v[j] = _mm_loadu_si128((const __m128i *)(const void *)(blk + (cb + j) * PC__BT + rb));
+            pc__tr8(v);
+            for (j = 0; j < 8 && rb + j < nrows; j++) _mm_storeu_si128((__m128i *)(void *)(rows[rb + j] + x0 + cb), v[j]);
+        }
 }
 #endif
 
@@ -1009,8 +1061,8 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
             orows[j] = v->ring + (size_t)((v->got + j) % v->L) * (size_t)w;
         }
         x = 0;
-#ifdef PC__GAUSS_AVX2
-        for (; x + PC__BT <= w; x += PC__BT) pc__tile_in16(rows, p->is16, x, ta);
+#ifdef PC__GAUSS_TR16
+        for (; x + PC__BT <= w; x += PC__BT) pc__tile_in16(rows, p->is16, x, ta + (size_t)x * PC__BT);
 #endif
         for (; x < w; x += PC__TCH) pc__tile_in(rows, p->is16, x, w - x < PC__TCH ? w - x : PC__TCH, ta);
         pc__box_tedge(ta, w, p->rad[0]);
@@ -1024,8 +1076,8 @@ static void pc__box_feed_src(pc__boxpipe *p, int upto)
         pc__box_tedge32(tc, w, p->rad[2]);
         pc__box_tpass_from32(tc, w, p->rad[2], tb);
         x = 0;
-#ifdef PC__GAUSS_AVX2
-        for (; x + PC__BT <= w; x += PC__BT) pc__tile_out16(tb, x, orows, n);
+#ifdef PC__GAUSS_TR16
+        for (; x + PC__BT <= w; x += PC__BT) pc__tile_out16(tb + (size_t)x * PC__BT, x, orows, n);
 #endif
         for (; x < w; x += PC__BT) pc__tile_out(tb, x, w - x < PC__BT ? w - x : PC__BT, orows, n);
         v->got += n;

@@ -169,10 +169,10 @@
      PANELCUT_MALLOC(n)    default allocation (malloc)
      PANELCUT_FREE(p)      default free (free)
      PANELCUT_MAX_SIDE     largest accepted image side, default 32767
-     PANELCUT_NO_SIMD      portable C only: no x86 intrinsics, also where the
-                           compiler targets AVX2 (where it does, the box
-                           Gaussian uses a few AVX2 kernels); the outputs are
-                           the same either way
+     PANELCUT_NO_SIMD      portable C only: no x86 intrinsics (otherwise, on
+                           x86, the box Gaussian's tile transposes use SSE2,
+                           or AVX2 when the compiler targets it, with one
+                           more AVX2 kernel); the outputs are the same
      PCDEF                 declaration prefix of every public function
                            (default extern; define as static, or as a DLL
                            export, to suit your build)

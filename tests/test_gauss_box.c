@@ -7,9 +7,10 @@
    one drops them, floor((s recip + 2^31) / 2^32)). The widths are the
    library's variance match (the same search as pc__box_radii, copied here).
    The outputs must be equal byte for byte, padded strides and in place
-   included. `make test` builds this program as the other tests and, on an
-   x86 host with AVX2, twice more with -mavx2: once with the intrinsic path
-   and once with PANELCUT_NO_SIMD (the portable one). */
+   included. `make test` builds this program as the other tests (on x86-64:
+   the SSE2 transposes) and, on an x86 host with AVX2, twice more with
+   -mavx2: once with the AVX2 path and once with PANELCUT_NO_SIMD (the
+   portable one). */
 #include "panelcut.h"
 #include "pc_test.h"
 #include <stdint.h>
@@ -158,7 +159,9 @@ static void run_sigmas(int is16)
             }
     NOTE("%s: %d size/kind/sigma cases (sigma 3..32, out of place and in place), %d differ", is16 ? "u16" : "u8", cmp, bad);
 #if defined(__AVX2__) && !defined(PANELCUT_NO_SIMD)
-    NOTE("built with AVX2: the intrinsic path");
+    NOTE("built with AVX2: the AVX2 path");
+#elif defined(__SSE2__) && !defined(PANELCUT_NO_SIMD)
+    NOTE("built with SSE2: the SSE2 transposes");
 #else
     NOTE("the portable path");
 #endif
