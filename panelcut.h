@@ -226,8 +226,10 @@
             edge kind on "no edge" and "border" too (clicks 10 px off a
             cut piece), print clipped by a cut edge no longer pulling the
             outline in; one extraction's steps on a caller's parallel for
-            (pc_extract_params.parallel, pc_hough_params.parallel); GVF at
-            half resolution for lines 6 px wide or more.
+            (pc_extract_params.parallel, pc_hough_params.parallel); GVF and
+            closed-dart votes at half resolution for lines 6 px wide or
+            more; the box Gaussian's tile transposes in SSE2/AVX2 registers
+            on x86 (PANELCUT_NO_SIMD: portable C only).
 
    License: MIT (see the end of this file).
 */
