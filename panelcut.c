@@ -5615,36 +5615,35 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
             pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
         }
     }
-    memset(&hp, 0, sizeof hp);
-    hp.theta_steps = 360;
-    hp.nms_theta = 3; hp.parallel = p->parallel;
-    if (w >= PC__HALF_LW) {
-        /* a wide line (as the GVF, pc__gvf_half): the votes of the mask
+    {   /* a wide line (as the GVF, pc__gvf_half): the votes of the mask
            at half resolution, a pixel of it set where any of its 2 x 2 is;
            the legs are fitted on the full-resolution ink below anyway */
-        int hw = (w + 1) / 2, b2 = (bw + 1) / 2, h2 = (bh + 1) / 2, x;
-        unsigned char *m2 = (unsigned char *)pc__alloc_n(m, (size_t)b2, (size_t)h2);
-        if (!m2) { st = PC_ERR_NOMEM; goto done; }
-        for (y = 0; y < h2; y++) {
-            const unsigned char *ra = mask + (size_t)(2 * y) * bw, *rb = 2 * y + 1 < bh ? ra + bw : ra;
-            unsigned char *o = m2 + (size_t)y * b2;
-            for (x = 0; x < bw / 2; x++) o[x] = (unsigned char)(ra[2 * x] | ra[2 * x + 1] | rb[2 * x] | rb[2 * x + 1]);
-            if (bw & 1) o[x] = (unsigned char)(ra[2 * x] | rb[2 * x]);
+        int half = w >= PC__HALF_LW, vw = half ? (w + 1) / 2 : w;
+        int hbw = half ? (bw + 1) / 2 : bw, hbh = half ? (bh + 1) / 2 : bh, x;
+        unsigned char *m2 = NULL;
+        pc_allocator ma = pc__mem_view(m);
+        if (half) {
+            m2 = (unsigned char *)pc__alloc_n(m, (size_t)hbw, (size_t)hbh);
+            if (!m2) { st = PC_ERR_NOMEM; goto done; }
+            for (y = 0; y < hbh; y++) {
+                const unsigned char *ra = mask + (size_t)(2 * y) * bw, *rb = 2 * y + 1 < bh ? ra + bw : ra;
+                unsigned char *o = m2 + (size_t)y * hbw;
+                for (x = 0; x < bw / 2; x++) o[x] = (unsigned char)(ra[2 * x] | ra[2 * x + 1] | rb[2 * x] | rb[2 * x + 1]);
+                if (bw & 1) o[x] = (unsigned char)(ra[2 * x] | rb[2 * x]);
+            }
         }
-        hp.min_votes = 24 * hw;
-        hp.nms_rho = hw + 2;
-        { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(m2, b2, h2, b2, NULL, 0, &hp, lines, 48, &nl, &ma); }
+        memset(&hp, 0, sizeof hp);
+        hp.theta_steps = 360;
+        hp.nms_theta = 3; hp.parallel = p->parallel;
+        hp.min_votes = 24 * vw > 60 ? 24 * vw : 60;
+        hp.nms_rho = vw + 2;
+        st = pc_hough_lines(half ? m2 : mask, hbw, hbh, hbw, NULL, 0, &hp, lines, 48, &nl, &ma);
         pc__free(m, m2);
         if (st != PC_OK) goto done;
-        for (i = 0; i < nl; i++) {   /* x = 2 x' + 1/2: rho = 2 rho' + (cos + sin) / 2 */
+        for (i = 0; half && i < nl; i++) {   /* x = 2 x' + 1/2: rho = 2 rho' + (cos + sin) / 2 */
             pc_real deg = PC__MUL(lines[i].theta, PC_RQ(18000000, 314159));
             lines[i].rho = 2 * lines[i].rho + (pc__cos_deg(deg) + pc__cos_deg(PC_RI(90) - deg)) / 2;
         }
-    } else {
-        hp.min_votes = 24 * w > 60 ? 24 * w : 60;
-        hp.nms_rho = w + 2;
-        { pc_allocator ma = pc__mem_view(m); st = pc_hough_lines(mask, bw, bh, bw, NULL, 0, &hp, lines, 48, &nl, &ma); }
-        if (st != PC_OK) goto done;
     }
     for (i = 0; i < nl && !*found; i++)
         for (j = i + 1; j < nl && !*found; j++) {
@@ -7052,50 +7051,59 @@ static pc_status pc__contour_band(pc__mem *m, const pc_point *pts, int n, int rx
     return st;
 }
 
+/* Stage 2: the band of the rough contour pts in the region (rx, ry, rw,
+   rh) of r's grey, the edge map on it, and the GVF field (Eqs. 4-5) in the
+   band's layout u, v; f lives only as long as the iteration. */
+static pc_status pc__gvf_stage(pc__mem *m, const pc__rough *r, const pc_point *pts, int rx, int ry, int rw, int rh,
+                               pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
+{
+    pc_real *f;
+    pc_status st = pc__contour_band(m, pts, r->n, rx, ry, rw, rh, pc__region_margin(r->line_w), band);
+    if (st != PC_OK) return st;
+    f = (pc_real *)pc__alloc_n(m, band->nd, sizeof *f);
+    *u = (pc_real *)pc__alloc_n(m, band->nd, sizeof **u);
+    *v = (pc_real *)pc__alloc_n(m, band->nd, sizeof **v);
+    if (!f || !*u || !*v) st = PC_ERR_NOMEM;
+    if (st == PC_OK) st = pc__edge_map(m, r, rx, ry, rw, rh, band, f);
+    if (p->gvf_iterations == 0) p->gvf_iterations = 20 + 6 * pc_r_round(r->line_w);
+    if (st == PC_OK) st = pc__gvf_band(m, band, f, p->gvf_mu, p->gvf_iterations, *u, *v, p);
+    pc__free(m, f);
+    return st;
+}
+
 /* Stage 2 at half resolution, for a line PC__HALF_LW px wide or more (a
-   300-dpi scan): the GVF's band, edge map and field on the region's grey
-   averaged over 2 x 2 px, where the stroke is still 3 px wide or more.
-   Four times fewer cells, and the same reach in image px with fewer
-   iterations; the snake samples this field (pc__snake_run's half) and the
-   refinement after it works at full resolution. u, v: the band's layout. */
+   300-dpi scan): pc__gvf_stage on the region's grey averaged over 2 x 2
+   px, where the stroke is still 3 px wide or more. Four times fewer
+   cells, and the same reach in image px with fewer iterations; the snake
+   samples this field (pc__snake_run's half) and the refinement after it
+   works at full resolution. u, v: the band's layout. */
 static pc_status pc__gvf_half(pc__mem *m, const pc__rough *r, int rx, int ry, int rw, int rh,
                               pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
 {
     int w2 = (rw + 1) / 2, h2 = (rh + 1) / 2, x, y, i;
     unsigned char *g2 = (unsigned char *)pc__alloc_n(m, (size_t)w2, (size_t)h2);
     pc_point *pts = (pc_point *)pc__alloc_n(m, (size_t)r->n, sizeof *pts);
-    pc_real *f = NULL;
     pc__rough r2;
-    pc_status st;
-    if (!g2 || !pts) { st = PC_ERR_NOMEM; goto done; }
-    for (y = 0; y < h2; y++) {
-        const unsigned char *a = r->gs + (size_t)(ry - r->y0 + 2 * y) * r->w + (rx - r->x0);
-        const unsigned char *b = 2 * y + 1 < rh ? a + r->w : a;
-        for (x = 0; x < w2; x++) {
-            int x1 = 2 * x + 1 < rw ? 2 * x + 1 : 2 * x;
-            g2[(size_t)y * w2 + x] = (unsigned char)((a[2 * x] + a[x1] + b[2 * x] + b[x1] + 2) >> 2);
+    pc_status st = PC_ERR_NOMEM;
+    if (g2 && pts) {
+        for (y = 0; y < h2; y++) {
+            const unsigned char *a = r->gs + (size_t)(ry - r->y0 + 2 * y) * r->w + (rx - r->x0);
+            const unsigned char *b = 2 * y + 1 < rh ? a + r->w : a;
+            for (x = 0; x < w2; x++) {
+                int x1 = 2 * x + 1 < rw ? 2 * x + 1 : 2 * x;
+                g2[(size_t)y * w2 + x] = (unsigned char)((a[2 * x] + a[x1] + b[2 * x] + b[x1] + 2) >> 2);
+            }
         }
+        for (i = 0; i < r->n; i++) {
+            pts[i].x = (r->pts[i].x - PC_RI(rx) - PC_RQ(1, 2)) / 2;
+            pts[i].y = (r->pts[i].y - PC_RI(ry) - PC_RQ(1, 2)) / 2;
+        }
+        r2 = *r;
+        r2.gs = g2; r2.w = w2; r2.h = h2; r2.x0 = 0; r2.y0 = 0;
+        r2.line_w = r->line_w / 2;
+        r2.pts = NULL;
+        st = pc__gvf_stage(m, &r2, pts, 0, 0, w2, h2, p, band, u, v);
     }
-    for (i = 0; i < r->n; i++) {
-        pts[i].x = (r->pts[i].x - PC_RI(rx) - PC_RQ(1, 2)) / 2;
-        pts[i].y = (r->pts[i].y - PC_RI(ry) - PC_RQ(1, 2)) / 2;
-    }
-    r2 = *r;
-    r2.gs = g2; r2.w = w2; r2.h = h2; r2.x0 = 0; r2.y0 = 0;
-    r2.line_w = r->line_w / 2;
-    r2.pts = NULL;
-    st = pc__contour_band(m, pts, r->n, 0, 0, w2, h2, pc__region_margin(r2.line_w), band);
-    if (st != PC_OK) goto done;
-    f = (pc_real *)pc__alloc_n(m, band->nd, sizeof *f);
-    *u = (pc_real *)pc__alloc_n(m, band->nd, sizeof **u);
-    *v = (pc_real *)pc__alloc_n(m, band->nd, sizeof **v);
-    if (!f || !*u || !*v) { st = PC_ERR_NOMEM; goto done; }
-    st = pc__edge_map(m, &r2, 0, 0, w2, h2, band, f);
-    if (st != PC_OK) goto done;
-    if (p->gvf_iterations == 0) p->gvf_iterations = 20 + 6 * pc_r_round(r2.line_w);
-    st = pc__gvf_band(m, band, f, p->gvf_mu, p->gvf_iterations, *u, *v, p);
-done:
-    pc__free(m, f);
     pc__free(m, pts);
     pc__free(m, g2);
     return st;
@@ -7210,8 +7218,8 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     pc_status st;
     unsigned char *greybuf = NULL;
     const unsigned char *grey;
-    int gstride, W, H, rx, ry, rw, rh, margin, half;
-    pc_real *f = NULL, *u = NULL, *v = NULL;
+    int gstride, W, H, rx, ry, rw, rh, half;
+    pc_real *u = NULL, *v = NULL;
     pc_contour c;
     pc__cornerset cs;
     pc__img im;
@@ -7259,24 +7267,9 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     if ((st = pc__progress(&p, PC_STAGE_GVF, 0, 1)) != PC_OK) goto fail;
     rx = out->diag.region_x; ry = out->diag.region_y; rw = out->diag.region_w; rh = out->diag.region_h;
     half = r.kind == PC_EDGE_LINE && pc_r_round(r.line_w) >= PC__HALF_LW && rw >= 64 && rh >= 64;
-    if (half) {
-        st = pc__gvf_half(&m, &r, rx, ry, rw, rh, &p, &band, &u, &v);
-        if (st != PC_OK) goto fail;
-    } else {
-        margin = pc__region_margin(r.line_w);
-        st = pc__contour_band(&m, r.pts, r.n, rx, ry, rw, rh, margin, &band);
-        if (st != PC_OK) goto fail;
-        f = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *f);
-        u = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *u);
-        v = (pc_real *)pc__alloc_n(&m, band.nd, sizeof *v);
-        if (!f || !u || !v) { st = PC_ERR_NOMEM; goto fail; }
-        st = pc__edge_map(&m, &r, rx, ry, rw, rh, &band, f);
-        if (st != PC_OK) goto fail;
-        if (p.gvf_iterations == 0) p.gvf_iterations = 20 + 6 * pc_r_round(r.line_w);
-        st = pc__gvf_band(&m, &band, f, p.gvf_mu, p.gvf_iterations, u, v, &p);
-        if (st != PC_OK) goto fail;
-        pc__free(&m, f); f = NULL;
-    }
+    st = half ? pc__gvf_half(&m, &r, rx, ry, rw, rh, &p, &band, &u, &v)
+              : pc__gvf_stage(&m, &r, r.pts, rx, ry, rw, rh, &p, &band, &u, &v);
+    if (st != PC_OK) goto fail;
     out->diag.gvf_iterations = p.gvf_iterations;
 
     /* Stage 3: snake */
@@ -7336,7 +7329,6 @@ fail:
     pc__free(&m, c.pts);
     pc__free(&m, v);
     pc__free(&m, u);
-    pc__free(&m, f);
     pc__band_free(&m, &band);
     pc__rough_free(&m, &r);
     pc__free(&m, greybuf);
