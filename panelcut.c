@@ -4085,7 +4085,7 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
     pc_real prof[PC__PROFILE_KEEP];
     pc_real step = PC_RQ(1, 4);
     pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
-    pc_real c = 0, peak = 0, t, pmin = pmin0;
+    pc_real c = 0, peak = 0, t, pmin = pmin0, cn;
     int it;
     *q = p[i];
     if (nrm.x == 0 && nrm.y == 0) return 0;
@@ -4123,7 +4123,14 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
             sw += d; st += PC__MUL(d, t);
         }
         if (sw <= 0) break;
-        c = PC__DIV(st, sw);
+        cn = PC__DIV(st, sw);
+        /* the fourth round only where the third still moved the centroid
+           by 1/256 px or more (3 points in 100 at 60 dpi, 3 in 1000 at 300). Ending
+           after the second left the dev set's accuracy as it was but parted
+           the fixed and float builds by 1.5 px where label letters touch a
+           line (a bump removed in one build only) */
+        if (it > 1 && pc_r_abs(cn - c) < PC_RQ(1, 256)) { c = cn; break; }
+        c = cn;
     }
     if (im->kind != PC_EDGE_LINE) {   /* fill: no step in the point's place (see pmin0) */
         if (c > reach) c = reach;
