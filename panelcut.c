@@ -3165,18 +3165,21 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
            eats into the region; closing bridges such bites */
         if (r->kind == PC_EDGE_FILL) pc__close_mask(lab, dist, crow, w, h, PC__FILL_CLOSE);
         pc__open_region(lab, dist, crow, (unsigned char *)(void *)stack, w, h, ro);
-        /* keep the largest piece (each flood turns its piece's 1s to 2s,
-           so the next piece starts at the next 1) */
+        /* keep the largest piece: each flood turns its piece's 1s to 3s
+           (so the next piece starts at the next 1), and a piece that is
+           not the largest so far, or no longer is, to 2s; the largest is
+           flooded once. Its seed is its first pixel in raster order, where
+           the trace starts. */
         for (k = (size_t)pc__find_u8(lab, 0, (int)n, 1); k < n; k = (size_t)pc__find_u8(lab, (int)k + 1, (int)n, 1)) {
-            area = pc__flood8(lab, w, h, (int)k, 1, 2, stack, &touch);
-            if (area > best_area) { best_area = area; best = (int)k; }
+            area = pc__flood8(lab, w, h, (int)k, 1, 3, stack, &touch);
+            if (area > best_area) {
+                if (best >= 0) pc__flood8(lab, w, h, best, 3, 2, stack, &touch);
+                best_area = area; best = (int)k;
+            } else pc__flood8(lab, w, h, (int)k, 3, 2, stack, &touch);
         }
         if (best < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
-        pc__flood8(lab, w, h, best, 2, 1, stack, &touch);
-        for (k = 0; k < n; k++) lab[k] = (unsigned char)(lab[k] == 2 ? 0 : lab[k]);
-        k = (size_t)pc__find_u8(lab, 0, (int)n, 1);
-        best_seed = k < n ? (int)k : -1;
-        if (best_seed < 0) { st = PC_ERR_OPEN_TRACE; goto done; }
+        for (k = 0; k < n; k++) lab[k] = (unsigned char)(lab[k] == 3);
+        best_seed = best;
     }
 
     /* Moore trace of the region's outer boundary from its first raster pixel */
