@@ -3899,30 +3899,41 @@ static void pc__penta_free(pc__mem *m, pc__penta *P)
 }
 
 /* Solves L L^T x = b in place (b becomes x). */
-static void pc__penta_solve(const pc__penta *P, pc_real *b)
+/* Solves with the factors of pc__penta_factor for the x and the y right
+   sides together (b, c: overwritten), each with the same operations as a
+   solve of its own; the two recurrences interleaved keep two divisions in
+   flight instead of one. */
+static void pc__penta_solve(const pc__penta *P, pc_real *b, pc_real *c)
 {
     int n = P->n, i, k;
     for (i = 0; i < n - 2; i++) {
-        pc_real acc = b[i];
-        if (i >= 1) acc -= PC__MUL(P->l1[i], b[i - 1]);
-        if (i >= 2) acc -= PC__MUL(P->l2[i], b[i - 2]);
+        pc_real acc = b[i], acd = c[i];
+        if (i >= 1) { acc -= PC__MUL(P->l1[i], b[i - 1]); acd -= PC__MUL(P->l1[i], c[i - 1]); }
+        if (i >= 2) { acc -= PC__MUL(P->l2[i], b[i - 2]); acd -= PC__MUL(P->l2[i], c[i - 2]); }
         b[i] = PC__DIV(acc, P->l0[i]);
+        c[i] = PC__DIV(acd, P->l0[i]);
     }
     for (i = n - 2; i < n; i++) {
         const pc_real *row = i == n - 2 ? P->r1 : P->r2;
-        pc_real acc = b[i];
-        for (k = 0; k < i; k++) acc -= PC__MUL(row[k], b[k]);
+        pc_real acc = b[i], acd = c[i];
+        for (k = 0; k < i; k++) { acc -= PC__MUL(row[k], b[k]); acd -= PC__MUL(row[k], c[k]); }
         b[i] = PC__DIV(acc, row[i]);
+        c[i] = PC__DIV(acd, row[i]);
     }
     b[n - 1] = PC__DIV(b[n - 1], P->r2[n - 1]);
+    c[n - 1] = PC__DIV(c[n - 1], P->r2[n - 1]);
     b[n - 2] = PC__DIV(b[n - 2] - PC__MUL(P->r2[n - 2], b[n - 1]), P->r1[n - 2]);
+    c[n - 2] = PC__DIV(c[n - 2] - PC__MUL(P->r2[n - 2], c[n - 1]), P->r1[n - 2]);
     for (i = n - 3; i >= 0; i--) {
-        pc_real acc = b[i];
-        if (i + 1 < n - 2) acc -= PC__MUL(P->l1[i + 1], b[i + 1]);
-        if (i + 2 < n - 2) acc -= PC__MUL(P->l2[i + 2], b[i + 2]);
+        pc_real acc = b[i], acd = c[i];
+        if (i + 1 < n - 2) { acc -= PC__MUL(P->l1[i + 1], b[i + 1]); acd -= PC__MUL(P->l1[i + 1], c[i + 1]); }
+        if (i + 2 < n - 2) { acc -= PC__MUL(P->l2[i + 2], b[i + 2]); acd -= PC__MUL(P->l2[i + 2], c[i + 2]); }
         acc -= PC__MUL(P->r1[i], b[n - 2]);
+        acd -= PC__MUL(P->r1[i], c[n - 2]);
         acc -= PC__MUL(P->r2[i], b[n - 1]);
+        acd -= PC__MUL(P->r2[i], c[n - 1]);
         b[i] = PC__DIV(acc, P->l0[i]);
+        c[i] = PC__DIV(acd, P->l0[i]);
     }
 }
 
@@ -4000,8 +4011,7 @@ static pc_status pc__snake_run(pc__mem *mp, pc_contour *c, const pc_real *u, con
             bx[i] = PC__MUL(s.kappa, su) - pc__penta_apply_x(c->pts, n, i, s.alpha, s.beta, 0);
             by[i] = PC__MUL(s.kappa, sv) - pc__penta_apply_x(c->pts, n, i, s.alpha, s.beta, 1);
         }
-        pc__penta_solve(&P, bx);
-        pc__penta_solve(&P, by);
+        pc__penta_solve(&P, bx, by);
         motion = 0;
         for (i = 0; i < n; i++) {
             pc_real dx = pc_r_abs(bx[i]), dy = pc_r_abs(by[i]);
