@@ -2604,18 +2604,12 @@ static int pc__find_u8(const unsigned char *r, int i, int end, unsigned char v)
     return i;
 }
 
-/* Entries of the floods' stack for a w x h plane: a run a push, at most
-   (w + 1) / 2 runs a row (2 bytes a pixel where a pixel each was 4). */
-static size_t pc__flood_stack(int w, int h) { return (size_t)h * (size_t)((w + 1) / 2); }
-
 /* 8-connected flood of mask value `from` pixels from seed, writing `to`.
    Returns the count; *touch set when the region reaches the window edge.
    Scanline form: a run is filled when found and its start index pushed;
    popped, its extent is the run of `to` there (to-pixels beside it are of
    the same component), and the rows above and below are scanned one pixel
-   beyond it. At most one push per run: a run filled is a whole run of
-   `from` pixels, apart from the next by one pixel at least, so stack needs
-   h (w + 1) / 2 entries (pc__flood_stack). */
+   beyond it. At most one push per run, so stack (w*h entries) suffices. */
 static size_t pc__flood8(unsigned char *lab, int w, int h, int seed, unsigned char from,
                          unsigned char to, int32_t *stack, int *touch)
 {
@@ -2681,9 +2675,9 @@ static int pc__outside_run(unsigned char *row, int w, int y, int x, unsigned cha
     return sp;
 }
 
-/* Scanline flood: one stack entry per run (runs are apart by a stop pixel
-   at least, so h (w + 1) / 2 entries hold them: pc__flood_stack), the same
-   pixels and labels as a pixel-by-pixel 4-connected flood. */
+/* Scanline flood: one stack entry per run (at most one per pixel: the
+   caller's stack of w h entries holds them), the same pixels and labels as
+   a pixel-by-pixel 4-connected flood. */
 static void pc__flood_outside(unsigned char *lab, int w, int h, unsigned char stop, int32_t *stack)
 {
     int sp = 0, x, y;
@@ -3058,10 +3052,9 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
         if (med - mn < 24) { st = PC_ERR_NO_EDGE; goto done; }
         thr = (med + mn + 1) / 2;
     }
-    /* the work buffers: window (or crop) size; the floods' stack also
-       holds pc__open_region's frame flags (n bytes) */
+    /* the work buffers: window (or crop) size */
     lab = (unsigned char *)pc__alloc(m, n);
-    stack = (int32_t *)pc__alloc_n(m, pc__flood_stack(w, h), sizeof *stack);
+    stack = (int32_t *)pc__alloc_n(m, n, sizeof *stack);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)w, sizeof *crow);
     if (!lab || !stack || !crow) { st = PC_ERR_NOMEM; goto done; }
     /* dist: the chamfer's 16-bit plane, only for a line over 41 px wide
@@ -7571,10 +7564,10 @@ PCDEF pc_status pc_extract_workspace_size(int w, int h, const pc_extract_params 
     *bytes = 0;
     if (w < 1 || h < 1 || w > PC_MAX_SIDE || h > PC_MAX_SIDE) return PC_ERR_SIZE;
     px = (size_t)w * h;
-    /* grey copy 1 + window (gs 1, labels 1, flood stack 2, dist 2 for
-       lines over 41 px, trace 8) + region (f, u, v 12; GVF temporaries 20;
-       blur 1+2) per pixel, plus contour work */
-    per = 1 + 14 + 35;
+    /* grey copy 1 + window (gs 1, labels 1, stack 4, dist 2 for lines over
+       41 px, trace 8) + region (f, u, v 12; GVF temporaries 20; blur 1+2)
+       per pixel, plus contour work */
+    per = 1 + 16 + 35;
     if (px > ((size_t)-1 - 65536) / per / 2) return PC_ERR_SIZE;
     *bytes = px * per + (size_t)(w + h) * 4096 + 65536;
     return PC_OK;

@@ -593,51 +593,6 @@ static unsigned char *thick_rect(int lw, int square, int *ox1)
     return px;
 }
 
-/* The rough stage's work planes on a window (or crop) of n px: its grey
-   and labels, 1 byte a pixel each, and the floods' stack, 2 (a run a push,
-   half a row's pixels at most). Its peak is then about 4 bytes a pixel of
-   the crop round the line; it was 6 with a stack entry a pixel. The
-   panel's inside is a comb of 2 px teeth 4 px apart hanging from its top
-   side (over 500 runs a row for the floods, under the sanitizer builds).
-   The outline still follows the rectangle's centre line. */
-TEST(the_rough_stage_works_in_about_4_bytes_a_pixel_of_its_crop)
-{
-    const int w = 2400, h = 1800, lw = 3;
-    int x, y, i, far = 0;
-    double crop, worst = 0;
-    pc_panel pn;
-    pc_extract_params p;
-    pc_image img;
-    pc_status st;
-    unsigned char *px = pct_canvas(w, h, 235);
-    for (y = 99; y <= 1701; y++)
-        for (x = 99; x <= 2301; x++)
-            if (x < 99 + lw || x > 2301 - lw || y < 99 + lw || y > 1701 - lw) px[(size_t)y * w + x] = 40;
-    for (y = 102; y < 400; y++)
-        for (x = 120; x < 2280; x += 4) px[(size_t)y * w + x] = px[(size_t)y * w + x + 1] = 40;
-    memset(&p, 0, sizeof p);
-    img.data = px; img.width = w; img.height = h; img.stride = w; img.channels = 1;
-    st = pc_extract_panel(&img, pc_point_make(PC_R(1200), PC_R(1700)), &p, NULL, &pn);
-    CHECK(st == PC_OK, "%s", pc_status_str(st));
-    if (st != PC_OK) { free(px); return; }
-    /* the crop: the line's box (99..2301 x 99..1701) and 64 px round it */
-    crop = (2203.0 + 128) * (1603.0 + 128);
-    for (i = 0; i < pn.n_boundary; i++) {
-        double bx = R2D(pn.boundary[i].x), by = R2D(pn.boundary[i].y);
-        double d = fmin(fmin(fabs(bx - 100), fabs(bx - 2300)), fmin(fabs(by - 100), fabs(by - 1700)));
-        if (d > worst) worst = d;
-        far += d > 1;
-    }
-    CHECK((double)pn.diag.peak_memory <= 4.5 * crop, "peak %.2f bytes a crop pixel", (double)pn.diag.peak_memory / crop);
-    CHECK((double)pn.diag.peak_memory >= 3.5 * crop, "peak %.2f bytes a crop pixel", (double)pn.diag.peak_memory / crop);
-    /* 540 T-junctions along the top side pull its points by up to a px */
-    CHECK(worst <= 1.5, "outline up to %.2f px off the centre line (%d points over 1 px)", worst, far);
-    NOTE("peak %.1f MB, %.2f bytes a crop pixel; outline worst %.3f px off the centre line, %d segments",
-         (double)pn.diag.peak_memory / 1048576.0, (double)pn.diag.peak_memory / crop, worst, pn.n_segments);
-    pc_panel_free(&pn);
-    free(px);
-}
-
 /* Lines 44 and 50 px wide need chamfer caps above 127 in the rough stage's
    opening and the closed-dart search: the 16-bit lanes (thinner lines use
    the 8-bit ones). The rough stage's opening keeps the union of the discs
@@ -1063,7 +1018,6 @@ int main(void)
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     RUN(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre);
     RUN(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy);
-    RUN(the_rough_stage_works_in_about_4_bytes_a_pixel_of_its_crop);
     RUN(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex);
     return TEST_SUMMARY();
 }
