@@ -229,7 +229,9 @@
             (pc_extract_params.parallel, pc_hough_params.parallel); GVF and
             closed-dart votes at half resolution for lines 6 px wide or
             more; the box Gaussian's tile transposes in SSE2/AVX2 registers
-            on x86 (PANELCUT_NO_SIMD: portable C only).
+            on x86 (PANELCUT_NO_SIMD: portable C only); the refinement's
+            centroid ends after three rounds where the third moved it
+            under 1/256 px, the snake's x and y solves in one pass.
 
    License: MIT (see the end of this file).
 */
