@@ -3891,11 +3891,9 @@ static void pc__penta_free(pc__mem *m, pc__penta *P)
     memset(P, 0, sizeof *P);
 }
 
-/* Solves L L^T x = b in place (b becomes x). */
-/* Solves with the factors of pc__penta_factor for the x and the y right
-   sides together (b, c: overwritten), each with the same operations as a
-   solve of its own; the two recurrences interleaved keep two divisions in
-   flight instead of one. */
+/* Solves L L^T x = b and L L^T y = c in place (b becomes x, c becomes y),
+   each with the same operations as a solve of its own: the two recurrences
+   interleaved keep two divisions in flight instead of one. */
 static void pc__penta_solve(const pc__penta *P, pc_real *b, pc_real *c)
 {
     int n = P->n, i, k;
@@ -4138,10 +4136,10 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
         if (sw <= 0) break;
         cn = PC__DIV(st, sw);
         /* the fourth round only where the third still moved the centroid
-           by 1/256 px or more (3 points in 100 at 60 dpi, 3 in 1000 at 300). Ending
-           after the second left the dev set's accuracy as it was but parted
-           the fixed and float builds by 1.5 px where label letters touch a
-           line (a bump removed in one build only) */
+           by 1/256 px or more (3 points in 100 at 60 dpi, 3 in 1000 at
+           300). Ending after the second left the dev set's accuracy as it
+           was but parted the fixed and float builds by 1.5 px where label
+           letters touch a line (a bump removed in one build only) */
         if (it > 1 && pc_r_abs(cn - c) < PC_RQ(1, 256)) { c = cn; break; }
         c = cn;
     }
