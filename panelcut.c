@@ -6032,6 +6032,8 @@ static pc__w pc__w_div(pc__w a, pc__w b)
     }
     return pc__w_sat((q << 32) | f, neg);
 }
+/* a / b where the caller drops the result when b is 0 */
+static pc__w pc__w_quot(pc__w a, pc__w b) { return pc__w_div(a, b); }
 /* a * 2^k (k may be negative) */
 static pc__w pc__w_ldexp(pc__w a, int k)
 {
@@ -6057,6 +6059,9 @@ static pc__w pc__w_q(int32_t num, int32_t den) { return (pc__w)num / (pc__w)den;
 static pc__w pc__w_mul(pc__w a, pc__w b) { return a * b; }
 static pc__w pc__w_div(pc__w a, pc__w b)
 { return b != 0.0f ? a / b : (a > 0 ? PC__W_MAX : a < 0 ? -PC__W_MAX : 0.0f); }
+/* a / b where the caller drops the result when b is 0: no branch, so that
+   loops calling it vectorise */
+static pc__w pc__w_quot(pc__w a, pc__w b) { return a / b; }
 static pc__w pc__w_ldexp(pc__w a, int k) { return ldexpf(a, k); }
 static pc__w pc__w_hypot(pc__w a, pc__w b) { return sqrtf(a * a + b * b); }
 #endif
@@ -6073,7 +6078,7 @@ static pc__w pc__wp_dot(pc__wp a, pc__wp b) { return pc__w_mul(a.x, b.x) + pc__w
 static pc__w pc__wp_len(pc__wp a) { return pc__w_hypot(a.x, a.y); }
 
 /* Point, first and second derivative of the cubic c at t. */
-static void pc__bz_eval(const pc__wp *c, pc__w t, pc__wp *p, pc__wp *d1, pc__wp *d2)
+static inline void pc__bz_eval(const pc__wp *c, pc__w t, pc__wp *p, pc__wp *d1, pc__wp *d2)
 {
     pc__w u = PC__W_ONE - t, uu = pc__w_mul(u, u), tt = pc__w_mul(t, t), tu = pc__w_mul(t, u);
     pc__w b0 = pc__w_mul(uu, u), b1 = 3 * pc__w_mul(uu, t), b2 = 3 * pc__w_mul(tu, t);
@@ -6245,6 +6250,42 @@ static void pc__bz_solve(const pc__wp *z, const pc__w *t, int m, const pc__wp *t
     c[2] = pc__wp_make(p3.x + d2.x, p3.y + d2.y);
 }
 
+/* Step f's re-parameterisation: two Newton steps on |B(t) - z|^2
+   (Schneider) for each interior point z[1..m-2], then the curve's
+   derivative there (dv, for the next round's pc__bz_tdm) and the offset
+   B(t) - z (dz). A step with a non-positive denominator leaves t as it is,
+   and so does every later one (the same t gives the same denominator):
+   the points need no branch and the loop vectorises. */
+static inline pc__w pc__bz_newton_step(const pc__wp *c, pc__wp zi, pc__w ti)
+{
+    pc__wp p, d1, d2, o;
+    pc__w num, den, tn;
+    int lo, hi, bad;
+    pc__bz_eval(c, ti, &p, &d1, &d2);
+    o = pc__wp_sub(p, zi);
+    num = pc__wp_dot(o, d1);
+    den = pc__wp_dot(d1, d1) + pc__wp_dot(o, d2);
+    tn = ti - pc__w_quot(num, den);
+    lo = tn < 0; hi = tn > PC__W_ONE; bad = den <= 0;
+    tn = hi ? PC__W_ONE : tn;  /* every test before any choice (an ordered
+                                   comparison under a condition could trap,
+                                   which would block vectorisation) */
+    tn = lo ? 0 : tn;
+    return bad ? ti : tn;
+}
+static void pc__bz_newton(const pc__wp *c, const pc__wp *PC__RESTRICT z, int m, pc__w *PC__RESTRICT t,
+                          pc__wp *PC__RESTRICT dv, pc__wp *PC__RESTRICT dz)
+{
+    int i, it;
+    for (it = 0; it < 2; it++) /* a step a pass: nothing in one pass waits on a choice */
+        for (i = 1; i < m - 1; i++) t[i] = pc__bz_newton_step(c, z[i], t[i]);
+    for (i = 1; i < m - 1; i++) {
+        pc__wp p;
+        pc__bz_eval(c, t[i], &p, &dv[i], NULL);
+        dz[i] = pc__wp_sub(p, z[i]);
+    }
+}
+
 typedef struct pc__bzfit {
     const pc_point *q; /* the closed polyline, no duplicates */
     int n;
@@ -6252,6 +6293,7 @@ typedef struct pc__bzfit {
     pc__w *t;          /* work: n + 1 parameters */
     pc__wp *z;         /* work: n + 1 local points */
     pc__wp *d;         /* work: n + 1 derivatives of the current curve at t */
+    pc__wp *e;         /* work: n + 1 offsets from the points to the curve */
     pc__w *tk;         /* n: the parameters of each point in the fit its
                           segment kept (pc__bz_keep_t), for polishing */
 } pc__bzfit;
@@ -6313,23 +6355,11 @@ static void pc__bz_fit_seg(const pc__bzfit *f, int s, int m, const pc__wp *tan0,
     t[m - 1] = PC__W_ONE;
     for (; r < PC__BZ_ROUNDS && stall < 3; r++) {
         pc__w e = 0, sum = 0;
-        int wi = -1, it;
+        int wi = -1;
         pc__bz_solve(z, t, m, tan0, tan3, ext, r > 0, dv, c);
+        pc__bz_newton(c, z, m, t, dv, f->e);
         for (i = 1; i < m - 1; i++) {
-            pc__wp p, d1, d2, dz;
-            pc__w num, den, d;
-            /* Newton steps on |B(t) - z|^2 (Schneider) */
-            for (it = 0; it < 2; it++) {
-                pc__bz_eval(c, t[i], &p, &d1, &d2);
-                dz = pc__wp_sub(p, z[i]);
-                num = pc__wp_dot(dz, d1);
-                den = pc__wp_dot(d1, d1) + pc__wp_dot(dz, d2);
-                if (den <= 0) break;
-                den = t[i] - pc__w_div(num, den);
-                t[i] = den < 0 ? 0 : den > PC__W_ONE ? PC__W_ONE : den;
-            }
-            pc__bz_eval(c, t[i], &p, &dv[i], NULL); /* dv: for the next round's pc__bz_tdm */
-            d = pc__wp_len(pc__wp_sub(p, z[i]));
+            pc__w d = pc__wp_len(f->e[i]);
             sum += d;
             if (d > e) { e = d; wi = i; }
         }
@@ -6503,7 +6533,7 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
 
     mem = pc__mem_make(a, 0);
     f.arc = f.t = f.tk = NULL;
-    f.z = f.d = NULL;
+    f.z = f.d = f.e = NULL;
     q = (pc_point *)pc__alloc_n(&mem, (size_t)n, sizeof *q);
     map = (int *)pc__alloc_n(&mem, (size_t)n, sizeof *map);
     mark = (unsigned char *)pc__alloc_n(&mem, (size_t)n, 1);
@@ -6512,8 +6542,9 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     f.t = (pc__w *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.t);
     f.z = (pc__wp *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.z);
     f.d = (pc__wp *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.d);
+    f.e = (pc__wp *)pc__alloc_n(&mem, (size_t)n + 1, sizeof *f.e);
     f.tk = (pc__w *)pc__alloc_n(&mem, (size_t)n, sizeof *f.tk);
-    if (!q || !map || !mark || !b || !f.arc || !f.t || !f.z || !f.d || !f.tk) { st = PC_ERR_NOMEM; goto done; }
+    if (!q || !map || !mark || !b || !f.arc || !f.t || !f.z || !f.d || !f.e || !f.tk) { st = PC_ERR_NOMEM; goto done; }
 
     /* duplicate points out (the first is not repeated at the end) */
     nq = 0;
@@ -6638,6 +6669,7 @@ PCDEF pc_status pc_bezier_fit(const pc_point *pts, int n, const int *breaks, int
     if (max_error) *max_error = pc__w_to_r(emax);
 done:
     pc__free(&mem, f.tk);
+    pc__free(&mem, f.e);
     pc__free(&mem, f.d);
     pc__free(&mem, f.z);
     pc__free(&mem, f.t);
