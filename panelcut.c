@@ -4091,10 +4091,9 @@ static pc_point pc__normal_at(const pc_point *p, int n, int i, int k)
    centroid's half window; pmin0: the weakest response taken. */
 #define PC__PROFILE_KEEP 256
 static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, pc_real reach, pc_real hw,
-                            pc_real pmin0, pc_point *q)
+                            pc_real pmin0, pc_real step, pc_point *q)
 {
     pc_real prof[PC__PROFILE_KEEP];
-    pc_real step = PC_RQ(1, 4);
     pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
     pc_real c = 0, peak = 0, t, pmin = pmin0, cn;
     int it;
@@ -4162,7 +4161,7 @@ typedef struct pc__refine_job {
     const pc_point *p;
     pc_point *tmp;
     int n, parts, moved[PC__PAR_PARTS];
-    pc_real reach, hw, pmin0;
+    pc_real reach, hw, pmin0, step;
 } pc__refine_job;
 
 static void pc__refine_part(void *ctx, int k)
@@ -4170,7 +4169,7 @@ static void pc__refine_part(void *ctx, int k)
     pc__refine_job *J = (pc__refine_job *)ctx;
     int i, e, moved = 0;
     pc__par_range(J->n, k, J->parts, &i, &e);
-    for (; i < e; i++) moved += pc__refine_point(J->im, J->p, J->n, i, J->reach, J->hw, J->pmin0, &J->tmp[i]);
+    for (; i < e; i++) moved += pc__refine_point(J->im, J->p, J->n, i, J->reach, J->hw, J->pmin0, J->step, &J->tmp[i]);
     J->moved[k] = moved;
 }
 
@@ -4185,6 +4184,10 @@ static int pc__refine_points(const pc__img *im, pc_point *p, int n, pc_real line
     pc_real hw = im->kind == PC_EDGE_LINE ? PC__MUL(line_w, PC_RQ(3, 4)) : PC_RQ(3, 2);
     if (hw < PC_RI(1)) hw = PC_RI(1);
     job.im = im; job.p = p; job.tmp = tmp; job.n = n; job.hw = hw;
+    /* the profile's step: 1/4 px, or 1/16 of a line wider than 4 px (the
+       centroid of a wide stroke needs no finer samples, and the cost per
+       point then stays that of a 4 px line) */
+    job.step = hw > PC_RI(3) ? hw / 12 : PC_RQ(1, 4);
     /* the weakest response taken: a drawn stroke's, or a cut edge's
        steepest step (fill mode; a photo's edge blurred over 3-4 px steps
        by a quarter of the contrast per px, and was left where the snake
