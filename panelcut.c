@@ -5149,6 +5149,9 @@ static pc_real pc__notch_score(const pc__img *im, const pc_point *z, int n, int 
 {
     pc_point t = pc__normal_at(z, n, k, 2), tg;
     pc_real r0 = PC__MUL(lw, PC_RQ(16, 10)), r1 = PC__MUL(lw, PC_RI(5)) + PC_RI(2), side[2][2];
+    /* the radii's step: 1/2 px, or 1/8 of a line wider than 4 px (as the
+       refinement's profile: the cost per point stays that of a 4 px line) */
+    pc_real rs = lw > PC_RI(4) ? lw / 8 : PC_RQ(1, 2);
     int j, s;
     if (t.x == 0 && t.y == 0) return 0;
     tg.x = t.y; tg.y = -t.x; /* the outline's direction (normal_at turns it by +90) */
@@ -5161,7 +5164,7 @@ static pc_real pc__notch_score(const pc__img *im, const pc_point *z, int n, int 
         pc_real c = PC__MUL(ray[j].x, tg.x) + PC__MUL(ray[j].y, tg.y), best = 0, bestr = r0, rr;
         pc_real on = PC__MUL(ray[j].x, t.x) + PC__MUL(ray[j].y, t.y);
         if (pc_r_abs(c) > PC_RQ(766, 1000)) continue; /* within 40 degrees of the outline */
-        for (rr = r0; rr <= r1; rr += PC_RQ(1, 2)) {
+        for (rr = r0; rr <= r1; rr += rs) {
             pc_real d = pc__profile(im, z[k], ray[j], rr);
             if (d > best) { best = d; bestr = rr; }
         }
