@@ -4470,16 +4470,25 @@ static pc_real pc__cos_at(const pc_point *p, int n, int i, int k, int *concave)
     return PC__DIV(PC__MUL(ax, bx) + PC__MUL(ay, by), PC__MUL(la, lb));
 }
 
-/* cos of an angle in degrees, by its Taylor series (no libm, both builds). */
+/* cos of an angle in degrees, by its Taylor series (no libm, both builds),
+   on the angle reduced to [0, 90] first (cos is even, 360-periodic and
+   cos(180 - a) = -cos a): up to x^12 the series is within 1e-8 there, but
+   0.95 off at 345 degrees, which once bent the notch search's rays. */
 static pc_real pc__cos_deg(pc_real deg)
 {
-    pc_real x = PC__MUL(deg, PC_RQ(31416, 1800000)), x2 = PC__MUL(x, x), term = PC_RI(1), sum = PC_RI(1);
-    int k;
+    pc_real a = pc_r_abs(deg), x, x2, term = PC_RI(1), sum = PC_RI(1);
+    int k, neg = 0;
+    if (a >= PC_RI(360)) a -= PC_RI(360) * pc_r_floor(PC__DIV(a, PC_RI(360)));
+    if (a < 0 || a >= PC_RI(360)) a = 0; /* beyond the real's precision */
+    if (a > PC_RI(180)) a = PC_RI(360) - a;
+    if (a > PC_RI(90)) { a = PC_RI(180) - a; neg = 1; }
+    x = PC__MUL(a, PC_RQ(31416, 1800000));
+    x2 = PC__MUL(x, x);
     for (k = 1; k <= 6; k++) {
         term = PC__DIV(PC__MUL(-term, x2), PC_RI((2 * k - 1) * (2 * k)));
         sum += term;
     }
-    return sum;
+    return neg ? -sum : sum;
 }
 
 /* Fits both sides of corner i over [k1, k2] points away; *x the meeting point,

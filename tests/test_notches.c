@@ -219,6 +219,72 @@ TEST(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click)
     CHECK(worst_area <= 0.001, "area off by %.4f %%", 100 * worst_area);
 }
 
+/* Ring notches at the middle of each side of a rectangle drawn with lines
+   3 to 9 px wide (9: a 300-dpi scan of a heavy pen), rings of 3 line
+   widths' radius drawn a line width thick: each found within 2 px of its
+   centre, pointing into the piece, none elsewhere (not at the corners), and
+   the outline cut back to the line. Measured before the fix: the rings on
+   the left and right sides were missed at every width (the rays' cosines
+   were 0.95 off at 345 degrees, so the rays there met the ring at the
+   wrong radius). */
+TEST(ring_notches_on_every_side_are_found_at_their_centres_at_any_line_width)
+{
+    static const int xy[] = {100, 100, 800, 100, 800, 600, 100, 600};
+    static const double at[4][4] = {{450, 100, 0, 1}, {800, 350, -1, 0}, {450, 600, 0, -1}, {100, 350, 1, 0}};
+    int w = 900, h = 700, r, x, y, k;
+    for (r = 1; r <= 4; r++) {
+        unsigned char *im = pct_canvas(w, h, 235);
+        double lw = 2 * r + 1, R0 = 3 * lw, worst_at = 0, worst_line = 0;
+        pc_image img;
+        pc_extract_params p;
+        pc_panel pn;
+        pc_point *s = NULL;
+        int n = 0, i, matched = 0, wrong_dir = 0;
+        CHECK(im != NULL, "canvas");
+        if (!im) return;
+        pct_poly(im, w, h, xy, 4, r, 40);
+        for (k = 0; k < 4; k++)
+            for (y = 0; y < h; y++)
+                for (x = 0; x < w; x++)
+                    if (fabs(hypot(x - at[k][0], y - at[k][1]) - R0) <= lw / 2) im[y * w + x] = 40;
+        img.width = w; img.height = h; img.stride = w; img.channels = 1; img.data = im;
+        memset(&p, 0, sizeof p);
+        p.px_per_mm = R(11.811);
+        if (pc_extract_panel(&img, pc_point_make(R(250), R(600)), &p, NULL, &pn) != PC_OK) {
+            CHECK(0, "line %g px: extraction failed", lw);
+            free(im);
+            continue;
+        }
+        for (k = 0; k < 4; k++) {
+            double best = 1e18;
+            int bj = -1;
+            for (i = 0; i < pn.n_notches; i++) {
+                double dx = D(pn.notches[i].at.x) - at[k][0], dy = D(pn.notches[i].at.y) - at[k][1];
+                if (dx * dx + dy * dy < best) { best = dx * dx + dy * dy; bj = i; }
+            }
+            if (bj < 0 || best > 4) { NOTE("missed the ring at %.0f, %.0f", at[k][0], at[k][1]); continue; }
+            matched++;
+            if (sqrt(best) > worst_at) worst_at = sqrt(best);
+            if (D(pn.notches[bj].dir.x) * at[k][2] + D(pn.notches[bj].dir.y) * at[k][3] < 0.9) wrong_dir++;
+        }
+        CHECK(pc_panel_sample(&pn, R(0.5), NULL, &s, &n) == PC_OK, "sample");
+        for (i = 0; i < n; i++) {
+            double px = D(s[i].x), py = D(s[i].y);
+            double d = fmin(fmin(fabs(px - 100), fabs(px - 800)), fmin(fabs(py - 100), fabs(py - 600)));
+            if (d > worst_line) worst_line = d;
+        }
+        NOTE("line %g px (measured %.2f): %d notches, %d of 4 within 2 px of the ring's centre (worst %.2f px), "
+             "%d pointing elsewhere; outline at most %.2f px off the line", lw, D(pn.diag.line_width),
+             pn.n_notches, matched, worst_at, wrong_dir, worst_line);
+        CHECK(matched == 4 && pn.n_notches == 4, "line %g px: %d of 4 matched, %d found", lw, matched, pn.n_notches);
+        CHECK(wrong_dir == 0, "line %g px: %d notches not pointing in", lw, wrong_dir);
+        CHECK(worst_line <= 1.0, "line %g px: outline %.2f px off the line", lw, worst_line);
+        free(s);
+        pc_panel_free(&pn);
+        free(im);
+    }
+}
+
 /* A cut piece (fill mode) with V snips cut into its straight sides: a light
    rectangle on a dark table, softened like a photo, with a V notch in each
    side (8 x 4, 6 x 5, 10 x 8 and 8 x 6 px, width x depth). The outline must run straight across each
@@ -408,6 +474,7 @@ int main(void)
     RUN(ring_notches_are_found_where_the_truth_names_them_on_the_line_and_pointing_in);
     RUN(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click);
     RUN(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click);
+    RUN(ring_notches_on_every_side_are_found_at_their_centres_at_any_line_width);
     RUN(snips_in_a_cut_pieces_straight_sides_leave_the_outline_straight);
     RUN(snips_beside_a_cut_pieces_corner_are_cut_straight_across);
     RUN(a_transform_moves_a_notch_and_turns_its_direction);
