@@ -7119,18 +7119,18 @@ static pc_status pc__contour_band(pc__mem *m, const pc_point *pts, int n, int rx
 /* Stage 2: the band of the rough contour pts in the region (rx, ry, rw,
    rh) of r's grey, the edge map on it, and the GVF field (Eqs. 4-5) in the
    band's layout u, v; f lives only as long as the iteration. */
-static pc_status pc__gvf_stage(pc__mem *m, const pc__rough *r, const pc_point *pts, int rx, int ry, int rw, int rh,
-                               pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
+static pc_status pc__gvf_stage(pc__mem *m, const pc__rough *r, const pc_point *pts, int n, int rx, int ry, int rw,
+                               int rh, pc_extract_params *p, pc__band *band, pc_real **u, pc_real **v)
 {
     pc_real *f;
-    pc_status st = pc__contour_band(m, pts, r->n, rx, ry, rw, rh, pc__region_margin(r->line_w), band);
+    pc_status st = pc__contour_band(m, pts, n, rx, ry, rw, rh, pc__region_margin(r->line_w), band);
     if (st != PC_OK) return st;
     f = (pc_real *)pc__alloc_n(m, band->nd, sizeof *f);
     *u = (pc_real *)pc__alloc_n(m, band->nd, sizeof **u);
     *v = (pc_real *)pc__alloc_n(m, band->nd, sizeof **v);
     if (!f || !*u || !*v) st = PC_ERR_NOMEM;
     if (st == PC_OK) st = pc__edge_map(m, r, rx, ry, rw, rh, band, f);
-    if (p->gvf_iterations == 0) p->gvf_iterations = 20 + 6 * pc_r_round(r->line_w);
+    if (st == PC_OK && p->gvf_iterations == 0) p->gvf_iterations = 20 + 6 * pc_r_round(r->line_w);
     if (st == PC_OK) st = pc__gvf_band(m, band, f, p->gvf_mu, p->gvf_iterations, *u, *v, p);
     pc__free(m, f);
     return st;
@@ -7167,7 +7167,7 @@ static pc_status pc__gvf_half(pc__mem *m, const pc__rough *r, int rx, int ry, in
         r2.gs = g2; r2.w = w2; r2.h = h2; r2.x0 = 0; r2.y0 = 0;
         r2.line_w = r->line_w / 2;
         r2.pts = NULL;
-        st = pc__gvf_stage(m, &r2, pts, 0, 0, w2, h2, p, band, u, v);
+        st = pc__gvf_stage(m, &r2, pts, r->n, 0, 0, w2, h2, p, band, u, v);
     }
     pc__free(m, pts);
     pc__free(m, g2);
@@ -7333,7 +7333,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     rx = out->diag.region_x; ry = out->diag.region_y; rw = out->diag.region_w; rh = out->diag.region_h;
     half = r.kind == PC_EDGE_LINE && pc_r_round(r.line_w) >= PC__HALF_LW && rw >= 64 && rh >= 64;
     st = half ? pc__gvf_half(&m, &r, rx, ry, rw, rh, &p, &band, &u, &v)
-              : pc__gvf_stage(&m, &r, r.pts, rx, ry, rw, rh, &p, &band, &u, &v);
+              : pc__gvf_stage(&m, &r, r.pts, r.n, rx, ry, rw, rh, &p, &band, &u, &v);
     if (st != PC_OK) goto fail;
     out->diag.gvf_iterations = p.gvf_iterations;
 
