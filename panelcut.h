@@ -231,7 +231,11 @@
             more; the box Gaussian's tile transposes in SSE2/AVX2 registers
             on x86 (PANELCUT_NO_SIMD: portable C only); the refinement's
             centroid ends after three rounds where the third moved it
-            under 1/256 px, the snake's x and y solves in one pass.
+            under 1/256 px, the snake's x and y solves in one pass; the
+            Bezier fit's Newton passes vectorised, the refinement's profile
+            and the notch rays' radii stepped by a fraction of a line over
+            4 px wide, ring notches found on every side of a panel (the
+            rays' cosines were wrong beyond 180 degrees).
 
    License: MIT (see the end of this file).
 */
