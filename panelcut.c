@@ -4096,7 +4096,7 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
     pc_real prof[PC__PROFILE_KEEP];
     pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
     pc_real c = 0, peak = 0, t, pmin = pmin0, cn;
-    int it;
+    int it, ns = 0, kc = 0, k;
     *q = p[i];
     if (nrm.x == 0 && nrm.y == 0) return 0;
     /* near a corner the normal is a guess: strong responses only */
@@ -4105,7 +4105,6 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
        strongest: the other leg of a narrow dart may be in reach) */
     {
         pc_real prev2 = -PC_RI(1), prev = -PC_RI(1), tp = -reach - step, bestd = PC_REAL_MAX, top = 0, lim;
-        int ns = 0, k;
         /* the profile once (kept for the second scan when it fits) */
         for (t = -reach; t <= reach; t += step) {
             pc_real d = pc__profile(im, p[i], nrm, t);
@@ -4119,16 +4118,23 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
             pc_real d = t > reach ? -PC_RI(1) :
                         k < ns && ns <= PC__PROFILE_KEEP ? prof[k] : pc__profile(im, p[i], nrm, t);
             if (prev >= prev2 && prev >= d && prev >= lim && pc_r_abs(tp) < bestd) {
-                bestd = pc_r_abs(tp); peak = prev; c = tp;
+                bestd = pc_r_abs(tp); peak = prev; c = tp; kc = k - 1;
             }
             prev2 = prev; prev = d; tp = t;
         }
     }
     if (peak < pmin) return 0;
+    /* the first round starts on the scan's grid: with quarter-pixel steps
+       and a window of whole quarters its samples are the scan's, exactly
+       (every t a multiple of 1/4, no rounding), so they are read back */
+    if (!(step == PC_RQ(1, 4) && ns <= PC__PROFILE_KEEP && PC_RI(pc_r_floor(4 * hw)) == 4 * hw &&
+          PC_RI(pc_r_floor(4 * reach)) == 4 * reach))
+        ns = 0;
+    kc -= pc_r_round(4 * hw);
     for (it = 0; it < 4; it++) {
         pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
-        for (t = c - hw; t <= c + hw; t += step) {
-            pc_real d = pc__profile(im, p[i], nrm, t) - floor_;
+        for (t = c - hw, k = kc; t <= c + hw; t += step, k++) {
+            pc_real d = (it == 0 && k >= 0 && k < ns ? prof[k] : pc__profile(im, p[i], nrm, t)) - floor_;
             if (d <= 0) continue;
             sw += d; st += PC__MUL(d, t);
         }
@@ -4478,8 +4484,11 @@ static pc_real pc__cos_deg(pc_real deg)
 {
     pc_real a = pc_r_abs(deg), x, x2, term = PC_RI(1), sum = PC_RI(1);
     int k, neg = 0;
+    /* the callers' angles are within +-360 (parameters are checked to 170
+       degrees); far beyond, or NaN, counts as 0 (no overflow in the floor) */
+    if (!(a < PC_RI(32000))) a = 0;
     if (a >= PC_RI(360)) a -= PC_RI(360) * pc_r_floor(PC__DIV(a, PC_RI(360)));
-    if (a < 0 || a >= PC_RI(360)) a = 0; /* beyond the real's precision */
+    if (a < 0 || a >= PC_RI(360)) a = 0; /* rounding at a multiple of 360 */
     if (a > PC_RI(180)) a = PC_RI(360) - a;
     if (a > PC_RI(90)) { a = PC_RI(180) - a; neg = 1; }
     x = PC__MUL(a, PC_RQ(31416, 1800000));
