@@ -71,7 +71,8 @@ def main():
               "%d vertices vs %d outline points, largest difference %.5f %s"
               % (len(verts), len(out), d, "mm" if img["px_per_mm"] else "px"))
         darts = len(p["darts"])
-        lines = [e for e in b if e.dxftype() == "LINE"]
+        # the dart legs are layer 8's LINEs (layer 4's are the notches)
+        lines = [e for e in b if e.dxftype() == "LINE" and e.dxf.layer == "8"]
         check("dxf_%s_dart_legs" % b.name, len(lines) == 2 * darts, "%d LINEs for %d darts" % (len(lines), darts))
         texts = sorted(e.dxf.text for e in b if e.dxftype() == "TEXT")
         check("dxf_%s_piece_text" % b.name, texts == ["Piece Name: " + b.name, "Quantity: 1"], str(texts))
