@@ -3577,8 +3577,10 @@ done:
 
 /* A drawn line this many px wide or more (a 300-dpi scan's) gets its GVF
    field (pc__gvf_half) and its closed-dart votes at half resolution: the
-   stroke is still 3 px wide there. */
-#define PC__HALF_LW 6
+   stroke is still 2.5 px wide there. 5, not 6: a 300-dpi line measures 5 or
+   6 px depending on where it is measured (a click's point, a sheet's seed),
+   and the two paths then cost 1.3x apart for the same accuracy. */
+#define PC__HALF_LW 5
 
 /* ---- GVF on a band around the rough contour --------------------------------
    The snake only samples the field near where it starts, so the extraction

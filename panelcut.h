@@ -45,10 +45,10 @@
      - Edge map. For drawn lines f is the stroke's darkness (its ridge is
        the line's centre, where the ground truth puts the outline); the
        paper's |grad I|^2 puts the snake on a flank. Fill mode uses |grad I|.
-     - GVF at half resolution. For a drawn line 6 px wide or more (a
+     - GVF at half resolution. For a drawn line 5 px wide or more (a
        300-dpi scan) the band, the edge map and the field are made on the
-       region's grey averaged over 2 x 2 px (the stroke is still 3 px wide
-       there), with 20 + 6 x that half width iterations; the snake samples
+       region's grey averaged over 2 x 2 px (the stroke is still 2.5 px
+       wide there), with 20 + 6 x that half width iterations; the snake samples
        that field, and everything after it runs at full resolution (but
        the closed-dart search's Hough votes, on its ink mask halved the
        same way; the legs are fitted on the full-resolution ink). A quarter

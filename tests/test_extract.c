@@ -648,16 +648,16 @@ TEST(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre)
     }
 }
 
-/* A line 6 px wide or more (a 300-dpi scan's) runs the GVF on the region
+/* A line 5 px wide or more (a 300-dpi scan's) runs the GVF on the region
    at half resolution (20 + 6 x the half width iterations: the diagnostics
    show which ran) and the refinement at full resolution: the outline still
    follows the centre line within 0.25 px, with its 4 corners. A 4 px line
    keeps the full-resolution field. */
-TEST(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy)
+TEST(a_line_5_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy)
 {
-    static const int widths[] = {4, 8, 12, 20};
+    static const int widths[] = {4, 5, 8, 12, 20};
     int k;
-    for (k = 0; k < 4; k++) {
+    for (k = 0; k < 5; k++) {
         int lw = widths[k], i, ox1, want, wide;
         double worst = 0;
         pc_panel pn;
@@ -671,16 +671,21 @@ TEST(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accu
         st = pc_extract_panel(&img, pc_point_make(PC_R(500), PC_R(150)), &p, NULL, &pn);
         CHECK(st == PC_OK, "lw %d: %s", lw, pc_status_str(st));
         if (st != PC_OK) { free(px); continue; }
-        for (i = 0; i < pn.n_boundary; i++) {
-            double x = R2D(pn.boundary[i].x), y = R2D(pn.boundary[i].y), d;
-            double ex = fmax(fmax(199.5 - x, x - 800.5), 0), ey = fmax(fmax(149.5 - y, y - 650.5), 0);
-            d = ex > 0 || ey > 0 ? sqrt(ex * ex + ey * ey)
-                                 : fmin(fmin(fabs(x - 199.5), fabs(x - 800.5)), fmin(fabs(y - 149.5), fabs(y - 650.5)));
-            if (d > worst) worst = d;
+        {   /* the stroke's centre lines (at .5 for an even width, on a
+               pixel row or column for an odd one) */
+            double c = (lw - 1) / 2.0, l = 200 - lw / 2 + c, r = 800 + (lw - lw / 2) - c;
+            double t = 150 - lw / 2 + c, b = 650 + (lw - lw / 2) - c;
+            for (i = 0; i < pn.n_boundary; i++) {
+                double x = R2D(pn.boundary[i].x), y = R2D(pn.boundary[i].y), d;
+                double ex = fmax(fmax(l - x, x - r), 0), ey = fmax(fmax(t - y, y - b), 0);
+                d = ex > 0 || ey > 0 ? sqrt(ex * ex + ey * ey)
+                                     : fmin(fmin(fabs(x - l), fabs(x - r)), fmin(fabs(y - t), fabs(y - b)));
+                if (d > worst) worst = d;
+            }
         }
-        wide = (int)floor(R2D(pn.diag.line_width) + 0.5) >= 6;
+        wide = (int)floor(R2D(pn.diag.line_width) + 0.5) >= 5;
         want = 20 + 6 * (int)floor((wide ? R2D(pn.diag.line_width) / 2 : R2D(pn.diag.line_width)) + 0.5);
-        CHECK(wide == (lw >= 8), "lw %d: measured width %.2f", lw, R2D(pn.diag.line_width));
+        CHECK(wide == (lw >= 5), "lw %d: measured width %.2f", lw, R2D(pn.diag.line_width));
         CHECK(pn.diag.gvf_iterations == want, "lw %d (width %.2f): %d GVF iterations, %d at %s resolution", lw,
               R2D(pn.diag.line_width), pn.diag.gvf_iterations, want, wide ? "half" : "full");
         CHECK(worst <= 0.25, "lw %d: outline up to %.3f px off the centre line", lw, worst);
@@ -730,15 +735,15 @@ TEST(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accu
     }
 }
 
-/* A closed dart drawn inside a square panel with a 7 or 9 px line (the
+/* A closed dart drawn inside a square panel with a 5, 7 or 9 px line (the
    closed-dart votes then run at half resolution, as the GVF): found, its
    apex within 2 px of where the legs' centre lines meet and its legs' ends
    on the mouth. */
-TEST(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex)
+TEST(a_closed_dart_drawn_with_a_5_7_or_9_px_line_is_found_at_its_apex)
 {
     static const int xy[] = {100, 100, 800, 100, 800, 800, 100, 800};
     int r;
-    for (r = 3; r <= 4; r++) {   /* pen radius: 7 and 9 px lines */
+    for (r = 2; r <= 4; r++) {   /* pen radius: 5, 7 and 9 px lines */
         int w = 900, h = 900;
         unsigned char *px = pct_canvas(w, h, 235);
         pc_panel pn;
@@ -755,7 +760,7 @@ TEST(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex)
         CHECK(st == PC_OK, "pen %d: %s", r, pc_status_str(st));
         if (st == PC_OK) {
             double ax = 0, ay = 0, l0 = 99, l1 = 99;
-            CHECK(R2D(pn.diag.line_width) >= 6, "pen %d: measured width %.2f", r, R2D(pn.diag.line_width));
+            CHECK(R2D(pn.diag.line_width) >= 4.5, "pen %d: measured width %.2f", r, R2D(pn.diag.line_width));
             CHECK(pn.n_darts == 1, "pen %d: %d darts", r, pn.n_darts);
             if (pn.n_darts == 1) {
                 const pc_dart *d = &pn.darts[0];
@@ -1017,7 +1022,7 @@ int main(void)
     RUN(drawn_dart_apexes_lie_within_a_px_of_the_truth);
     RUN(a_panel_near_the_rough_window_edge_is_not_joined_to_the_window);
     RUN(a_44_or_50_px_wide_line_is_opened_and_followed_along_its_centre);
-    RUN(a_line_6_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy);
-    RUN(a_closed_dart_drawn_with_a_7_or_9_px_line_is_found_at_its_apex);
+    RUN(a_line_5_px_wide_or_more_gets_its_gvf_at_half_resolution_and_keeps_its_accuracy);
+    RUN(a_closed_dart_drawn_with_a_5_7_or_9_px_line_is_found_at_its_apex);
     return TEST_SUMMARY();
 }

@@ -38,6 +38,7 @@ static double curves_mean_dist(const pc_bezier *a, int na, const pc_bezier *b, i
 
 typedef struct chain_out {
     pc_status st;
+    int gvf_iterations;
     pc_bezier *segs; int n_segs;
     pc_dart_set ds;
 } chain_out;
@@ -64,6 +65,7 @@ static chain_out run_chain(const unsigned char *g, int w, int h, pc_point click,
     o.st = pc_edge_map(g, w, h, w, &d, d.region_x, d.region_y, d.region_w, d.region_h, NULL, f);
     if (o.st == PC_OK) {
         int iters = 20 + 6 * (int)(R2D(d.line_width) + 0.5);
+        o.gvf_iterations = iters;
         o.st = pc_gvf(f, d.region_w, d.region_h, PC_RQ(2, 10), iters, u, v, NULL, NULL, NULL);
     }
     if (o.st == PC_OK) o.st = pc_snake(&z, u, v, d.region_w, d.region_h, d.region_x, d.region_y, NULL, &it, &motion);
@@ -95,7 +97,7 @@ static void stage_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh
     o = run_chain(px, w, h, click, &p);
     CHECK(o.st == PC_OK, "%s %s: chain %s", sheet, name, pc_status_str(o.st));
     if (o.st == PC_OK && pc_extract_panel(&img, click, &p, NULL, &pn) == PC_OK) {
-        pc_point *sp; int ns, k; pct_pt ap[32], *pp;
+        pc_point *sp; int ns, k, half; pct_pt ap[32], *pp;
         double gap = curves_mean_dist(o.segs, o.n_segs, pn.segments, pn.n_segments);
         if (pc_bezier_sample(o.segs, o.n_segs, PC_RQ(1, 2), NULL, &sp, &ns) == PC_OK) {
             pp = to_pct(sp, ns);
@@ -112,7 +114,12 @@ static void stage_panel(void *ctx, int a, const char *sheet, const pct_sheet *sh
                   sheet, name, sc.darts_found, sc.darts_true, sc.false_darts);
             CHECK(o.ds.n_darts == pn.n_darts, "%s %s: %d darts, whole job %d", sheet, name, o.ds.n_darts,
                   pn.n_darts);
-            CHECK(gap <= 0.01, "%s %s: %.3f px from the whole job's curves", sheet, name, gap);
+            /* the whole job's field at half resolution (a line 5 px wide or
+               more: fewer iterations) against this full-resolution one:
+               the refinement takes both to the line's centre */
+            half = pn.diag.gvf_iterations != o.gvf_iterations;
+            CHECK(gap <= (half ? 0.05 : 0.01), "%s %s: %.3f px from the whole job's curves (its GVF at %s resolution)",
+                  sheet, name, gap, half ? "half" : "full");
             if (sc.mean_sym > c->worst_mean) c->worst_mean = sc.mean_sym;
             if (sc.hausdorff > c->worst_haus) c->worst_haus = sc.hausdorff;
             if (gap > c->worst_gap) c->worst_gap = gap;
