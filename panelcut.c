@@ -2535,18 +2535,31 @@ static void pc__rough_free(pc__mem *m, pc__rough *r)
 /* Histogram of n bytes into hist[256] (cleared here). Four tables: paper is
    one grey level over most of a sheet, and one table would make every
    increment wait for the previous one's store (about 5x slower). */
-static void pc__hist_u8(const unsigned char *a, size_t n, uint32_t *hist)
+static void pc__hist_u8_add(const unsigned char *a, size_t n, uint32_t h4[4][256])
 {
-    uint32_t h4[4][256];
     size_t k;
-    int i;
-    memset(h4, 0, sizeof h4);
     for (k = 0; k + 4 <= n; k += 4) {
         h4[0][a[k]]++; h4[1][a[k + 1]]++; h4[2][a[k + 2]]++; h4[3][a[k + 3]]++;
     }
     for (; k < n; k++) h4[0][a[k]]++;
+}
+
+static void pc__hist_u8(const unsigned char *a, size_t n, uint32_t *hist)
+{
+    uint32_t h4[4][256];
+    int i;
+    memset(h4, 0, sizeof h4);
+    pc__hist_u8_add(a, n, h4);
     for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
 }
+
+/* What pc_find_panels has made of the whole image, lent to each panel's
+   extraction: the grey (stride = the image's width), that grey smoothed at
+   sigma 1 (as the rough stage smooths a window) and its histogram. */
+typedef struct pc__sheet_planes {
+    const unsigned char *grey, *sm;
+    const uint32_t *hist;
+} pc__sheet_planes;
 
 static int pc__otsu(const uint32_t *hist, uint32_t total)
 {
@@ -2952,29 +2965,89 @@ static pc_real pc__stroke_width_robust(const unsigned char *lab, int w, int h, i
 
 /* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
    the panel reaches the window edge (grow and retry), or an error. */
+#define PC__LEVEL_STRIP 256
+#define PC__LEVEL_HALO 12
+
+/* The window's sigma-1 grey and histogram read from the sheet's (sp): the
+   same pixels but within PC__LEVEL_HALO px of a window edge that lies
+   inside the image, where the window's smoothing clamps and the sheet's
+   does not; those bands are smoothed again from the grey, each as a strip
+   twice that wide, and replace the sheet's values in gs and in the counts.
+   gs: the part (ox, oy, cw, ch) of the window, window coordinates. Needs a
+   window at least 4 halos wide and high. */
+static pc_status pc__window_levels_sheet(pc__mem *m, const pc__sheet_planes *sp, const unsigned char *grey,
+                                         int gstride, int W, int H, const pc__rough *r, int ox, int oy,
+                                         int cw, int ch, unsigned char *gs, uint32_t *hist)
+{
+    const int B = PC__LEVEL_HALO;
+    int x0 = r->x0, y0 = r->y0, w = r->w, h = r->h, y, x, e;
+    int top = y0 > 0, bot = y0 + h < H, lef = x0 > 0, rig = x0 + w < W;
+    unsigned char *bs = NULL;
+    pc_status st = PC_OK;
+    pc_allocator ma = pc__mem_view(m);
+    for (y = oy; y < oy + ch; y++)
+        memcpy(gs + (size_t)(y - oy) * cw, sp->sm + (size_t)(y0 + y) * W + x0 + ox, (size_t)cw);
+    if (!top && !bot && !lef && !rig) { memcpy(hist, sp->hist, 256 * sizeof *hist); return PC_OK; }
+    {
+        uint32_t h4[4][256];
+        int i;
+        memset(h4, 0, sizeof h4);
+        for (y = 0; y < h; y++) pc__hist_u8_add(sp->sm + (size_t)(y0 + y) * W + x0, (size_t)w, h4);
+        for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
+    }
+    bs = (unsigned char *)pc__alloc_n(m, (size_t)2 * B, (size_t)(w > h ? w : h));
+    if (!bs) return PC_ERR_NOMEM;
+    for (e = 0; e < 4; e++) {
+        /* e: 0 top, 1 bottom (rows B x w), 2 left, 3 right (columns h x B,
+           but the rows of the top and bottom bands) */
+        int horiz = e < 2, sx, sy, sw, sh, bx, by, bw, bh;
+        if (!(e == 0 ? top : e == 1 ? bot : e == 2 ? lef : rig)) continue;
+        sw = horiz ? w : 2 * B; sh = horiz ? 2 * B : h;
+        sx = e == 3 ? w - 2 * B : 0; sy = e == 1 ? h - 2 * B : 0;
+        st = pc_gaussian_u8(grey + (size_t)(y0 + sy) * gstride + x0 + sx, sw, sh, gstride, bs, sw, PC_RI(1), &ma);
+        if (st != PC_OK) break;
+        bx = e == 3 ? B : 0; by = e == 1 ? B : 0;             /* the kept half, strip coordinates */
+        bw = horiz ? w : B; bh = horiz ? B : h;
+        for (y = by; y < by + bh; y++) {
+            int wy = sy + y;                                      /* window row */
+            if (!horiz && ((top && wy < B) || (bot && wy >= h - B))) continue;
+            for (x = bx; x < bx + bw; x++) {
+                int wx = sx + x;
+                unsigned char v = bs[(size_t)y * sw + x];
+                hist[sp->sm[(size_t)(y0 + wy) * W + x0 + wx]]--;
+                hist[v]++;
+                if (wx >= ox && wx < ox + cw && wy >= oy && wy < oy + ch) gs[(size_t)(wy - oy) * cw + (wx - ox)] = v;
+            }
+        }
+    }
+    pc__free(m, bs);
+    return st;
+}
+
 /* The sigma-1 grey of the window (r->x0, y0, w, h) for its histogram, kept
    only on the crop (r->crop), which then becomes the window: strips of
    PC__LEVEL_STRIP rows, each smoothed with PC__LEVEL_HALO rows of its
    neighbours (more than the kernel's radius, so each row equals the whole
    window's), instead of a window-sized buffer that is mostly thrown away
    (on a 300-dpi sheet that buffer is the whole sheet: its first touch cost
-   more than the smoothing). */
-#define PC__LEVEL_STRIP 256
-#define PC__LEVEL_HALO 12
-static pc_status pc__rough_levels_crop(pc__mem *m, const unsigned char *grey, int gstride,
-                                       pc__rough *r, uint32_t *hist)
+   more than the smoothing). In sheet mode (sp) read from the sheet's. */
+static pc_status pc__rough_levels_crop(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
+                                       const pc__sheet_planes *sp, pc__rough *r, uint32_t *hist)
 {
-    int w = r->w, h = r->h, ys, i;
+    int w = r->w, h = r->h, ys, i, from_sheet = sp && w >= 4 * PC__LEVEL_HALO && h >= 4 * PC__LEVEL_HALO;
     int ox = r->crop[0] - r->x0, oy = r->crop[1] - r->y0, cw = r->crop[2], ch = r->crop[3];
     size_t rows = PC__LEVEL_STRIP + 2 * PC__LEVEL_HALO;
-    unsigned char *strip = (unsigned char *)pc__alloc_n(m, rows, (size_t)w);
+    unsigned char *strip = from_sheet ? NULL : (unsigned char *)pc__alloc_n(m, rows, (size_t)w);
     uint32_t part[256];
     pc_status st = PC_OK;
     pc_allocator ma = pc__mem_view(m);
     memset(hist, 0, 256 * sizeof *hist);
     r->gs = (unsigned char *)pc__alloc_n(m, (size_t)cw, (size_t)ch);
-    if (!strip || !r->gs) { st = PC_ERR_NOMEM; goto done; }
-    for (ys = 0; ys < h; ys += PC__LEVEL_STRIP) {
+    if ((!strip && !from_sheet) || !r->gs) { st = PC_ERR_NOMEM; goto done; }
+    if (from_sheet) {
+        st = pc__window_levels_sheet(m, sp, grey, gstride, W, H, r, ox, oy, cw, ch, r->gs, hist);
+        if (st != PC_OK) goto done;
+    } else for (ys = 0; ys < h; ys += PC__LEVEL_STRIP) {
         int ye = ys + PC__LEVEL_STRIP < h ? ys + PC__LEVEL_STRIP : h, y;
         int a = ys - PC__LEVEL_HALO > 0 ? ys - PC__LEVEL_HALO : 0;
         int b = ye + PC__LEVEL_HALO < h ? ye + PC__LEVEL_HALO : h;
@@ -3005,8 +3078,8 @@ static void pc__threshold_u8(const unsigned char *PC__RESTRICT g, unsigned char 
 }
 
 static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
-                                  int W, int H, pc_point click, const pc_extract_params *p,
-                                  pc__rough *r, int dilate)
+                                  int W, int H, const pc__sheet_planes *sp, pc_point click,
+                                  const pc_extract_params *p, pc__rough *r, int dilate)
 {
     int w = r->w, h = r->h, x, y, i, cx, cy, radius, best_seed = -1, attempts;
     size_t n = (size_t)w * h, k, nwin = n;
@@ -3022,17 +3095,22 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     if (r->kind == PC_EDGE_LINE && r->crop[2] > 0) {
         /* the window's levels, the crop's grey (the same pixels, so the
            same result as smoothing the whole window) */
-        st = pc__rough_levels_crop(m, grey, gstride, r, hist);
+        st = pc__rough_levels_crop(m, grey, gstride, W, H, sp, r, hist);
         if (st != PC_OK) goto done;
         w = r->w; h = r->h;
         n = (size_t)w * h;   /* the histogram still counts nwin pixels */
     } else {
         r->gs = (unsigned char *)pc__alloc(m, n);
         if (!r->gs) { st = PC_ERR_NOMEM; goto done; }
-        { pc_allocator ma = pc__mem_view(m);
-          st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma); }
-        if (st != PC_OK) goto done;
-        pc__hist_u8(r->gs, n, hist);
+        if (sp && w >= 4 * PC__LEVEL_HALO && h >= 4 * PC__LEVEL_HALO) {
+            st = pc__window_levels_sheet(m, sp, grey, gstride, W, H, r, 0, 0, w, h, r->gs, hist);
+            if (st != PC_OK) goto done;
+        } else {
+            pc_allocator ma = pc__mem_view(m);
+            st = pc_gaussian_u8(grey + (size_t)r->y0 * gstride + r->x0, w, h, gstride, r->gs, w, PC_RI(1), &ma);
+            if (st != PC_OK) goto done;
+            pc__hist_u8(r->gs, n, hist);
+        }
     }
     cx = pc_r_round(click.x) - r->x0;
     cy = pc_r_round(click.y) - r->y0;
@@ -3331,7 +3409,8 @@ static void pc__rough_centred(pc__rough *r, int cx, int cy, int half, int W, int
    width estimate is sensitive to that threshold: measured, one dart of the
    dev set is lost.) */
 static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
-                                pc_point click, const pc_extract_params *p, pc__rough *r)
+                                const pc__sheet_planes *sp, pc_point click, const pc_extract_params *p,
+                                pc__rough *r)
 {
     int half = 320, dil;
     pc_status st = PC_ERR_LIMIT;
@@ -3348,7 +3427,7 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
                     r->kind = pc__guess_edge_kind(grey, gstride, W, H, click);
             } else r->kind = p->edge;
             r->lim_thr = -1;
-            st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
+            st = pc__rough_window(m, grey, gstride, W, H, sp, click, p, r, dil);
             if (st != PC_ERR_LIMIT) break;
             if (r->w >= W && r->h >= H) { st = PC_ERR_BORDER; break; }
             if (dil == 0 && r->lim_thr >= 0 && est < 4) {
@@ -3379,7 +3458,7 @@ static pc_status pc__rough_find(pc__mem *m, const unsigned char *grey, int gstri
                     r->crop[1] = box[1] - PC__ROUGH_MARGIN > r->y0 ? box[1] - PC__ROUGH_MARGIN : r->y0;
                     r->crop[2] = (box[2] + PC__ROUGH_MARGIN < r->x0 + r->w - 1 ? box[2] + PC__ROUGH_MARGIN : r->x0 + r->w - 1) - r->crop[0] + 1;
                     r->crop[3] = (box[3] + PC__ROUGH_MARGIN < r->y0 + r->h - 1 ? box[3] + PC__ROUGH_MARGIN : r->y0 + r->h - 1) - r->crop[1] + 1;
-                    st = pc__rough_window(m, grey, gstride, W, H, click, p, r, dil);
+                    st = pc__rough_window(m, grey, gstride, W, H, sp, click, p, r, dil);
                     r->crop[2] = 0;
                     if (st != PC_ERR_LIMIT) break;
                     /* not expected (the same component at the same threshold):
@@ -3425,9 +3504,10 @@ static int pc__rough_near(const pc__rough *r, pc_point click, int radius, int W,
    inside a drawn panel, or in one running off the image, would come back
    as its inner flank). */
 static pc_status pc__rough_find_any(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
-                                    pc_point click, const pc_extract_params *p, pc__rough *r)
+                                    const pc__sheet_planes *sp, pc_point click, const pc_extract_params *p,
+                                    pc__rough *r)
 {
-    pc_status st = pc__rough_find(m, grey, gstride, W, H, click, p, r);
+    pc_status st = pc__rough_find(m, grey, gstride, W, H, sp, click, p, r);
     if ((st == PC_ERR_OPEN_TRACE || st == PC_ERR_NO_EDGE || st == PC_ERR_BORDER) && p->edge == PC_EDGE_AUTO &&
         (r->kind == PC_EDGE_LINE || r->kind == PC_EDGE_FILL)) {
         pc_extract_params q = *p;
@@ -3435,7 +3515,7 @@ static pc_status pc__rough_find_any(pc__mem *m, const unsigned char *grey, int g
         q.edge = r->kind == PC_EDGE_LINE ? PC_EDGE_FILL : PC_EDGE_LINE;
         pc__rough_free(m, r);
         memset(r, 0, sizeof *r);
-        st2 = pc__rough_find(m, grey, gstride, W, H, click, &q, r);
+        st2 = pc__rough_find(m, grey, gstride, W, H, sp, click, &q, r);
         if (st2 == PC_OK && st != PC_ERR_OPEN_TRACE && !pc__rough_near(r, click, p->search_radius, W, H)) {
             pc__rough_free(m, r);   /* the first kind's error stands */
             st2 = st;
@@ -3493,7 +3573,7 @@ PCDEF pc_status pc_rough_contour(const unsigned char *grey, int w, int h, int st
         !(click.x < PC_RI(w) - PC_RQ(1, 2)) || !(click.y < PC_RI(h) - PC_RQ(1, 2)))
         return PC_ERR_OUTSIDE;
     m = pc__mem_make(a, d.max_memory);
-    st = pc__rough_find_any(&m, grey, stride, w, h, click, &d, &r);
+    st = pc__rough_find_any(&m, grey, stride, w, h, NULL, click, &d, &r);
     if (st != PC_OK) return st;
     if (diag) pc__rough_diag(&r, diag);
     out->pts = r.pts; out->n = r.n; out->alloc = m.a;
@@ -7284,9 +7364,9 @@ static pc_status pc__darts_of_corners(pc__mem *m, const pc__cornerset *cs, pc_da
     return PC_OK;
 }
 
-PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
-                                 const pc_extract_params *params, const pc_allocator *a,
-                                 pc_panel *out)
+/* The whole job; planes: pc_find_panels's planes of the image, or NULL. */
+static pc_status pc__extract(const pc_image *img, pc_point click, const pc_extract_params *params,
+                             const pc_allocator *a, pc_panel *out, const pc__sheet_planes *planes)
 {
     pc_extract_params p;
     pc__mem m;
@@ -7323,7 +7403,8 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
     m = pc__mem_make(a, p.max_memory);
     out->alloc = m.a;
     out->click = click;
-    if (img->channels == 1) { grey = img->data; gstride = img->stride; }
+    if (planes) { grey = planes->grey; gstride = W; }
+    else if (img->channels == 1) { grey = img->data; gstride = img->stride; }
     else {
         greybuf = (unsigned char *)pc__alloc_n(&m, (size_t)W, (size_t)H);
         if (!greybuf) { st = PC_ERR_NOMEM; goto fail; }
@@ -7334,7 +7415,7 @@ PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
 
     /* Stage 1: rough boundary */
     if ((st = pc__progress(&p, PC_STAGE_ROUGH, 0, 1)) != PC_OK) goto fail;
-    st = pc__rough_find_any(&m, grey, gstride, W, H, click, &p, &r);
+    st = pc__rough_find_any(&m, grey, gstride, W, H, planes, click, &p, &r);
     if (st != PC_OK) goto fail;
     pc__rough_diag(&r, &out->diag);
 
@@ -7411,6 +7492,13 @@ fail:
     pc_panel_free(out);
     memset(out, 0, sizeof *out);
     return st;
+}
+
+PCDEF pc_status pc_extract_panel(const pc_image *img, pc_point click,
+                                 const pc_extract_params *params, const pc_allocator *a,
+                                 pc_panel *out)
+{
+    return pc__extract(img, click, params, a, out, NULL);
 }
 
 /* ---- the later stages as public calls ------------------------------------
@@ -9316,6 +9404,7 @@ typedef struct pc__sheet_job {
     const pc__seed *sd;
     int fill, max_run, seeds_only, n;
     pc_extract_params ep;
+    pc__sheet_planes planes;   /* lent to each extraction (exact: see pc__window_levels_sheet) */
     const pc_allocator *al;
     pc_allocator out_alloc;
     pc_panel *pans;
@@ -9355,7 +9444,7 @@ static void pc__sheet_job_run(void *ctx, int i)
             J->st[i] = PC_OK;
             return;
         }
-        last = pc_extract_panel(J->img, ck, &J->ep, J->al, &pn);
+        last = pc__extract(J->img, ck, &J->ep, J->al, &pn, &J->planes);
         if (last == PC_ERR_CANCELLED || last == PC_ERR_NOMEM) { J->st[i] = last; return; }
         if (last != PC_OK) continue;
         bx0 = bx1 = pn.boundary[0].x; by0 = by1 = pn.boundary[0].y;
@@ -9614,6 +9703,7 @@ PCDEF pc_status pc_find_panels(const pc_image *img, const pc_sheet_params *param
         if (p.parallel.run) memset(&job.ep.parallel, 0, sizeof job.ep.parallel);
         job.ep.px_per_mm = scale;
         job.ep.edge = fill ? PC_EDGE_FILL : PC_EDGE_LINE;
+        job.planes.grey = grey; job.planes.sm = sm; job.planes.hist = hist;
         job.al = al; job.out_alloc = m.a; job.seeds_only = p.seeds_only; job.n = nseed;
         job.pans = pans; job.boxes = boxes;
         job.st = (pc_status *)pc__alloc_n(&m, (size_t)nseed, sizeof *job.st);

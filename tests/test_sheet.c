@@ -407,6 +407,55 @@ TEST(fill_sheets_pieces_within_the_targets_in_sheet_mode)
     CHECK(within >= 13, "%d within every target", within);
 }
 
+/* Each panel of a whole sheet is the panel pc_extract_panel gives at the
+   click the sheet used, with the sheet's scale and edge kind: the same
+   boundary and curves, bit for bit. (The sheet lends its grey and its
+   sigma-1 smoothing to every extraction; charlie-m36-multi1's windows meet
+   the sheet's edges in every combination, gen-fill-mat is a fill sheet,
+   gen-line-bodice's window is the whole sheet.) */
+TEST(every_panel_of_a_sheet_is_the_click_extraction_at_its_click)
+{
+    Run *runs[3];
+    static Run bodice;
+    const char *names[3] = {"charlie-m36-multi1", "gen-fill-mat", "gen-line-bodice"};
+    int k, i, total = 0, same = 0, want = 0;
+    if (SEEDS_ONLY) { NOTE("fixed build: extraction is asserted in the float build"); return; }
+    run_sheet(&bodice, PCT_FIXTURES "gen-line-bodice.json");
+    runs[0] = &charlie; runs[1] = &gmat; runs[2] = &bodice;
+    for (k = 0; k < 3; k++) {
+        Run *R = runs[k];
+        pc_image img;
+        CHECK(R->st == PC_OK, "%s: %s", names[k], pc_status_str(R->st));
+        if (R->st != PC_OK) continue;
+        want += R->sh.n_panels;
+        img.width = R->w; img.height = R->h; img.stride = R->w; img.channels = 1; img.data = R->px;
+        for (i = 0; i < R->n; i++) {
+            const pc_panel *a = &R->pans[i];
+            pc_extract_params ep;
+            pc_panel b;
+            pc_status st;
+            int eq;
+            memset(&ep, 0, sizeof ep);
+            ep.px_per_mm = R->r.px_per_mm;
+            ep.edge = R->r.edge;
+            st = pc_extract_panel(&img, a->click, &ep, NULL, &b);
+            CHECK(st == PC_OK, "%s panel %d: %s", names[k], i, pc_status_str(st));
+            if (st != PC_OK) continue;
+            total++;
+            eq = a->n_boundary == b.n_boundary && a->n_segments == b.n_segments && a->n_darts == b.n_darts &&
+                 !memcmp(a->boundary, b.boundary, (size_t)a->n_boundary * sizeof *a->boundary) &&
+                 !memcmp(a->segments, b.segments, (size_t)a->n_segments * sizeof *a->segments);
+            same += eq;
+            CHECK(eq, "%s panel %d: %d points, %d curves, %d darts; clicked: %d, %d, %d", names[k], i,
+                  a->n_boundary, a->n_segments, a->n_darts, b.n_boundary, b.n_segments, b.n_darts);
+            pc_panel_free(&b);
+        }
+    }
+    NOTE("%d panels, %d the same as the click extraction", total, same);
+    CHECK(total == want, "%d panels, %d true", total, want);
+    run_free(&bodice);
+}
+
 int main(void)
 {
     RUN(charlie_multi_every_panel_found_nothing_else);
@@ -423,6 +472,7 @@ int main(void)
     RUN(fill_sheets_every_piece_found_nothing_else);
     RUN(fill_sheets_pieces_within_the_targets_in_sheet_mode);
     RUN(generated_line_sheets_every_panel_found_within_the_targets);
+    RUN(every_panel_of_a_sheet_is_the_click_extraction_at_its_click);
     run_free(&charlie);
     run_free(&gen);
     run_free(&bfill);
