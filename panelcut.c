@@ -4178,7 +4178,7 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
     pc_real prof[PC__PROFILE_KEEP];
     pc_point nrm = pc__normal_at(p, n, i, 2), nrm4 = pc__normal_at(p, n, i, 5);
     pc_real c = 0, peak = 0, t, pmin = pmin0, cn;
-    int it, ns = 0, kc = 0, k;
+    int it, ns = 0, kc = 0, k, read_back;
     *q = p[i];
     if (nrm.x == 0 && nrm.y == 0) return 0;
     /* near a corner the normal is a guess: strong responses only */
@@ -4209,14 +4209,13 @@ static int pc__refine_point(const pc__img *im, const pc_point *p, int n, int i, 
     /* the first round starts on the scan's grid: with quarter-pixel steps
        and a window of whole quarters its samples are the scan's, exactly
        (every t a multiple of 1/4, no rounding), so they are read back */
-    if (!(step == PC_RQ(1, 4) && ns <= PC__PROFILE_KEEP && PC_RI(pc_r_floor(4 * hw)) == 4 * hw &&
-          PC_RI(pc_r_floor(4 * reach)) == 4 * reach))
-        ns = 0;
+    read_back = step == PC_RQ(1, 4) && ns <= PC__PROFILE_KEEP && PC_RI(pc_r_floor(4 * hw)) == 4 * hw &&
+                PC_RI(pc_r_floor(4 * reach)) == 4 * reach;
     kc -= pc_r_round(4 * hw);
     for (it = 0; it < 4; it++) {
         pc_real sw = 0, st = 0, floor_ = PC__MUL(peak, PC_RQ(25, 100));
         for (t = c - hw, k = kc; t <= c + hw; t += step, k++) {
-            pc_real d = (it == 0 && k >= 0 && k < ns ? prof[k] : pc__profile(im, p[i], nrm, t)) - floor_;
+            pc_real d = (it == 0 && read_back && k >= 0 && k < ns ? prof[k] : pc__profile(im, p[i], nrm, t)) - floor_;
             if (d <= 0) continue;
             sw += d; st += PC__MUL(d, t);
         }

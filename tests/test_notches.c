@@ -165,6 +165,13 @@ TEST(a_click_beside_a_notch_gives_the_same_panel_as_the_truth_click)
     pct_sheet_free(&sh);
 }
 
+/* Distance from (x, y) to the nearest of the lines x = x0, x = x1, y = y0,
+   y = y1 (a rectangle's sides, for points on or near them). */
+static double rect_line_dist(double x, double y, double x0, double y0, double x1, double y1)
+{
+    return fmin(fmin(fabs(x - x0), fabs(x - x1)), fmin(fabs(y - y0), fabs(y - y1)));
+}
+
 /* A 600 x 400 px rectangle drawn 5 px wide (300 dpi) with a ring of radius
    30 px centred on its top side: the chord must replace the ring's outer
    half wherever the trace happens to start, and its ends must sit on the
@@ -201,7 +208,7 @@ TEST(a_ring_notch_on_a_fine_scan_is_cut_to_the_line_from_every_click)
         CHECK(pc_panel_sample(&pn, R(0.5), NULL, &s, &n) == PC_OK, "sample");
         for (i = 0; i < n; i++) {
             double px = D(s[i].x), py = D(s[i].y);
-            double d = fmin(fmin(fabs(px - 60), fabs(px - 660)), fmin(fabs(py - 60), fabs(py - 460)));
+            double d = rect_line_dist(px, py, 60, 60, 660, 460);
             if (d > worst) worst = d;
             /* shoelace on the samples (the fixed build's pn.area saturates
                at 32767 px^2, a documented limit) */
@@ -270,7 +277,7 @@ TEST(ring_notches_on_every_side_are_found_at_their_centres_at_any_line_width)
         CHECK(pc_panel_sample(&pn, R(0.5), NULL, &s, &n) == PC_OK, "sample");
         for (i = 0; i < n; i++) {
             double px = D(s[i].x), py = D(s[i].y);
-            double d = fmin(fmin(fabs(px - 100), fabs(px - 800)), fmin(fabs(py - 100), fabs(py - 600)));
+            double d = rect_line_dist(px, py, 100, 100, 800, 600);
             if (d > worst_line) worst_line = d;
         }
         NOTE("line %g px (measured %.2f): %d notches, %d of 4 within 2 px of the ring's centre (worst %.2f px), "
