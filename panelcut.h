@@ -235,7 +235,10 @@
             Bezier fit's Newton passes vectorised, the refinement's profile
             and the notch rays' radii stepped by a fraction of a line over
             4 px wide, ring notches found on every side of a panel (the
-            rays' cosines were wrong beyond 180 degrees).
+            rays' cosines were wrong beyond 180 degrees); half resolution
+            from lines 5 px wide (was 6); whole-sheet mode lending its grey
+            and sigma-1 smoothing to each panel's extraction (the same
+            panels, bit for bit).
 
    License: MIT (see the end of this file).
 */
@@ -917,7 +920,9 @@ PCDEF pc_status pc_body_tape(const pc_body_slice *s, const pc_body_map *map,
    ======================================================================== */
 /* pc_find_panels seeds every panel itself, then extracts each with
    pc_extract_panel at a click on the seed's outline (same pipeline and
-   accuracy as a user's click).
+   accuracy as a user's click: the same panel, bit for bit; the sheet's
+   grey and sigma-1 smoothing are lent to each extraction, so its rough
+   stage smooths only the bands at its window's edges again).
    Seeding (line sheets: dark lines on paper). The grey image, smoothed by a
    Gaussian of sigma 1, is thresholded at the mid level between the paper
    (median) and the ink (0.2 % darkest); ink runs are labelled 8-connected and
