@@ -2532,9 +2532,10 @@ static void pc__rough_free(pc__mem *m, pc__rough *r)
     pc__free(m, r->gs); r->gs = NULL;
 }
 
-/* Histogram of n bytes into hist[256] (cleared here). Four tables: paper is
-   one grey level over most of a sheet, and one table would make every
-   increment wait for the previous one's store (about 5x slower). */
+/* Histogram of n bytes: counted into four tables (pc__hist_u8_add), then
+   summed into hist[256] (cleared here). Four tables: paper is one grey
+   level over most of a sheet, and one table would make every increment
+   wait for the previous one's store (about 5x slower). */
 static void pc__hist_u8_add(const unsigned char *a, size_t n, uint32_t h4[4][256])
 {
     size_t k;
@@ -2963,8 +2964,6 @@ static pc_real pc__stroke_width_robust(const unsigned char *lab, int w, int h, i
     return local;
 }
 
-/* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
-   the panel reaches the window edge (grow and retry), or an error. */
 #define PC__LEVEL_STRIP 256
 #define PC__LEVEL_HALO 12
 
@@ -3077,6 +3076,8 @@ static void pc__threshold_u8(const unsigned char *PC__RESTRICT g, unsigned char 
     else for (k = 0; k < n; k++) lab[k] = g[k] < thr ? PC__L_MASK : PC__L_OUT;
 }
 
+/* One attempt in window win. Returns PC_OK with r filled, PC_ERR_LIMIT when
+   the panel reaches the window edge (grow and retry), or an error. */
 static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gstride,
                                   int W, int H, const pc__sheet_planes *sp, pc_point click,
                                   const pc_extract_params *p, pc__rough *r, int dilate)
