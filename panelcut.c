@@ -5667,6 +5667,14 @@ static void pc__deep_ink_row(unsigned char *PC__RESTRICT m, const unsigned char 
     for (x = 0; x < n; x++) m[x] = (unsigned char)(((m[x] != 0) & (g[x] < ti)) ? 255 : 0);
 }
 
+/* bare = 0 where the grey is below ti (ink), else kept (a half-resolution
+   row's second full-resolution row adds its ink to the first's). */
+static void pc__bare_row(unsigned char *PC__RESTRICT bare, const unsigned char *PC__RESTRICT g, int n, int ti)
+{
+    int x;
+    for (x = 0; x < n; x++) bare[x] = (unsigned char)(bare[x] & (g[x] < ti ? 0 : 255));
+}
+
 static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts, int *np,
                                   pc_real line_w, const pc_extract_params *p, int *found)
 {
@@ -5682,9 +5690,13 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     pc_status st = PC_OK;
     pc_real minx = z[0].x, maxx = z[0].x, miny = z[0].y, maxy = z[0].y;
     pc_real tcos = pc__cos_deg(p->dart_t1_deg);
+    int half, mw, mh;   /* half: the votes' mask at half resolution (a wide line, as the GVF) */
+    unsigned char *bare = NULL;
     *found = 0;
     if (w < 1) w = 1;
-    cap = pc__disc_cap(2 * w + 3); /* ink at least 2w + 3 px inside z */
+    half = w >= PC__HALF_LW;
+    /* ink at least 2w + 3 px inside z (at half resolution, half that) */
+    cap = pc__disc_cap(half ? w + 2 : 2 * w + 3);
     if (im->kind != PC_EDGE_LINE) return PC_OK;
     for (i = 1; i < n; i++) {
         if (z[i].x < minx) minx = z[i].x;
@@ -5695,74 +5707,77 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     bx0 = pc_r_floor(minx); by0 = pc_r_floor(miny);
     bw = pc_r_floor(maxx) - bx0 + 2; bh = pc_r_floor(maxy) - by0 + 2;
     if (bw < 8 || bh < 8) return PC_OK;
-    nb = (size_t)bw * bh;
+    /* the mask's pixel (x, y) is the box's (x, y), or at half resolution
+       its 2 x 2 block from (2 x, 2 y) */
+    mw = half ? (bw + 1) / 2 : bw; mh = half ? (bh + 1) / 2 : bh;
+    nb = (size_t)mw * mh;
     mask = (unsigned char *)pc__alloc(m, nb);
     /* the chamfer's 16-bit plane only for w >= 20 (below, in place) */
     st = pc__chamfer_work(m, nb, cap, &dist);
     cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
-    crow = (uint16_t *)pc__alloc_n(m, (size_t)bw, sizeof *crow);
-    if (!mask || st != PC_OK || !cb || !crow) { st = PC_ERR_NOMEM; goto done; }
+    crow = (uint16_t *)pc__alloc_n(m, (size_t)mw, sizeof *crow);
+    bare = half ? (unsigned char *)pc__alloc(m, (size_t)bw) : NULL;
+    if (!mask || st != PC_OK || !cb || !crow || (half && !bare)) { st = PC_ERR_NOMEM; goto done; }
     pc__chunk_boxes(z, n, cb);
-    /* inside of z, by even-odd crossings of each row */
+    /* inside of z, by even-odd crossings of each row (through the pixels'
+       centres: at half resolution y = 2 y' + 1/2, x = 2 x' + 1/2) */
     memset(mask, 0, nb);
     for (i = 0; i < n; i++) { /* each side toggles the rows it crosses */
         pc_point a = z[i], b = z[(i + 1) % n];
         pc_real lo = a.y < b.y ? a.y : b.y, hi = a.y < b.y ? b.y : a.y;
-        int y0 = pc_r_floor(lo) - by0, y1 = pc_r_floor(hi) - by0 + 1; /* a row more each way */
+        int y0 = ((pc_r_floor(lo) - by0) >> half) - 1, y1 = ((pc_r_floor(hi) - by0) >> half) + 1; /* a row more each way */
         if (y0 < 0) y0 = 0;
-        if (y1 > bh - 1) y1 = bh - 1;
+        if (y1 > mh - 1) y1 = mh - 1;
         for (y = y0; y <= y1; y++) {
-            pc_real yy = PC_RI(by0 + y);
+            pc_real yy = half ? PC_RI(by0 + 2 * y) + PC_RQ(1, 2) : PC_RI(by0 + y);
             if ((a.y > yy) != (b.y > yy)) {
-                pc_real t = PC__DIV(yy - a.y, b.y - a.y);
-                int xc = pc_r_round(a.x + PC__MUL(t, b.x - a.x)) - bx0;
+                pc_real t = PC__DIV(yy - a.y, b.y - a.y), xf = a.x + PC__MUL(t, b.x - a.x) - PC_RI(bx0);
+                int xc = half ? pc_r_round((xf - PC_RQ(1, 2)) / 2) : pc_r_round(xf);
                 if (xc < 0) xc = 0;
-                if (xc >= bw) xc = bw - 1;
-                mask[(size_t)y * bw + xc] ^= 1;
+                if (xc >= mw) xc = mw - 1;
+                mask[(size_t)y * mw + xc] ^= 1;
             }
         }
     }
-    for (y = 0; y < bh; y++) pc__row_parity(mask + (size_t)y * bw, bw);
+    for (y = 0; y < mh; y++) pc__row_parity(mask + (size_t)y * mw, mw);
     /* keep ink at least 2w + 3 px inside z, so z itself casts no votes */
-    pc__chamfer_classes(mask, dist, bw, bh, cap, crow, 0, 0, 1);
-    {   /* ink: grey below the mid level (an integer, so compared as one) */
-        int ti = (im->paper + im->ink) / 2;
+    pc__chamfer_classes(mask, dist, mw, mh, cap, crow, 0, 0, 1);
+    {   /* ink: grey below the mid level (an integer, so compared as one);
+           at half resolution any ink in the pixel's 2 x 2 block */
+        int ti = (im->paper + im->ink) / 2, x;
         int xa = im->x0 - bx0, xb = im->x0 + im->w - bx0; /* columns inside the window */
         if (xa < 0) xa = 0;
         if (xb > bw) xb = bw;
-        for (y = 0; y < bh; y++) {
-            unsigned char *mr = mask + (size_t)y * bw;
-            int gy = by0 + y - im->y0;
-            if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)bw); continue; }
-            memset(mr, 0, (size_t)xa);
-            memset(mr + xb, 0, (size_t)(bw - xb));
-            pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
+        for (y = 0; y < mh; y++) {
+            unsigned char *mr = mask + (size_t)y * mw;
+            int gy = by0 + (y << half) - im->y0, gy2 = gy + 1;
+            if (gy < 0 || gy >= im->h || xa >= xb) { memset(mr, 0, (size_t)mw); continue; }
+            if (!half) {
+                memset(mr, 0, (size_t)xa);
+                memset(mr + xb, 0, (size_t)(bw - xb));
+                pc__deep_ink_row(mr + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
+                continue;
+            }
+            /* bare: 255 where the block has no ink, 0 where it has */
+            memset(bare, 255, (size_t)bw);
+            pc__bare_row(bare + xa, im->g + (size_t)gy * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
+            if (gy2 < im->h && (y << 1) + 1 < bh)
+                pc__bare_row(bare + xa, im->g + (size_t)gy2 * im->stride + (bx0 + xa - im->x0), xb - xa, ti);
+            for (x = 0; x < bw / 2; x++) bare[x] = (unsigned char)(bare[2 * x] & bare[2 * x + 1]);
+            if (bw & 1) bare[x] = bare[2 * x];
+            pc__deep_ink_row(mr, bare, mw, 1);   /* set and ink: bare < 1 */
         }
     }
-    {   /* a wide line (as the GVF, pc__gvf_half): the votes of the mask
-           at half resolution, a pixel of it set where any of its 2 x 2 is;
-           the legs are fitted on the full-resolution ink below anyway */
-        int half = w >= PC__HALF_LW, vw = half ? (w + 1) / 2 : w;
-        int hbw = half ? (bw + 1) / 2 : bw, hbh = half ? (bh + 1) / 2 : bh, x;
-        unsigned char *m2 = NULL;
+    {   /* a wide line (as the GVF, pc__gvf_half): the votes at half
+           resolution; the legs are fitted on the full-resolution ink below */
+        int vw = half ? (w + 1) / 2 : w;
         pc_allocator ma = pc__mem_view(m);
-        if (half) {
-            m2 = (unsigned char *)pc__alloc_n(m, (size_t)hbw, (size_t)hbh);
-            if (!m2) { st = PC_ERR_NOMEM; goto done; }
-            for (y = 0; y < hbh; y++) {
-                const unsigned char *ra = mask + (size_t)(2 * y) * bw, *rb = 2 * y + 1 < bh ? ra + bw : ra;
-                unsigned char *o = m2 + (size_t)y * hbw;
-                for (x = 0; x < bw / 2; x++) o[x] = (unsigned char)(ra[2 * x] | ra[2 * x + 1] | rb[2 * x] | rb[2 * x + 1]);
-                if (bw & 1) o[x] = (unsigned char)(ra[2 * x] | rb[2 * x]);
-            }
-        }
         memset(&hp, 0, sizeof hp);
         hp.theta_steps = 360;
         hp.nms_theta = 3; hp.parallel = p->parallel;
         hp.min_votes = 24 * vw > 60 ? 24 * vw : 60;
         hp.nms_rho = vw + 2;
-        st = pc_hough_lines(half ? m2 : mask, hbw, hbh, hbw, NULL, 0, &hp, lines, 48, &nl, &ma);
-        pc__free(m, m2);
+        st = pc_hough_lines(mask, mw, mh, mw, NULL, 0, &hp, lines, 48, &nl, &ma);
         if (st != PC_OK) goto done;
         for (i = 0; half && i < nl; i++) {   /* x = 2 x' + 1/2: rho = 2 rho' + (cos + sin) / 2 */
             pc_real deg = PC__MUL(lines[i].theta, PC_RQ(18000000, 314159));
@@ -5866,6 +5881,7 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     *pts = z; *np = n;
 done:
     pc__free(m, out);
+    pc__free(m, bare);
     pc__free(m, crow);
     pc__free(m, cb);
     pc__free(m, dist);

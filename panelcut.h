@@ -50,8 +50,9 @@
        region's grey averaged over 2 x 2 px (the stroke is still 2.5 px
        wide there), with 20 + 6 x that half width iterations; the snake samples
        that field, and everything after it runs at full resolution (but
-       the closed-dart search's Hough votes, on its ink mask halved the
-       same way; the legs are fitted on the full-resolution ink). A quarter
+       the closed-dart search's Hough votes, on its mask of deep ink
+       made at half resolution, a pixel set where its 2 x 2 block has
+       ink; the legs are fitted on the full-resolution ink). A quarter
        of the cells and fewer iterations, for the same accuracy
        (bench/README.md, seventh session). gvf_iterations counts the
        iterations at the resolution the field is made at.
