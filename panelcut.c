@@ -5712,7 +5712,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     mw = half ? (bw + 1) / 2 : bw; mh = half ? (bh + 1) / 2 : bh;
     nb = (size_t)mw * mh;
     mask = (unsigned char *)pc__alloc(m, nb);
-    /* the chamfer's 16-bit plane only for w >= 20 (below, in place) */
+    /* the chamfer's 16-bit plane only for caps over 127, w >= 41 (below,
+       in place) */
     st = pc__chamfer_work(m, nb, cap, &dist);
     cb = (pc_real *)pc__alloc_n(m, 4 * ((size_t)n / PC__CHUNK + 1), sizeof *cb);
     crow = (uint16_t *)pc__alloc_n(m, (size_t)mw, sizeof *crow);
@@ -5725,7 +5726,8 @@ static pc_status pc__closed_darts(pc__mem *m, const pc__img *im, pc_point **pts,
     for (i = 0; i < n; i++) { /* each side toggles the rows it crosses */
         pc_point a = z[i], b = z[(i + 1) % n];
         pc_real lo = a.y < b.y ? a.y : b.y, hi = a.y < b.y ? b.y : a.y;
-        int y0 = ((pc_r_floor(lo) - by0) >> half) - 1, y1 = ((pc_r_floor(hi) - by0) >> half) + 1; /* a row more each way */
+        /* a row more each way */
+        int y0 = ((pc_r_floor(lo) - by0) >> half) - 1, y1 = ((pc_r_floor(hi) - by0) >> half) + 1;
         if (y0 < 0) y0 = 0;
         if (y1 > mh - 1) y1 = mh - 1;
         for (y = y0; y <= y1; y++) {
