@@ -2545,13 +2545,18 @@ static void pc__hist_u8_add(const unsigned char *a, size_t n, uint32_t h4[4][256
     for (; k < n; k++) h4[0][a[k]]++;
 }
 
+static void pc__hist_sum(uint32_t h4[4][256], uint32_t *hist)
+{
+    int i;
+    for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
+}
+
 static void pc__hist_u8(const unsigned char *a, size_t n, uint32_t *hist)
 {
     uint32_t h4[4][256];
-    int i;
     memset(h4, 0, sizeof h4);
     pc__hist_u8_add(a, n, h4);
-    for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
+    pc__hist_sum(h4, hist);
 }
 
 /* What pc_find_panels has made of the whole image, lent to each panel's
@@ -2973,7 +2978,12 @@ static pc_real pc__stroke_width_robust(const unsigned char *lab, int w, int h, i
    does not; those bands are smoothed again from the grey, each as a strip
    twice that wide, and replace the sheet's values in gs and in the counts.
    gs: the part (ox, oy, cw, ch) of the window, window coordinates. Needs a
-   window at least 4 halos wide and high. */
+   window at least 4 halos wide and high (pc__levels_from_sheet). */
+static int pc__levels_from_sheet(const pc__sheet_planes *sp, int w, int h)
+{
+    return sp && w >= 4 * PC__LEVEL_HALO && h >= 4 * PC__LEVEL_HALO;
+}
+
 static pc_status pc__window_levels_sheet(pc__mem *m, const pc__sheet_planes *sp, const unsigned char *grey,
                                          int gstride, int W, int H, const pc__rough *r, int ox, int oy,
                                          int cw, int ch, unsigned char *gs, uint32_t *hist)
@@ -2989,10 +2999,9 @@ static pc_status pc__window_levels_sheet(pc__mem *m, const pc__sheet_planes *sp,
     if (!top && !bot && !lef && !rig) { memcpy(hist, sp->hist, 256 * sizeof *hist); return PC_OK; }
     {
         uint32_t h4[4][256];
-        int i;
         memset(h4, 0, sizeof h4);
         for (y = 0; y < h; y++) pc__hist_u8_add(sp->sm + (size_t)(y0 + y) * W + x0, (size_t)w, h4);
-        for (i = 0; i < 256; i++) hist[i] = h4[0][i] + h4[1][i] + h4[2][i] + h4[3][i];
+        pc__hist_sum(h4, hist);
     }
     bs = (unsigned char *)pc__alloc_n(m, (size_t)2 * B, (size_t)(w > h ? w : h));
     if (!bs) return PC_ERR_NOMEM;
@@ -3033,7 +3042,7 @@ static pc_status pc__window_levels_sheet(pc__mem *m, const pc__sheet_planes *sp,
 static pc_status pc__rough_levels_crop(pc__mem *m, const unsigned char *grey, int gstride, int W, int H,
                                        const pc__sheet_planes *sp, pc__rough *r, uint32_t *hist)
 {
-    int w = r->w, h = r->h, ys, i, from_sheet = sp && w >= 4 * PC__LEVEL_HALO && h >= 4 * PC__LEVEL_HALO;
+    int w = r->w, h = r->h, ys, i, from_sheet = pc__levels_from_sheet(sp, w, h);
     int ox = r->crop[0] - r->x0, oy = r->crop[1] - r->y0, cw = r->crop[2], ch = r->crop[3];
     size_t rows = PC__LEVEL_STRIP + 2 * PC__LEVEL_HALO;
     unsigned char *strip = from_sheet ? NULL : (unsigned char *)pc__alloc_n(m, rows, (size_t)w);
@@ -3103,7 +3112,7 @@ static pc_status pc__rough_window(pc__mem *m, const unsigned char *grey, int gst
     } else {
         r->gs = (unsigned char *)pc__alloc(m, n);
         if (!r->gs) { st = PC_ERR_NOMEM; goto done; }
-        if (sp && w >= 4 * PC__LEVEL_HALO && h >= 4 * PC__LEVEL_HALO) {
+        if (pc__levels_from_sheet(sp, w, h)) {
             st = pc__window_levels_sheet(m, sp, grey, gstride, W, H, r, 0, 0, w, h, r->gs, hist);
             if (st != PC_OK) goto done;
         } else {
