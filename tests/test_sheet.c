@@ -420,6 +420,10 @@ TEST(every_panel_of_a_sheet_is_the_click_extraction_at_its_click)
     const char *names[3] = {"charlie-m36-multi1", "gen-fill-mat", "gen-line-bodice"};
     int k, i, total = 0, same = 0, want = 0;
     if (SEEDS_ONLY) { NOTE("fixed build: extraction is asserted in the float build"); return; }
+    /* each sheet loaded here too (run_sheet runs a sheet once), so the
+       test does not depend on the tests before it */
+    run_sheet(&charlie, PCT_FIXTURES "patterns-dev/charlie-m36-multi1.json");
+    run_sheet(&gmat, PCT_FIXTURES "gen-fill-mat.json");
     run_sheet(&bodice, PCT_FIXTURES "gen-line-bodice.json");
     runs[0] = &charlie; runs[1] = &gmat; runs[2] = &bodice;
     for (k = 0; k < 3; k++) {
